@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(ovoid VERSION 0.1.0 DESCRIPTION "CFD-DEM for ellipsoidal particles" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OVOID_TESTS "Build the tests" ON)
+set(OVOID_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
+
+include(GNUInstallDirs)
+# One layout for the build tree and the install: bin/ovoid finds its plugins
+# in ../lib/ovoid/plugins without any flag or variable.
+set(OVOID_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/ovoid/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(OVOID_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${OVOID_PLUGIN_SUBDIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
+find_package(spdlog REQUIRED)
+find_package(OpenMP REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(OVOID_SANITIZE)
+  add_compile_options(-fsanitize=${OVOID_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${OVOID_SANITIZE})
+endif()
+
+include(cmake/ovoidPlugin.cmake)
+if(OVOID_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(cmake/ovoidTesting.cmake)
+endif()
+
+add_subdirectory(kernel)
+
+# Every plugin folder with a CMakeLists.txt is one plugin: adding a model is
+# copying a folder, with no edit here.
+file(GLOB OVOID_PLUGIN_DIRS LIST_DIRECTORIES true
+     "${PROJECT_SOURCE_DIR}/plugins/*/*/CMakeLists.txt")
+list(SORT OVOID_PLUGIN_DIRS)
+foreach(listfile IN LISTS OVOID_PLUGIN_DIRS)
+  get_filename_component(dir "${listfile}" DIRECTORY)
+  add_subdirectory("${dir}")
+endforeach()
+
+if(OVOID_TESTS)
+  add_subdirectory(tests)
+endif()
+
+# CMake package for out-of-tree plugins: find_package(ovoid) + ovoid_add_plugin().
+include(CMakePackageConfigHelpers)
+set(OVOID_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/ovoid")
+install(EXPORT ovoidTargets NAMESPACE ovoid:: DESTINATION "${OVOID_CMAKE_DIR}")
+configure_package_config_file(cmake/ovoidConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/ovoidConfig.cmake" INSTALL_DESTINATION "${OVOID_CMAKE_DIR}")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/ovoidConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/ovoidConfig.cmake" "${PROJECT_BINARY_DIR}/ovoidConfigVersion.cmake"
+  cmake/ovoidPlugin.cmake DESTINATION "${OVOID_CMAKE_DIR}")
+install(DIRECTORY sims/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ovoid/sims")

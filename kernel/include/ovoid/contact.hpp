@@ -1,0 +1,52 @@
+// Contact models: the kernel finds the touching pairs and their geometry
+// (normal, overlap, contact point, effective radius R*) for spheres and
+// ellipsoids alike; a contact model turns each contact into forces and
+// torques. One virtual call per batch; the model writes the force law once
+// and loops over the batch itself (vectorise or thread as it likes).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "ovoid/particles.hpp"
+#include "ovoid/plugin.hpp"
+#include "ovoid/vec3.hpp"
+
+namespace ovoid {
+
+// One batch of touching contacts. For particle-particle contacts, j is a
+// particle index; for particle-wall contacts (is_wall), j is a wall index and
+// the wall is a fixed plane of infinite mass with the material of particle i.
+struct ContactBatch {
+  std::size_t count = 0;
+  bool is_wall = false;
+  const std::uint32_t* i = nullptr;
+  const std::uint32_t* j = nullptr;
+  const Vec3* normal = nullptr;         // unit normal pointing from i towards j
+  const double* overlap = nullptr;      // delta_n > 0, m
+  const Vec3* contact_point = nullptr;  // C_ij, world frame, m
+  const double* r_star = nullptr;       // effective radius R* at the contact, m
+  double* history = nullptr;            // count * history_width; zero when a contact begins
+  // outputs, fully overwritten by the model:
+  Vec3* force_on_i = nullptr;   // N; j receives -force_on_i
+  Vec3* torque_on_i = nullptr;  // N m, world frame, about the centre of i
+  Vec3* torque_on_j = nullptr;  // N m, about the centre of j (ignored for walls)
+};
+
+struct ContactContext {
+  const ParticleStore* particles = nullptr;
+  double dt = 0;  // s
+};
+
+class ContactModel : public Plugin {
+ public:
+  // Doubles of history the model keeps per contact (tangential spring...).
+  // The kernel keys it by the pair's ids and keeps it across neighbour rebuilds.
+  virtual int history_width() const = 0;
+  virtual void compute(const ContactContext& ctx, const ContactBatch& batch) = 0;
+  // Largest time step (s) this model allows for the given particle types, e.g.
+  // a fraction of the Hertz contact time at the impact speed given; used by
+  // run.dt = auto and to refuse a too large dt. Return +inf for no limit.
+  virtual double max_time_step(const ParticleStore& particles, double impact_speed) const = 0;
+};
+
+}  // namespace ovoid

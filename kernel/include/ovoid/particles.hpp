@@ -1,0 +1,86 @@
+// The particle store: structure of arrays over particles, shape and material
+// once per particle type. Plugins receive it whole and loop themselves.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ovoid/vec3.hpp"
+
+namespace ovoid {
+
+// Contact material of a particle type (Table 2 of the seed for the defaults).
+struct Material {
+  double youngs_modulus = 1e7;   // E, Pa
+  double poisson_ratio = 0.3;    // nu, -
+  double friction = 0.3;         // sliding friction mu_s, -
+  double rolling_friction = 0;   // mu_r, m (a length: the seed's 0.01 d_v)
+  double restitution = 0.5;      // normal coefficient of restitution e, -
+};
+
+// Shape, mass and inertia of one particle type. Derived fields are filled by
+// ParticleType::make so they are always consistent with the semi-axes.
+struct ParticleType {
+  std::string name;
+  double a = 0, b = 0, c = 0;    // semi-axes along body x', y', z', m
+  double density = 0;            // kg/m^3
+  Material material;
+  // derived
+  double volume = 0;             // m^3
+  double mass = 0;               // kg
+  Vec3 inertia;                  // principal moments about x', y', z', kg m^2
+  double d_v = 0;                // volume-equivalent diameter, m
+  double sphericity = 1;         // -
+  double bounding_radius = 0;    // largest semi-axis, m
+  bool is_sphere = true;         // a == b == c (to round-off): sphere fast paths
+
+  static ParticleType make(std::string name, double a, double b, double c, double density,
+                           Material material);
+};
+
+// Structure of arrays. Owned particles come first [0, owned), ghost copies
+// (for a later domain decomposition) after them [owned, size()).
+// Index i is the local index; id[i] is the global, stable identity.
+class ParticleStore {
+ public:
+  std::vector<ParticleType> types;
+
+  std::vector<std::uint64_t> id;
+  std::vector<std::uint32_t> type;
+  std::vector<Vec3> position;          // centre, m
+  std::vector<Vec3> velocity;          // m/s
+  std::vector<Quat> orientation;       // body -> world
+  std::vector<Vec3> angular_velocity;  // world frame, rad/s
+  std::vector<Vec3> force;             // total non-gravity force of this step, N
+  std::vector<Vec3> torque;            // world frame, N m
+  std::vector<Vec3> contact_force;     // contact part of force (for output), N
+  std::vector<std::uint32_t> contacts; // contacts of this particle this step
+  // Gas coupling: allocated only when the scene has a fluid (has_fluid()).
+  std::vector<Vec3> fluid_force;        // drag + pressure gradient, N
+  std::vector<double> drag_coefficient; // K in F_drag = K (u - v), kg/s
+  std::vector<Vec3> gas_velocity;       // u interpolated to the particle, m/s
+  std::vector<double> porosity;         // epsilon_f at the particle, -
+
+  std::size_t size() const { return position.size(); }
+  std::size_t owned() const { return owned_; }
+  bool has_fluid() const { return fluid_enabled_; }
+
+  // Adds one owned particle with zero velocity and identity orientation unless
+  // given; returns its local index.
+  std::size_t add(std::uint32_t type_index, Vec3 pos, Quat q = {}, Vec3 vel = {},
+                  Vec3 omega = {});
+  void enable_fluid();  // allocates the coupling arrays
+  void reserve(std::size_t n);
+  void clear_forces();  // force, torque, contact_force, contacts := 0
+
+  const ParticleType& type_of(std::size_t i) const { return types[type[i]]; }
+  std::size_t bytes() const;  // heap bytes held by the per-particle arrays
+
+ private:
+  std::size_t owned_ = 0;
+  std::uint64_t next_id_ = 0;
+  bool fluid_enabled_ = false;
+};
+
+}  // namespace ovoid

@@ -1,0 +1,88 @@
+// The plugin boundary. A plugin is one shared library that exports, through
+// Boost.DLL aliases in the section "ovoid", two symbols:
+//   ovoid_api_version  const int: checked before any C++ object is created;
+//   ovoid_plugin       const PluginInfo: kind, name, parameters, factory.
+// Write OVOID_PLUGIN(...) once at the end of the plugin's source file.
+#pragma once
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/dll/alias.hpp>
+
+#include "ovoid/params.hpp"
+#include "ovoid/vec3.hpp"
+
+namespace spdlog { class logger; }
+
+// Bumped whenever a header of kernel/include/ovoid changes a layout or a
+// virtual interface. A plugin built against another value is refused.
+#define OVOID_API_VERSION 1
+
+namespace ovoid {
+
+constexpr int api_version = OVOID_API_VERSION;
+
+// Named figures a plugin or the kernel reports (summary.json, time series).
+struct Figure {
+  std::string name;
+  std::string unit;
+  double value = 0;
+};
+class Figures {
+ public:
+  void set(const std::string& name, double value, const std::string& unit = "");
+  const Figure* find(const std::string& name) const;
+  const std::vector<Figure>& all() const { return items_; }
+ private:
+  std::vector<Figure> items_;
+};
+
+// What a plugin may know of the scene when it is created.
+struct PluginContext {
+  std::shared_ptr<spdlog::logger> log;  // the kernel's logger (one spdlog)
+  std::string output_dir;               // writers write only below it
+  Vec3 domain_lo, domain_hi;            // simulation box, m
+  Vec3 gravity;                         // m/s^2
+  double gas_density = 0;               // rho_f, kg/m^3 (0: no gas)
+  double gas_viscosity = 0;             // mu_f, Pa s
+};
+
+class Plugin {
+ public:
+  virtual ~Plugin() = default;
+  // Figures the plugin adds to summary.json under its own name.
+  virtual void report(Figures&) const {}
+};
+
+struct PluginInfo {
+  int api_version;
+  const char* kind;     // "contact", "drag", "fluid" or "output"
+  const char* name;     // what a run file writes: model = NAME
+  const char* version;
+  const char* summary;  // one line
+  void (*declare)(ParamSpecs&);
+  Plugin* (*create)(const ParamSet&, const PluginContext&);  // may throw std::invalid_argument
+};
+
+}  // namespace ovoid
+
+// CLASS must provide `static void declare(ovoid::ParamSpecs&)` and a
+// constructor `CLASS(const ovoid::ParamSet&, const ovoid::PluginContext&)`.
+#define OVOID_PLUGIN(CLASS, KIND, NAME, VERSION, SUMMARY)                                   \
+  namespace {                                                                               \
+  ::ovoid::Plugin* ovoid_create_plugin(const ::ovoid::ParamSet& p,                          \
+                                       const ::ovoid::PluginContext& c) {                   \
+    return new CLASS(p, c);                                                                 \
+  }                                                                                         \
+  void ovoid_declare_plugin(::ovoid::ParamSpecs& s) { CLASS::declare(s); }                  \
+  }                                                                                         \
+  extern "C" {                                                                              \
+  const int ovoid_api_version_value = OVOID_API_VERSION;                                    \
+  const ::ovoid::PluginInfo ovoid_plugin_info_value = {                                     \
+      OVOID_API_VERSION, KIND, NAME, VERSION, SUMMARY, &ovoid_declare_plugin,               \
+      &ovoid_create_plugin};                                                                \
+  }                                                                                         \
+  BOOST_DLL_ALIAS_SECTIONED(ovoid_api_version_value, ovoid_api_version, ovoid)              \
+  BOOST_DLL_ALIAS_SECTIONED(ovoid_plugin_info_value, ovoid_plugin, ovoid)

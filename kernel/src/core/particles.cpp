@@ -1,0 +1,81 @@
+#include "ovoid/particles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ovoid/shape.hpp"
+
+namespace ovoid {
+
+ParticleType ParticleType::make(std::string name, double a, double b, double c, double density,
+                                Material material) {
+  ParticleType t;
+  t.name = std::move(name);
+  t.a = a; t.b = b; t.c = c;
+  t.density = density;
+  t.material = material;
+  t.volume = shape::volume(a, b, c);
+  t.mass = density * t.volume;
+  t.inertia = shape::principal_inertia(t.mass, a, b, c);
+  t.d_v = shape::volume_equivalent_diameter(a, b, c);
+  t.sphericity = shape::sphericity(a, b, c);
+  t.bounding_radius = shape::bounding_radius(a, b, c);
+  const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
+  t.is_sphere = (hi - lo) <= 1e-12 * hi;
+  return t;
+}
+
+std::size_t ParticleStore::add(std::uint32_t type_index, Vec3 pos, Quat q, Vec3 vel, Vec3 omega) {
+  id.push_back(next_id_++);
+  type.push_back(type_index);
+  position.push_back(pos);
+  velocity.push_back(vel);
+  orientation.push_back(normalized(q));
+  angular_velocity.push_back(omega);
+  force.emplace_back();
+  torque.emplace_back();
+  contact_force.emplace_back();
+  contacts.push_back(0);
+  if (fluid_enabled_) {
+    fluid_force.emplace_back();
+    drag_coefficient.push_back(0);
+    gas_velocity.emplace_back();
+    porosity.push_back(1);
+  }
+  owned_ = position.size();
+  return position.size() - 1;
+}
+
+void ParticleStore::enable_fluid() {
+  if (fluid_enabled_) return;
+  fluid_enabled_ = true;
+  fluid_force.assign(size(), Vec3{});
+  drag_coefficient.assign(size(), 0.0);
+  gas_velocity.assign(size(), Vec3{});
+  porosity.assign(size(), 1.0);
+}
+
+void ParticleStore::reserve(std::size_t n) {
+  id.reserve(n); type.reserve(n); position.reserve(n); velocity.reserve(n);
+  orientation.reserve(n); angular_velocity.reserve(n); force.reserve(n); torque.reserve(n);
+  contact_force.reserve(n); contacts.reserve(n);
+  if (fluid_enabled_) {
+    fluid_force.reserve(n); drag_coefficient.reserve(n); gas_velocity.reserve(n); porosity.reserve(n);
+  }
+}
+
+void ParticleStore::clear_forces() {
+  std::fill(force.begin(), force.end(), Vec3{});
+  std::fill(torque.begin(), torque.end(), Vec3{});
+  std::fill(contact_force.begin(), contact_force.end(), Vec3{});
+  std::fill(contacts.begin(), contacts.end(), 0u);
+}
+
+std::size_t ParticleStore::bytes() const {
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return cap(id) + cap(type) + cap(position) + cap(velocity) + cap(orientation) +
+         cap(angular_velocity) + cap(force) + cap(torque) + cap(contact_force) + cap(contacts) +
+         cap(fluid_force) + cap(drag_coefficient) + cap(gas_velocity) + cap(porosity);
+}
+
+}  // namespace ovoid
