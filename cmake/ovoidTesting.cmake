@@ -1,12 +1,17 @@
-# ovoid_add_test(NAME SOURCES src... [LABELS l...] [LIBRARIES lib...])
+# ovoid_add_test(NAME SOURCES src... [LABELS l...] [LIBRARIES lib...] [PLUGINS name...])
+# PLUGINS: plugins the test loads by name (built before the test runs).
 # One GoogleTest executable registered with ctest. Tests run with the build's
 # own bin/ovoid and plugin folder (OVOID_BINARY, OVOID_PLUGIN_DIR, OVOID_SOURCE_DIR
 # are compiled in).
 function(ovoid_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;LIBRARIES;PLUGINS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ovoid_kernel ovoid_test_support GTest::gtest_main ${ARG_LIBRARIES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  foreach(p IN LISTS ARG_PLUGINS)
+    add_dependencies(${name} ovoid_plugin_${p})
+  endforeach()
+  add_dependencies(${name} ovoid_cli)
   add_test(NAME ${name} COMMAND ${name})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
