@@ -6,6 +6,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "ovoid/particles.hpp"
 #include "ovoid/plugin.hpp"
@@ -32,6 +33,12 @@ struct ContactBatch {
   Vec3* torque_on_j = nullptr;  // N m, about the centre of j (ignored for walls)
 };
 
+struct TimeStepLimit {
+  double recommended = 0;  // s: e.g. min(Hertz contact time / 10, 0.3 Rayleigh time)
+  double hard_limit = 0;   // s: above it the run is refused
+  std::string reason;      // which criterion sets `recommended`, with its figures
+};
+
 struct ContactContext {
   const ParticleStore* particles = nullptr;
   double dt = 0;  // s
@@ -43,10 +50,10 @@ class ContactModel : public Plugin {
   // The kernel keys it by the pair's ids and keeps it across neighbour rebuilds.
   virtual int history_width() const = 0;
   virtual void compute(const ContactContext& ctx, const ContactBatch& batch) = 0;
-  // Largest time step (s) this model allows for the given particle types, e.g.
-  // a fraction of the Hertz contact time at the impact speed given; used by
-  // run.dt = auto and to refuse a too large dt. Return +inf for no limit.
-  virtual double max_time_step(const ParticleStore& particles, double impact_speed) const = 0;
+  // Time-step limits (s) this model sets for the particle types in the store at
+  // the given impact speed (m/s): used by run.dt = auto (recommended) and to
+  // refuse a dt above hard_limit (e.g. fewer than ~3 steps per contact).
+  virtual TimeStepLimit time_step_limit(const ParticleStore& particles, double impact_speed) const = 0;
 };
 
 }  // namespace ovoid
