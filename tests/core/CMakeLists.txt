@@ -1,0 +1,1 @@
+ovoid_add_test(test_shape SOURCES test_shape.cpp LABELS unit)
