@@ -1,0 +1,59 @@
+#include "fluid_common.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ovoid::fluid {
+
+void declare_inlet(ParamSpecs& specs) {
+  specs.push_back(text("superficial_velocity", "0",
+                       "inlet superficial gas velocity U (m/s) at the bottom face: a constant, or "
+                       "'t0:U0, t1:U1, ...' (s:m/s) interpolated linearly, constant outside"));
+  specs.back().unit = "m/s";
+}
+
+TimeSchedule parse_inlet(const ParamSet& params) {
+  try {
+    TimeSchedule s = TimeSchedule::parse(params.text("superficial_velocity"));
+    for (const auto& [t, u] : s.points())
+      if (!std::isfinite(t) || !std::isfinite(u))
+        throw std::invalid_argument("values must be finite");
+    return s;
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("[" + params.section() + "] superficial_velocity: " + e.what() +
+                                " (give m/s, or 't0:U0, t1:U1, ...' with increasing times in s)");
+  }
+}
+
+void check_gas_properties(double density, double viscosity) {
+  if (!std::isfinite(density) || density < 0)
+    throw std::invalid_argument("[gas] density must be a finite number >= 0 kg/m^3, got " +
+                                std::to_string(density));
+  if (!std::isfinite(viscosity) || viscosity < 0)
+    throw std::invalid_argument("[gas] viscosity must be a finite number >= 0 Pa s, got " +
+                                std::to_string(viscosity));
+}
+
+void require_gas_properties(double density, double viscosity, const std::string& solver) {
+  check_gas_properties(density, viscosity);
+  if (density <= 0 || viscosity <= 0)
+    throw std::invalid_argument("fluid solver '" + solver +
+                                "' needs [gas] density > 0 (kg/m^3) and viscosity > 0 (Pa s); got " +
+                                std::to_string(density) + " and " + std::to_string(viscosity));
+}
+
+int positive_count(double value, const std::string& what) {
+  if (!std::isfinite(value) || value < 1 || value > 1e6 || std::floor(value) != value)
+    throw std::invalid_argument(what + " must be a whole number >= 1, got " +
+                                std::to_string(value));
+  return static_cast<int>(value);
+}
+
+double frictional_pressure_drop(double p_inlet, double gas_density, double gravity_z,
+                                double height) {
+  // p(z) carries the gas weight: dp/dz = rho_f g_z in empty gas. Adding
+  // rho_f g_z H (g_z < 0 for gravity pointing down) removes it.
+  return p_inlet + gas_density * gravity_z * height;
+}
+
+}  // namespace ovoid::fluid

@@ -1,0 +1,34 @@
+// Pieces shared by ovoid's fluid solvers: the inlet superficial-velocity
+// schedule, gas-property checks and the pressure-drop monitor. Compiled into
+// each fluid plugin (this folder is not a plugin of its own).
+#pragma once
+#include <string>
+
+#include "ovoid/params.hpp"
+#include "ovoid/plugin.hpp"
+#include "ovoid/schedule.hpp"
+
+namespace ovoid::fluid {
+
+// Declares `superficial_velocity`: a constant (m/s) or "t0:U0, t1:U1, ...".
+void declare_inlet(ParamSpecs& specs);
+// Parses it; throws std::invalid_argument naming the parameter and the fault.
+TimeSchedule parse_inlet(const ParamSet& params);
+
+// Throws std::invalid_argument if a gas property is negative or not finite
+// (zero is accepted here: the kernel may hand the [gas] values in later).
+void check_gas_properties(double density, double viscosity);
+// Throws std::invalid_argument unless density > 0 and viscosity > 0, naming
+// the [gas] keys to set (called when the solver really needs them).
+void require_gas_properties(double density, double viscosity, const std::string& solver);
+
+// Reads an integer-valued parameter component, e.g. a cell count given as a
+// vec3 "10,1,30": throws unless it is a whole number >= 1.
+int positive_count(double value, const std::string& what);
+
+// The inlet-to-outlet pressure drop without the gas's own weight:
+// p_inlet - p_outlet - rho_f |g_z| H, with p_outlet = 0 (Pa).
+double frictional_pressure_drop(double p_inlet, double gas_density, double gravity_z,
+                                double height);
+
+}  // namespace ovoid::fluid
