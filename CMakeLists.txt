@@ -24,6 +24,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
 find_package(spdlog REQUIRED)
 find_package(OpenMP REQUIRED)
+# nlohmann-json (Debian nlohmann-json3-dev) writes and reads summary.json, the plugin
+# listings and the test checks: a small, well-kept header library beats a hand-made JSON writer.
+find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(OVOID_SANITIZE)

@@ -9,7 +9,7 @@ target_include_directories(ovoid_kernel
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ovoid_kernel
   PUBLIC Boost::headers spdlog::spdlog
-  PRIVATE Boost::filesystem Boost::program_options Eigen3::Eigen OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+  PRIVATE Boost::filesystem Boost::program_options Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(ovoid_kernel PRIVATE
   OVOID_VERSION="${PROJECT_VERSION}"
   OVOID_PLUGIN_SUBDIR="${OVOID_PLUGIN_SUBDIR}")
@@ -19,7 +19,7 @@ file(GLOB OVOID_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/c
 add_executable(ovoid_cli ${OVOID_CLI_SOURCES})
 set_target_properties(ovoid_cli PROPERTIES OUTPUT_NAME ovoid)
 target_include_directories(ovoid_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ovoid_cli PRIVATE ovoid_kernel Boost::filesystem Boost::program_options
+target_link_libraries(ovoid_cli PRIVATE ovoid_kernel Boost::filesystem Boost::program_options nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)
 # bin/ovoid finds lib/libovoid.so in the build tree and in an install.
 set_target_properties(ovoid_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"

@@ -1,0 +1,167 @@
+// ovoid run / ovoid check.
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <chrono>
+
+#include <boost/filesystem.hpp>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include "cli/options.hpp"
+#include "plugins/registry.hpp"
+#include "runfile/runfile.hpp"
+#include "sim/simulation.hpp"
+#include "sim/summary.hpp"
+
+namespace fs = boost::filesystem;
+
+namespace ovoid::cli {
+
+namespace {
+struct Common {
+  std::string file;
+  std::vector<std::string> sets, plugin_paths;
+};
+
+void add_common(po::options_description& d, Common& c) {
+  d.add_options()("help,h", "describe this command")
+      ("file", po::value(&c.file), "run file (.ini)")
+      ("set", po::value(&c.sets)->composing(), "override a run-file value: section.key=value (repeatable)")
+      ("plugin-path", po::value(&c.plugin_paths)->composing(), "folder to search for plugins first (repeatable)");
+}
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp.string(), std::ios::trunc);
+    out << text;
+    if (!out) throw RunError("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+std::string human_seconds(double s) {
+  std::ostringstream o;
+  if (s < 60) o << std::fixed << std::setprecision(1) << s << " s";
+  else if (s < 3600) o << static_cast<int>(s / 60) << " min " << static_cast<int>(s) % 60 << " s";
+  else o << std::fixed << std::setprecision(1) << s / 3600 << " h";
+  return o.str();
+}
+}  // namespace
+
+int cmd_check(const Args& args) {
+  Common c;
+  po::options_description desc("ovoid check FILE [--set section.key=value ...] [--plugin-path DIR]");
+  add_common(desc, c);
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  po::variables_map vm;
+  bool help = false;
+  if (!parse_args(args, desc, pos, vm, "Validates a run file and prints the phase plan.", help)) return 2;
+  if (help) return 0;
+  if (c.file.empty()) { std::cerr << "ovoid check: give the run file\n"; return 2; }
+  try {
+    PluginRegistry registry(PluginRegistry::search_path(c.plugin_paths));
+    const RawRunFile file = read_run_file(c.file, c.sets);
+    RunOptions options;
+    auto sim = Simulation::build(file, registry, options);
+    sim->initial_forces();  // inserts particles: checks the insertion regions too
+    std::cout << c.file << ": valid\n" << sim->plan();
+  } catch (const InputError& e) {
+    std::cerr << "ovoid check: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+int cmd_run(const Args& args) {
+  Common c;
+  std::string out;
+  int threads = 1;
+  bool quiet = false, force = false;
+  po::options_description desc(
+      "ovoid run FILE [--set section.key=value ...] [--out DIR] [--threads N] [--quiet] [--force]");
+  add_common(desc, c);
+  desc.add_options()("out,o", po::value(&out), "output folder (default: out/<run name>)")
+      ("threads,t", po::value(&threads)->default_value(1), "OpenMP threads")
+      ("quiet,q", po::bool_switch(&quiet), "no progress display")
+      ("force", po::bool_switch(&force), "write into an existing non-empty output folder");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  po::variables_map vm;
+  bool help = false;
+  if (!parse_args(args, desc, pos, vm, "Runs a scenario.", help)) return 2;
+  if (help) return 0;
+  if (c.file.empty()) { std::cerr << "ovoid run: give the run file\n"; return 2; }
+  if (threads < 1) { std::cerr << "ovoid run: --threads must be at least 1\n"; return 2; }
+  omp_set_num_threads(threads);
+  PluginRegistry registry(PluginRegistry::search_path(c.plugin_paths));
+  std::unique_ptr<Simulation> sim;
+  RunOptions options;
+  options.threads = threads;
+  options.overrides = c.sets;
+  fs::path dir;
+  try {
+    const RawRunFile file = read_run_file(c.file, c.sets);
+    const std::string stem = fs::path(c.file).stem().string();
+    dir = out.empty() ? fs::path("out") / stem : fs::path(out);
+    boost::system::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+      throw InputError("--out " + dir.string() + " exists and is not a folder");
+    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force)
+      throw InputError("output folder " + dir.string() + " exists and is not empty; choose another --out "
+                       "or add --force to write into it");
+    // Validate fully before creating anything on disk.
+    { RunOptions probe; Simulation::build(file, registry, probe); }
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
+    options.output_dir = dir.string();
+    sim = Simulation::build(file, registry, options);
+  } catch (const InputError& e) {
+    std::cerr << "ovoid run: " << e.what() << "\n";
+    return 2;
+  }
+  for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  const bool tty = !quiet && isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&](double f) {
+    if (!tty) return;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = f > 0 ? wall * (1 - f) / f : 0;
+    const double rate = wall > 0 ? sim->particles.size() * static_cast<double>(sim->step) / wall : 0;
+    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, sim->time,
+                 human_seconds(wall).c_str(), human_seconds(eta).c_str(), rate);
+  };
+  std::string status;
+  int code = 0;
+  try {
+    status = sim->run(progress);
+  } catch (const InputError& e) {
+    status = std::string("error: ") + e.what();
+    code = 2;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    code = 1;
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  write_atomically(dir / "summary.json", summary_json(*sim, status, options));
+  if (code != 0) {
+    std::cerr << "ovoid run: " << status << "\n(summary and the files written so far are in " << dir.string() << ")\n";
+    return code;
+  }
+  if (!quiet) {
+    std::cout << sim->name << ": " << status << ", " << sim->step << " steps, t = " << sim->time << " s, "
+              << sim->particles.size() << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
+              << std::setprecision(3) << (sim->wall_seconds > 0 ? sim->particles.size() * sim->step / sim->wall_seconds : 0)
+              << " particle-steps/s\n  time by phase:";
+    for (const auto& p : sim->phases)
+      std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";
+    std::cout << "\n  summary: " << (dir / "summary.json").string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace ovoid::cli

@@ -1,0 +1,167 @@
+#include "sim/contact_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ovoid/contact_geometry.hpp"
+
+namespace ovoid {
+
+struct Touch {
+  Vec3 normal, point;
+  double overlap, r_star;
+};
+
+void ContactPhase::Batch::clear() {
+  i.clear(); j.clear(); slot.clear(); normal.clear(); point.clear();
+  overlap.clear(); r_star.clear(); history.clear();
+}
+
+void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
+                              int width, const double* hist) {
+  i.push_back(a); j.push_back(b); slot.push_back(where);
+  normal.push_back(t.normal); point.push_back(t.point);
+  overlap.push_back(t.overlap); r_star.push_back(t.r_star);
+  history.insert(history.end(), hist, hist + width);
+}
+
+ContactBatch ContactPhase::Batch::view(bool is_wall) {
+  const std::size_t n = i.size();
+  force.resize(n); torque_i.resize(n); torque_j.resize(n);
+  ContactBatch v;
+  v.count = n; v.is_wall = is_wall;
+  v.i = i.data(); v.j = j.data(); v.normal = normal.data(); v.overlap = overlap.data();
+  v.contact_point = point.data(); v.r_star = r_star.data(); v.history = history.data();
+  v.force_on_i = force.data(); v.torque_on_i = torque_i.data(); v.torque_on_j = torque_j.data();
+  return v;
+}
+
+void ContactPhase::configure(ContactModel* model, std::size_t walls) {
+  model_ = model;
+  width_ = model ? model->history_width() : 0;
+  nwalls_ = walls;
+}
+
+std::size_t ContactPhase::bytes() const {
+  return wall_history.capacity() * sizeof(double) + wall_active.capacity();
+}
+
+namespace {
+geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shift) {
+  const ParticleType& t = p.types[p.type[i]];
+  return {p.position[i] + shift, p.orientation[i], t.a, t.b, t.c};
+}
+double smallest_semi_axis(const ParticleType& t) { return std::min({t.a, t.b, t.c}); }
+}  // namespace
+
+void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
+  Batch& b = pair_batch_;
+  b.clear();
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleType& ti = p.types[p.type[i]];
+    for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      const ParticleType& tj = p.types[p.type[j]];
+      const Vec3 xj = p.position[j] + nl.shift[k];
+      const Vec3 d = xj - p.position[i];
+      const double reach = ti.bounding_radius + tj.bounding_radius;
+      geometry::ContactGeometry g;
+      if (norm2(d) < reach * reach) {
+        if (ti.is_sphere && tj.is_sphere) {
+          g = geometry::sphere_sphere(p.position[i], ti.a, xj, tj.a);
+        } else {
+          g = geometry::ellipsoid_ellipsoid(body(p, i, {}), body(p, j, nl.shift[k]), nl.lambda[k]);
+          nl.lambda[k] = g.lambda;
+          if (!g.converged) ++stats.detection_failures;
+        }
+      }
+      double* hist = nl.history.data() + static_cast<std::size_t>(k) * width_;
+      if (!g.touching) {
+        if (nl.active[k]) { std::fill_n(hist, width_, 0.0); nl.active[k] = 0; }
+        continue;
+      }
+      nl.active[k] = 1;
+      const double ratio = g.overlap / std::min(smallest_semi_axis(ti), smallest_semi_axis(tj));
+      stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, ratio);
+      b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
+    }
+  }
+}
+
+void ContactPhase::walls(ParticleStore& p, const Box& box, ContactStats& stats) {
+  Batch& b = wall_batch_;
+  b.clear();
+  const std::size_t n = p.size();
+  if (wall_history.size() != n * nwalls_ * width_) {
+    wall_history.assign(n * nwalls_ * width_, 0.0);
+    wall_active.assign(n * nwalls_, 0);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleType& t = p.types[p.type[i]];
+    for (std::size_t w = 0; w < nwalls_; ++w) {
+      const Wall& wall = box.walls[w];
+      const std::size_t slot = i * nwalls_ + w;
+      const double gap = dot(p.position[i] - wall.point, wall.normal);
+      geometry::ContactGeometry g;
+      if (gap < t.bounding_radius) {
+        if (t.is_sphere) {
+          g.overlap = t.a - gap;
+          g.touching = g.overlap > 0;
+          g.normal = -wall.normal;
+          g.point = p.position[i] - (gap + 0.5 * g.overlap) * wall.normal;
+          g.r_star = t.a;
+        } else {
+          g = geometry::ellipsoid_plane(body(p, i, {}), wall.point, wall.normal);
+        }
+      }
+      double* hist = wall_history.data() + slot * width_;
+      if (!g.touching) {
+        if (wall_active[slot]) { std::fill_n(hist, width_, 0.0); wall_active[slot] = 0; }
+        continue;
+      }
+      wall_active[slot] = 1;
+      stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, g.overlap / smallest_semi_axis(t));
+      b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(slot),
+            Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
+    }
+  }
+}
+
+void ContactPhase::scatter(ParticleStore& p, const Batch& b, bool is_wall) {
+  for (std::size_t c = 0; c < b.i.size(); ++c) {
+    const std::uint32_t i = b.i[c];
+    p.force[i] += b.force[c];
+    p.contact_force[i] += b.force[c];
+    p.torque[i] += b.torque_i[c];
+    ++p.contacts[i];
+    if (is_wall) continue;
+    const std::uint32_t j = b.j[c];
+    p.force[j] -= b.force[c];
+    p.contact_force[j] -= b.force[c];
+    p.torque[j] += b.torque_j[c];
+    ++p.contacts[j];
+  }
+}
+
+void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt,
+                       ContactStats& stats) {
+  stats.max_overlap_ratio = 0;
+  pairs(p, nl, stats);
+  walls(p, box, stats);
+  ContactContext ctx{&p, dt};
+  for (bool is_wall : {false, true}) {
+    Batch& b = is_wall ? wall_batch_ : pair_batch_;
+    if (b.i.empty()) continue;
+    model_->compute(ctx, b.view(is_wall));
+    // history back to its home (pair list or wall table)
+    double* home = is_wall ? wall_history.data() : nl.history.data();
+    for (std::size_t c = 0; c < b.i.size(); ++c)
+      std::copy_n(b.history.data() + c * width_, width_, home + static_cast<std::size_t>(b.slot[c]) * width_);
+    scatter(p, b, is_wall);
+  }
+  stats.pair_contacts = pair_batch_.i.size();
+  stats.wall_contacts = wall_batch_.i.size();
+}
+
+}  // namespace ovoid

@@ -1,0 +1,51 @@
+// The contact phase: for every candidate pair of the neighbour list and every
+// particle near a wall, the kernel computes the contact geometry (sphere fast
+// path, ellipsoids by Perram-Wertheim), gathers the touching ones into one
+// batch with their history, lets the contact model compute forces, then
+// scatters forces and torques onto the particles.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ovoid/contact.hpp"
+#include "sim/box.hpp"
+#include "sim/neighbour.hpp"
+
+namespace ovoid {
+
+struct ContactStats {
+  std::uint64_t pair_contacts = 0;    // particle-particle contacts this step
+  std::uint64_t wall_contacts = 0;    // particle-wall contacts this step
+  std::uint64_t detection_failures = 0;  // since the start: Perram-Wertheim did not converge
+  double max_overlap_ratio = 0;       // this step: overlap / smallest semi-axis of the pair
+};
+
+class ContactPhase {
+ public:
+  void configure(ContactModel* model, std::size_t walls);
+  void run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt, ContactStats& stats);
+  std::size_t bytes() const;
+  // Wall history in particle order (for checkpoints): size() * walls * width.
+  std::vector<double> wall_history;
+  std::vector<std::uint8_t> wall_active;
+
+ private:
+  struct Batch {
+    std::vector<std::uint32_t> i, j, slot;
+    std::vector<Vec3> normal, point, force, torque_i, torque_j;
+    std::vector<double> overlap, r_star, history;
+    void clear();
+    void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
+             const double* hist);
+    ContactBatch view(bool is_wall);
+  };
+  void pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats);
+  void walls(ParticleStore& p, const Box& box, ContactStats& stats);
+  void scatter(ParticleStore& p, const Batch& b, bool is_wall);
+  ContactModel* model_ = nullptr;
+  int width_ = 0;
+  std::size_t nwalls_ = 0;
+  Batch pair_batch_, wall_batch_;
+};
+
+}  // namespace ovoid

@@ -1,0 +1,175 @@
+#include "sim/coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ovoid {
+
+void Coupling::configure(int samples_per_axis, double porosity_floor, double smoothing_width) {
+  samples_ = samples_per_axis;
+  floor_ = porosity_floor;
+  smoothing_width_ = smoothing_width;
+}
+
+std::size_t Coupling::bytes() const {
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return cap(first_) + cap(cell_) + cap(weight_) + cap(pressure_force_) + cap(slip_);
+}
+
+namespace {
+// Points of an n^3 grid over [-1,1]^3 that fall inside the unit sphere,
+// scaled to the semi-axes: equal-volume samples of the ellipsoid.
+std::vector<Vec3> body_samples(const ParticleType& t, int n) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vec3 u{-1 + (2 * i + 1.0) / n, -1 + (2 * j + 1.0) / n, -1 + (2 * k + 1.0) / n};
+        if (norm2(u) <= 1.0) pts.push_back({u.x * t.a, u.y * t.b, u.z * t.c});
+      }
+  if (pts.empty()) pts.push_back({});
+  return pts;
+}
+
+int cell_along(double x, double lo, double h, int n) {
+  return std::clamp(static_cast<int>(std::floor((x - lo) / h)), 0, n - 1);
+}
+}  // namespace
+
+void Coupling::build_weights(const ParticleStore& p, const CellStore& cells) {
+  if (type_samples_.size() != p.types.size()) {
+    type_samples_.clear();
+    for (const auto& t : p.types) type_samples_.push_back(body_samples(t, samples_));
+  }
+  const std::size_t n = p.owned();
+  first_.assign(n + 1, 0);
+  cell_.clear();
+  weight_.clear();
+  std::vector<std::pair<std::uint32_t, double>> local;
+  for (std::size_t i = 0; i < n; ++i) {
+    first_[i] = static_cast<std::uint32_t>(cell_.size());
+    const auto& samples = type_samples_[p.type[i]];
+    const double w = 1.0 / samples.size();
+    local.clear();
+    for (const Vec3& s : samples) {
+      const Vec3 x = p.position[i] + rotate(p.orientation[i], s);
+      const auto c = static_cast<std::uint32_t>(cells.index(
+          cell_along(x.x, cells.lo.x, cells.spacing.x, cells.nx),
+          cell_along(x.y, cells.lo.y, cells.spacing.y, cells.ny),
+          cell_along(x.z, cells.lo.z, cells.spacing.z, cells.nz)));
+      auto it = std::find_if(local.begin(), local.end(), [c](const auto& e) { return e.first == c; });
+      if (it == local.end()) local.emplace_back(c, w);
+      else it->second += w;
+    }
+    for (const auto& [c, wc] : local) { cell_.push_back(c); weight_.push_back(wc); }
+  }
+  first_[n] = static_cast<std::uint32_t>(cell_.size());
+}
+
+void Coupling::smooth(CellStore& cells, std::vector<double>& solid) const {
+  // Explicit diffusion of the solid fraction with zero-flux boundaries: the
+  // total solid volume is conserved exactly; width ~ sqrt(2 D t).
+  const double h2 = std::min({cells.spacing.x * cells.spacing.x,
+                              cells.ny > 1 ? cells.spacing.y * cells.spacing.y : 1e300,
+                              cells.spacing.z * cells.spacing.z});
+  const double dim = cells.ny > 1 ? 3 : 2;
+  const double step = 0.9 * h2 / (2 * dim);  // stable diffusion "time" per sweep (D = 1)
+  const int sweeps = std::max(1, static_cast<int>(std::ceil(0.5 * smoothing_width_ * smoothing_width_ / step)));
+  const double dt = 0.5 * smoothing_width_ * smoothing_width_ / sweeps;
+  std::vector<double> next(solid.size());
+  for (int s = 0; s < sweeps; ++s) {
+    for (int k = 0; k < cells.nz; ++k)
+      for (int j = 0; j < cells.ny; ++j)
+        for (int i = 0; i < cells.nx; ++i) {
+          const std::size_t c = cells.index(i, j, k);
+          double lap = 0;
+          auto add = [&](int ii, int jj, int kk, double h) {
+            if (ii < 0 || jj < 0 || kk < 0 || ii >= cells.nx || jj >= cells.ny || kk >= cells.nz) return;
+            lap += (solid[cells.index(ii, jj, kk)] - solid[c]) / (h * h);
+          };
+          add(i - 1, j, k, cells.spacing.x); add(i + 1, j, k, cells.spacing.x);
+          add(i, j - 1, k, cells.spacing.y); add(i, j + 1, k, cells.spacing.y);
+          add(i, j, k - 1, cells.spacing.z); add(i, j, k + 1, cells.spacing.z);
+          next[c] = solid[c] + dt * lap;
+        }
+    solid.swap(next);
+  }
+}
+
+void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag,
+                                  const GasProperties& gas, CouplingStats& stats) {
+  build_weights(p, cells);
+  const std::size_t n = p.owned();
+  std::vector<double> solid(cells.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double vol = p.types[p.type[i]].volume / cells.cell_volume;
+    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) solid[cell_[k]] += weight_[k] * vol;
+  }
+  cells.solid_fraction_raw = solid;
+  if (smoothing_width_ > 0) smooth(cells, solid);
+  stats.min_porosity = 1;
+  stats.max_porosity = 0;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const double eps = 1.0 - solid[c];
+    stats.min_porosity = std::min(stats.min_porosity, eps);
+    stats.max_porosity = std::max(stats.max_porosity, eps);
+    if (eps < floor_) ++stats.porosity_clamps;
+    cells.porosity[c] = std::clamp(eps, floor_, 1.0);
+  }
+  // Porosity and slip at each particle, then the drag law.
+  slip_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double eps = 0;
+    Vec3 u;
+    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
+      eps += weight_[k] * cells.porosity[cell_[k]];
+      u += weight_[k] * cells.gas_velocity[cell_[k]];
+    }
+    p.porosity[i] = eps;
+    p.gas_velocity[i] = u;
+    slip_[i] = u - p.velocity[i];
+  }
+  DragBatch batch;
+  batch.count = n;
+  batch.type = p.type.data();
+  batch.orientation = p.orientation.data();
+  batch.slip_velocity = slip_.data();
+  batch.porosity = p.porosity.data();
+  batch.drag_coefficient = p.drag_coefficient.data();
+  drag.compute(DragContext{&p, gas}, batch);
+  std::fill(cells.drag_beta.begin(), cells.drag_beta.end(), 0.0);
+  std::fill(cells.drag_solid_momentum.begin(), cells.drag_solid_momentum.end(), Vec3{});
+  const double inv_dv = 1.0 / cells.cell_volume;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double K = p.drag_coefficient[i];
+    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
+      const double wk = weight_[k] * K * inv_dv;
+      cells.drag_beta[cell_[k]] += wk;
+      cells.drag_solid_momentum[cell_[k]] += wk * p.velocity[i];
+    }
+  }
+}
+
+void Coupling::cells_to_particles(ParticleStore& p, const CellStore& cells) {
+  const std::size_t n = p.owned();
+  pressure_force_.assign(n, Vec3{});
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 u, grad;
+    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
+      u += weight_[k] * cells.gas_velocity[cell_[k]];
+      grad += weight_[k] * cells.pressure_gradient[cell_[k]];
+    }
+    p.gas_velocity[i] = u;
+    pressure_force_[i] = -p.types[p.type[i]].volume * grad;
+  }
+}
+
+void Coupling::apply_fluid_forces(ParticleStore& p) const {
+  const std::size_t n = std::min(p.owned(), pressure_force_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    p.force[i] += pressure_force_[i];
+    p.fluid_force[i] = p.drag_coefficient[i] * (p.gas_velocity[i] - p.velocity[i]) + pressure_force_[i];
+  }
+}
+
+}  // namespace ovoid

@@ -1,0 +1,49 @@
+// Particle <-> cell coupling (the seed's coupling loop). Each particle is
+// represented by sample points spread over its volume (a grid of points inside
+// the ellipsoid, in the body frame), so the part of a particle that lies in a
+// cell is counted in that cell (seed: "or part of the volume if the particle
+// is not fully in the cell"). The same weights w_ic distribute drag to the
+// cells and interpolate the gas back to the particles, so the momentum the
+// gas loses is exactly what the particles gain.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ovoid/cells.hpp"
+#include "ovoid/drag.hpp"
+#include "ovoid/particles.hpp"
+
+namespace ovoid {
+
+struct CouplingStats {
+  std::uint64_t porosity_clamps = 0;  // cells whose porosity fell below the floor (since start)
+  double min_porosity = 1, max_porosity = 0;  // raw, last coupling step
+};
+
+class Coupling {
+ public:
+  void configure(int samples_per_axis, double porosity_floor, double smoothing_width);
+  // couple: porosity in cells, porosity and slip at particles, drag K from the
+  // law, then beta = sum w K / dV and S = sum w K v / dV in cells.
+  void particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
+                          CouplingStats& stats);
+  // After the fluid step: gas velocity and pressure-gradient force at particles.
+  void cells_to_particles(ParticleStore& p, const CellStore& cells);
+  // Every step: add -V grad p to the particle force and refresh fluid_force.
+  void apply_fluid_forces(ParticleStore& p) const;
+  std::size_t bytes() const;
+
+ private:
+  void build_weights(const ParticleStore& p, const CellStore& cells);
+  void smooth(CellStore& cells, std::vector<double>& solid) const;
+  int samples_ = 3;
+  double floor_ = 0.1;
+  double smoothing_width_ = 0;
+  std::vector<std::vector<Vec3>> type_samples_;  // body-frame sample offsets per type
+  std::vector<std::uint32_t> first_, cell_;      // CSR: particle -> (cell, weight)
+  std::vector<double> weight_;
+  std::vector<Vec3> pressure_force_;             // -V grad p per particle, N
+  std::vector<Vec3> slip_;
+};
+
+}  // namespace ovoid

@@ -1,0 +1,71 @@
+#include "sim/integrator.hpp"
+
+#include <cmath>
+
+namespace ovoid {
+
+namespace {
+// Exact rotation about body axis k by angle theta = dt L_k / I_k: the
+// quaternion turns by theta, and the body-frame L turns by -theta.
+void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
+  const double theta = dt * L[k] / inertia[k];
+  const double c = std::cos(0.5 * theta), s = std::sin(0.5 * theta);
+  Quat r{c, 0, 0, 0};
+  if (k == 0) r.x = s; else if (k == 1) r.y = s; else r.z = s;
+  q = q * r;
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const double La = L[a], Lb = L[b];
+  L[a] = ct * La + st * Lb;
+  L[b] = -st * La + ct * Lb;
+}
+}  // namespace
+
+void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
+  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
+  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
+  rotate_about_body_axis(q, L, inertia, 2, dt);
+  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
+  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
+  q = normalized(q);
+}
+
+void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
+  const std::size_t n = p.owned();
+  const bool fluid = p.has_fluid();
+  #pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleType& t = p.types[p.type[i]];
+    const double inv_m = 1.0 / t.mass;
+    Vec3 v = p.velocity[i] + h * (p.force[i] * inv_m + g);
+    if (fluid) {
+      const double a = h * p.drag_coefficient[i] * inv_m;
+      v = (v + a * p.gas_velocity[i]) / (1.0 + a);
+    }
+    p.velocity[i] = v;
+    // Angular: dL/dt = T in the world frame; omega = R I^-1 R^T L.
+    const Quat q = p.orientation[i];
+    Vec3 Lb = rotate_inverse(q, p.angular_velocity[i]);
+    Lb = {Lb.x * t.inertia.x, Lb.y * t.inertia.y, Lb.z * t.inertia.z};
+    Lb += h * rotate_inverse(q, p.torque[i]);
+    p.angular_velocity[i] = rotate(q, Vec3{Lb.x / t.inertia.x, Lb.y / t.inertia.y, Lb.z / t.inertia.z});
+  }
+}
+
+void Integrator::drift(ParticleStore& p, double dt) {
+  const std::size_t n = p.owned();
+  #pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleType& t = p.types[p.type[i]];
+    p.position[i] += dt * p.velocity[i];
+    Quat q = p.orientation[i];
+    Vec3 Lb = rotate_inverse(q, p.angular_velocity[i]);
+    if (norm2(Lb) == 0) continue;
+    Lb = {Lb.x * t.inertia.x, Lb.y * t.inertia.y, Lb.z * t.inertia.z};
+    free_rotation(q, Lb, t.inertia, dt);
+    p.orientation[i] = q;
+    p.angular_velocity[i] = rotate(q, Vec3{Lb.x / t.inertia.x, Lb.y / t.inertia.y, Lb.z / t.inertia.z});
+  }
+}
+
+}  // namespace ovoid

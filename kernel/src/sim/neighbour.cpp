@@ -1,0 +1,132 @@
+#include "sim/neighbour.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ovoid {
+
+void NeighbourList::configure(double skin_, int history_width) {
+  skin = skin_;
+  width = history_width;
+}
+
+std::size_t NeighbourList::bytes() const {
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return cap(first) + cap(partner) + cap(shift) + cap(history) + cap(lambda) + cap(active) +
+         cap(reference_) + cap(cell_head_) + cap(cell_next_);
+}
+
+bool NeighbourList::update(ParticleStore& p, const Box& box, bool force) {
+  bool due = force || reference_.size() != p.size();
+  if (!due) {
+    const double limit2 = 0.25 * skin * skin;
+    for (std::size_t i = 0; i < p.size() && !due; ++i) due = norm2(p.position[i] - reference_[i]) > limit2;
+  }
+  if (!due) return false;
+  for (auto& x : p.position) x = box.wrap(x);
+  build(p, box);
+  return true;
+}
+
+namespace {
+std::uint64_t pair_key(std::uint64_t a, std::uint64_t b) {
+  return a < b ? (a << 32) | b : (b << 32) | a;
+}
+}  // namespace
+
+void NeighbourList::build(ParticleStore& p, const Box& box) {
+  const std::size_t n = p.size();
+  // Keep the history of touching pairs, keyed by ids.
+  std::unordered_map<std::uint64_t, std::size_t> old;
+  std::vector<double> old_history;
+  std::vector<double> old_lambda;
+  if (!partner.empty() && width >= 0) {
+    for (std::size_t i = 0; i + 1 < first.size(); ++i)
+      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k)
+        if (active[k] && i < p.id.size() && partner[k] < p.id.size()) {
+          old[pair_key(p.id[i], p.id[partner[k]])] = old_lambda.size();
+          old_lambda.push_back(lambda[k]);
+          old_history.insert(old_history.end(), history.begin() + k * width,
+                             history.begin() + (k + 1) * width);
+        }
+  }
+  double rmax = 0;
+  for (const auto& t : p.types) rmax = std::max(rmax, t.bounding_radius);
+  const double cell = 2 * rmax + skin;
+  int nc[3];
+  Vec3 len = box.length();
+  for (int k = 0; k < 3; ++k) nc[k] = std::max(1, static_cast<int>(std::floor(len[k] / cell)));
+  // Particles may sit slightly outside a non-periodic box: clamp their cell.
+  auto cell_of = [&](Vec3 x, int k) {
+    const int c = static_cast<int>(std::floor((x[k] - box.lo[k]) / len[k] * nc[k]));
+    return std::clamp(c, 0, nc[k] - 1);
+  };
+  const std::size_t ncell = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
+  const std::uint32_t none = UINT32_MAX;
+  cell_head_.assign(ncell, none);
+  cell_next_.assign(n, none);
+  std::vector<std::uint32_t> cell_index(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = p.position[i];
+    const std::size_t c = cell_of(x, 0) + static_cast<std::size_t>(nc[0]) * (cell_of(x, 1) + static_cast<std::size_t>(nc[1]) * cell_of(x, 2));
+    cell_index[i] = static_cast<std::uint32_t>(c);
+    cell_next_[i] = cell_head_[c];
+    cell_head_[c] = static_cast<std::uint32_t>(i);
+  }
+  first.assign(n + 1, 0);
+  partner.clear();
+  shift.clear();
+  std::vector<std::uint32_t> mine;
+  for (std::size_t i = 0; i < n; ++i) {
+    first[i] = static_cast<std::uint32_t>(partner.size());
+    const Vec3 xi = p.position[i];
+    const double ri = p.types[p.type[i]].bounding_radius;
+    const int ci[3] = {cell_of(xi, 0), cell_of(xi, 1), cell_of(xi, 2)};
+    mine.clear();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
+          bool skip = false;
+          for (int k = 0; k < 3; ++k) {
+            if (c[k] >= 0 && c[k] < nc[k]) continue;
+            if (!box.periodic[k]) { skip = true; break; }
+            c[k] = (c[k] + nc[k]) % nc[k];
+          }
+          if (skip) continue;
+          const std::size_t cc = c[0] + static_cast<std::size_t>(nc[0]) * (c[1] + static_cast<std::size_t>(nc[1]) * c[2]);
+          for (std::uint32_t j = cell_head_[cc]; j != none; j = cell_next_[j]) {
+            if (j <= i) continue;
+            mine.push_back(j);
+          }
+        }
+    // With fewer than 3 cells along a periodic axis the same j can be reached twice.
+    std::sort(mine.begin(), mine.end());
+    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+    for (std::uint32_t j : mine) {
+      const Vec3 s = box.image_shift(xi, p.position[j]);
+      const double rc = ri + p.types[p.type[j]].bounding_radius + skin;
+      if (norm2(p.position[j] + s - xi) > rc * rc) continue;
+      partner.push_back(j);
+      shift.push_back(s);
+    }
+  }
+  first[n] = static_cast<std::uint32_t>(partner.size());
+  history.assign(partner.size() * width, 0.0);
+  lambda.assign(partner.size(), 0.5);
+  active.assign(partner.size(), 0);
+  if (!old.empty()) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+        auto it = old.find(pair_key(p.id[i], p.id[partner[k]]));
+        if (it == old.end()) continue;
+        active[k] = 1;
+        lambda[k] = old_lambda[it->second];
+        std::copy_n(old_history.begin() + it->second * width, width, history.begin() + k * width);
+      }
+  }
+  reference_ = p.position;
+  ++builds;
+}
+
+}  // namespace ovoid

@@ -1,0 +1,42 @@
+// Neighbour search: linked cells build a Verlet list of candidate pairs whose
+// bounding spheres (largest semi-axis: this covers any rotation) come within
+// a skin. The list is rebuilt when some particle moved more than skin / 2.
+// Per-pair contact history is keyed by the pair's global ids and carried over
+// across rebuilds (as LAMMPS' fix neigh/history does).
+#pragma once
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "ovoid/particles.hpp"
+#include "sim/box.hpp"
+
+namespace ovoid {
+
+class NeighbourList {
+ public:
+  void configure(double skin, int history_width);
+  // True when a rebuild is due (or forced); then rebuilds. Wraps periodic positions.
+  bool update(ParticleStore& p, const Box& box, bool force = false);
+
+  // Pairs (i, j) with i < j in CSR form: partners of i are j[first[i] .. first[i+1]).
+  std::vector<std::uint32_t> first;
+  std::vector<std::uint32_t> partner;
+  std::vector<Vec3> shift;          // periodic image shift added to x_j
+  std::vector<double> history;      // partner.size() * width
+  std::vector<double> lambda;       // Perram-Wertheim warm start per pair
+  std::vector<std::uint8_t> active; // pair was touching last step
+  int width = 0;
+  double skin = 0;
+  std::uint64_t builds = 0;
+
+  std::size_t pairs() const { return partner.size(); }
+  std::size_t bytes() const;
+
+ private:
+  void build(ParticleStore& p, const Box& box);
+  std::vector<Vec3> reference_;  // positions at the last build
+  std::vector<std::uint32_t> cell_head_, cell_next_;
+};
+
+}  // namespace ovoid

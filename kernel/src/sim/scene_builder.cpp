@@ -1,0 +1,336 @@
+// Simulation::build: the second pass over a run file. Each section is checked
+// against the kernel's declarations merged with those of the plugin it names;
+// then the stores are sized and the plugins created. Only what the scene
+// needs is made: no fluid -> no cells, no drag law, no coupling phases.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <boost/filesystem.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/text.hpp"
+#include "plugins/registry.hpp"
+#include "runfile/runfile.hpp"
+#include "sim/kernel_sections.hpp"
+#include "sim/simulation.hpp"
+
+namespace ovoid {
+
+struct SceneBuilder {
+  const RawRunFile& file;
+  PluginRegistry& registry;
+  const RunOptions& options;
+  Simulation& sim;
+  std::map<std::string, ParamSpecs> schema;
+  PluginContext ctx;
+
+  ParamSet section(const std::string& name, const ParamSpecs& specs, const std::string& what) {
+    schema[name] = specs;
+    return validate_section(file, name, specs, what);
+  }
+
+  void check_section_names() {
+    static const std::set<std::string> plain = {"run", "domain", "gas", "contact", "fluid", "drag"};
+    static const std::set<std::string> named = {"type", "insert", "particle", "output"};
+    for (const auto& s : file.order) {
+      const auto dot = s.find('.');
+      const std::string base = s.substr(0, dot);
+      if (dot == std::string::npos && plain.count(base)) continue;
+      if (dot != std::string::npos && named.count(base) && dot + 1 < s.size()) continue;
+      if (dot == std::string::npos && named.count(base))
+        throw InputError(file.path + " [" + s + "]: this section needs a name, e.g. [" + s + ".NAME]");
+      std::vector<std::string> all(plain.begin(), plain.end());
+      for (const auto& n : named) all.push_back(n);
+      const std::string near = nearest(base, all);
+      throw InputError(file.path + " [" + s + "]: unknown section" +
+                       (near.empty() ? "" : " (did you mean [" + near + (named.count(near) ? ".NAME" : "") + "]?)") +
+                       "; accepted: " + join(sections::known(), ", "));
+    }
+  }
+
+  void domain() {
+    const ParamSet d = section("domain", sections::domain(), "the simulation box");
+    sim.box.lo = d.vec3("lo");
+    sim.box.hi = d.vec3("hi");
+    for (int k = 0; k < 3; ++k)
+      if (!(sim.box.hi[k] > sim.box.lo[k]))
+        throw InputError(file.where("domain", "hi") + ": every component must exceed [domain] lo");
+    const char axes[3] = {'x', 'y', 'z'};
+    for (const auto& a : split(d.text("periodic"), ',')) {
+      if (a.empty()) continue;
+      const char* at = std::find(axes, axes + 3, a.size() == 1 ? a[0] : '?');
+      if (at == axes + 3)
+        throw InputError(file.where("domain", "periodic") + ": '" + a + "' is not an axis; accepted: x, y, z");
+      sim.box.periodic[at - axes] = true;
+    }
+    const std::string walls = trim(d.text("walls"));
+    if (walls == "none") return;
+    for (const auto& w : split(walls, ',')) {
+      if (w.empty()) continue;
+      if (w.size() != 2 || std::find(axes, axes + 3, w[0]) == axes + 3 || (w[1] != '-' && w[1] != '+'))
+        throw InputError(file.where("domain", "walls") + ": '" + w +
+                         "' is not a box face; accepted: x-, x+, y-, y+, z-, z+ or none");
+      const int k = static_cast<int>(std::find(axes, axes + 3, w[0]) - axes);
+      if (sim.box.periodic[k]) continue;  // a periodic axis has no walls
+      Wall wall;
+      wall.name = w;
+      wall.point = w[1] == '-' ? sim.box.lo : sim.box.hi;
+      wall.normal[k] = w[1] == '-' ? 1.0 : -1.0;
+      sim.box.walls.push_back(wall);
+    }
+  }
+
+  Material material(const ParamSet& t, double d_v) {
+    Material m;
+    m.youngs_modulus = t.real("youngs_modulus");
+    m.poisson_ratio = t.real("poisson_ratio");
+    m.friction = t.real("friction");
+    m.restitution = t.real("restitution");
+    const bool abs = t.real("rolling_friction") > 0, rel = t.real("rolling_friction_dv") > 0;
+    if (abs && rel)
+      throw InputError(file.where(t.section(), "rolling_friction") +
+                       ": give rolling_friction (m) or rolling_friction_dv (multiple of d_v), not both");
+    m.rolling_friction = abs ? t.real("rolling_friction") : t.real("rolling_friction_dv") * d_v;
+    return m;
+  }
+
+  void types() {
+    for (const auto& s : file.sections_with_prefix("type.")) {
+      const ParamSet t = section(s, sections::type(), "a particle type");
+      const bool axes = file.find(s)->values.count("semi_axes") > 0;
+      const bool dv = file.find(s)->values.count("d_v") > 0;
+      if (axes == dv)
+        throw InputError(file.where(s) + ": give either semi_axes = a,b,c or d_v (with aspect_ratio), "
+                         "exactly one of them");
+      double a, b, c;
+      if (axes) {
+        const Vec3 v = t.vec3("semi_axes");
+        a = v.x; b = v.y; c = v.z;
+      } else {
+        const double eta = t.real("aspect_ratio"), d_v = t.real("d_v");
+        b = c = 0.5 * d_v / std::cbrt(eta);  // abc = (d_v/2)^3 with a = eta b
+        a = eta * b;
+      }
+      const double d_v = 2 * std::cbrt(a * b * c);
+      sim.particles.types.push_back(
+          ParticleType::make(s.substr(5), a, b, c, t.real("density"), material(t, d_v)));
+    }
+  }
+
+  std::uint32_t type_index(const std::string& section, const std::string& name) {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < sim.particles.types.size(); ++k) {
+      if (sim.particles.types[k].name == name) return static_cast<std::uint32_t>(k);
+      names.push_back(sim.particles.types[k].name);
+    }
+    const std::string near = nearest(name, names);
+    throw InputError(file.where(section, "type") + " = " + name + ": no [type." + name + "] section" +
+                     (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                     (names.empty() ? "; the file defines no particle type" : "; types: " + join(names, ", ")));
+  }
+
+  void placements() {
+    for (const auto& s : file.sections_with_prefix("insert.")) {
+      const ParamSet p = section(s, sections::insert(), "an insertion");
+      Insertion ins;
+      ins.name = s.substr(7);
+      ins.type = type_index(s, p.text("type"));
+      ins.count = static_cast<std::uint64_t>(p.integer("count"));
+      ins.lo = p.vec3("region_lo");
+      ins.hi = p.vec3("region_hi");
+      ins.velocity = p.vec3("velocity");
+      ins.velocity_spread = p.real("velocity_spread");
+      ins.random_orientation = p.boolean("random_orientation");
+      ins.time = p.real("time");
+      for (int k = 0; k < 3; ++k)
+        if (!(ins.hi[k] > ins.lo[k]) || ins.lo[k] < sim.box.lo[k] || ins.hi[k] > sim.box.hi[k])
+          throw InputError(file.where(s, "region_hi") + ": the insertion region must be a non-empty box "
+                           "inside [domain] lo..hi");
+      sim.insertions.push_back(ins);
+    }
+    for (const auto& s : file.sections_with_prefix("particle.")) {
+      const ParamSet p = section(s, sections::particle(), "a single particle");
+      const auto q = p.real_list("orientation");
+      if (q.size() != 4 || std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) < 1e-12)
+        throw InputError(file.where(s, "orientation") + ": expected a non-zero quaternion w,x,y,z");
+      sim.particles.add(type_index(s, p.text("type")), p.vec3("position"), Quat{q[0], q[1], q[2], q[3]},
+                        p.vec3("velocity"), p.vec3("angular_velocity"));
+    }
+  }
+
+  template <class T>
+  std::unique_ptr<T> plugin(const std::string& sect, const std::string& kind, const ParamSpecs& kernel,
+                            const std::string& model, ParamSet* kernel_values) {
+    const PluginEntry& e = registry.require(kind, model, file.where(sect, "model"));
+    const ParamSpecs specs = sections::merged(kernel, e.params, e.name);
+    const ParamSet all = section(sect, specs, "the " + e.name + " " + kind + " plugin");
+    if (kernel_values) *kernel_values = all;
+    sim.plugin_names.emplace_back(kind, e.name);
+    return registry.create_as<T>(e, all, ctx);
+  }
+
+  void require_absent(const std::string& s, const std::string& why) {
+    if (file.find(s))
+      throw InputError(file.where(s) + ": " + why);
+  }
+
+  void physics() {
+    const bool has_particles = !sim.insertions.empty() || sim.particles.size() > 0;
+    if (has_particles || file.find("contact")) {
+      const std::string model = file.get("contact", "model");
+      if (model.empty())
+        throw InputError(file.where("contact", "model") + ": missing; the scene has particles, so name a "
+                         "contact model, e.g. [contact] model = hertz-mindlin (available: " +
+                         join(registry.available("contact"), ", ") + ")");
+      sim.contact = plugin<ContactModel>("contact", "contact", sections::contact(), model, nullptr);
+    }
+    ParamSet fluid_values;
+    const std::string fluid_model = file.get("fluid", "model", "none");
+    sim.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
+    const GridRequest g = sim.fluid->grid();
+    if (g.nx <= 0 || g.ny <= 0 || g.nz <= 0) {
+      require_absent("drag", "the scene has no gas ([fluid] model = " + fluid_model +
+                     "), so a drag law would not be used; remove [drag] or choose a fluid solver");
+      require_absent("gas", "the scene has no gas ([fluid] model = " + fluid_model +
+                     "); remove [gas] or choose a fluid solver");
+      sim.left_out.push_back("couple, fluid, fluid_forces: [fluid] model = " + fluid_model +
+                             " (no gas: no cells allocated, no drag law loaded)");
+      return;
+    }
+    sim.coupling_interval = static_cast<int>(fluid_values.integer("coupling_interval"));
+    sim.coupling_.configure(static_cast<int>(fluid_values.integer("porosity_samples")),
+                            fluid_values.real("porosity_floor"), fluid_values.real("smoothing_width"));
+    sim.cells.emplace(g.nx, g.ny, g.nz, sim.box.lo, sim.box.hi);
+    sim.particles.enable_fluid();
+    const std::string drag_model = file.get("drag", "model");
+    if (drag_model.empty())
+      throw InputError(file.where("drag", "model") + ": missing; a scene with gas needs a drag law (available: " +
+                       join(registry.available("drag"), ", ") + ")");
+    sim.drag = plugin<DragLaw>("drag", "drag", sections::drag(), drag_model, nullptr);
+    sim.has_fluid_phase_ = true;
+    const double smallest_cell = std::min({sim.cells->spacing.x, sim.cells->spacing.z,
+                                           g.ny > 1 ? sim.cells->spacing.y : 1e300});
+    for (const auto& t : sim.particles.types)
+      if (smallest_cell < t.d_v && fluid_values.real("smoothing_width") == 0)
+        sim.warnings.push_back("cells (" + std::to_string(smallest_cell) + " m) are smaller than particle type " +
+                               t.name + " (d_v " + std::to_string(t.d_v) + " m): porosity will be noisy; set "
+                               "[fluid] smoothing_width to about 2 d_v");
+  }
+
+  void writers() {
+    for (const auto& s : file.sections_with_prefix("output.")) {
+      const std::string label = s.substr(7);
+      std::string name = file.get(s, "writer", label);
+      const PluginEntry& e = registry.require("output", name, file.where(s, file.find(s)->values.count("writer") ? "writer" : ""));
+      const ParamSet all = section(s, sections::merged(sections::output(), e.params, e.name), "the " + e.name + " writer");
+      WriterSlot slot;
+      slot.label = label;
+      slot.name = e.name;
+      slot.interval = static_cast<std::uint64_t>(all.integer("interval"));
+      sim.plugin_names.emplace_back("output", e.name);
+      if (!options.output_dir.empty()) {
+        PluginContext wctx = ctx;
+        slot.writer = registry.create_as<Writer>(e, all, wctx);
+      }
+      sim.writers.push_back(std::move(slot));
+    }
+    if (sim.writers.empty()) sim.left_out.push_back("output: no [output.*] section (only summary.json is written)");
+  }
+};
+
+}  // namespace ovoid
+
+namespace ovoid {
+
+namespace {
+double estimated_impact_speed(const Simulation& sim) {
+  // Fastest inserted particle plus free fall over the box height.
+  double v = 0;
+  for (const auto& ins : sim.insertions)
+    v = std::max(v, norm(ins.velocity) + std::sqrt(3.0) * ins.velocity_spread);
+  for (const auto& u : sim.particles.velocity) v = std::max(v, norm(u));
+  const double h = sim.box.hi.z - sim.box.lo.z;
+  return std::max(0.1, v + std::sqrt(2 * norm(sim.gravity) * h));
+}
+
+void choose_time_step(SceneBuilder& b, const ParamSet& run) {
+  Simulation& sim = b.sim;
+  const double impact = run.is_auto("impact_speed") ? estimated_impact_speed(sim) : run.real("impact_speed");
+  if (!sim.contact) {
+    if (run.is_auto("dt"))
+      throw InputError(b.file.where("run", "dt") + " = auto needs a contact model to set the time step; "
+                       "give dt in seconds");
+    sim.dt = run.real("dt");
+    sim.dt_reason = "given";
+    return;
+  }
+  const TimeStepLimit lim = sim.contact->time_step_limit(sim.particles, impact);
+  if (run.is_auto("dt")) {
+    sim.dt = lim.recommended;
+    sim.dt_reason = "auto: " + lim.reason + " at impact speed " + std::to_string(impact) + " m/s";
+    return;
+  }
+  sim.dt = run.real("dt");
+  sim.dt_reason = "given";
+  if (sim.dt > lim.hard_limit)
+    throw InputError(b.file.where("run", "dt") + " = " + std::to_string(sim.dt) + " s is above the stable limit " +
+                     std::to_string(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
+                     std::to_string(impact) + " m/s); use dt = auto or dt <= " + std::to_string(lim.recommended));
+  if (sim.dt > lim.recommended)
+    sim.warnings.push_back("dt " + std::to_string(sim.dt) + " s is above the recommended " +
+                           std::to_string(lim.recommended) + " s (" + lim.reason + "): contacts are resolved coarsely");
+}
+}  // namespace
+
+std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegistry& registry,
+                                              const RunOptions& options) {
+  std::unique_ptr<Simulation> sim(new Simulation());
+  SceneBuilder b{file, registry, options, *sim, {}, {}};
+  b.check_section_names();
+  const ParamSet run = b.section("run", sections::run(), "the run");
+  if (!run.has("end_time") && !run.has("steps"))
+    throw InputError(file.where("run", "end_time") + ": missing; give end_time (s) or steps");
+  sim->gravity = run.vec3("gravity");
+  sim->end_time = run.has("end_time") ? run.real("end_time") : 0;
+  sim->max_steps = run.has("steps") ? static_cast<std::uint64_t>(run.integer("steps")) : 0;
+  sim->settle_speed = run.real("settle_speed");
+  sim->overlap_stop_ratio = run.real("overlap_stop_ratio");
+  sim->rng.seed(static_cast<std::uint64_t>(run.integer("seed")));
+  sim->name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
+  b.domain();
+  const ParamSet gas = b.section("gas", sections::gas(), "the gas");
+  sim->gas.density = gas.real("density");
+  sim->gas.viscosity = gas.real("viscosity");
+  b.ctx.log = spdlog::default_logger();
+  b.ctx.output_dir = options.output_dir;
+  b.ctx.domain_lo = sim->box.lo;
+  b.ctx.domain_hi = sim->box.hi;
+  b.ctx.gravity = sim->gravity;
+  b.types();
+  b.placements();
+  b.physics();
+  if (sim->fluid && sim->cells) {
+    b.ctx.gas_density = sim->gas.density;
+    b.ctx.gas_viscosity = sim->gas.viscosity;
+  }
+  b.writers();
+  choose_time_step(b, run);
+  strict_parse(file, b.schema);
+  for (int k = 0; k < 3; ++k)
+    if (sim->box.periodic[k] && !sim->particles.types.empty()) {
+      double r = 0;
+      for (const auto& t : sim->particles.types) r = std::max(r, t.bounding_radius);
+      if (sim->box.hi[k] - sim->box.lo[k] < 6 * r)
+        throw InputError(file.where("domain", "periodic") + ": the box must be at least 3 particle "
+                         "diameters long along a periodic axis");
+    }
+  double rmin = 1e300;
+  for (const auto& t : sim->particles.types) rmin = std::min(rmin, t.bounding_radius);
+  const double skin = run.is_auto("skin") ? 0.2 * rmin : run.real("skin");
+  sim->neighbours.configure(skin, sim->contact ? sim->contact->history_width() : 0);
+  sim->contact_phase_.configure(sim->contact.get(), sim->box.walls.size());
+  return sim;
+}
+
+}  // namespace ovoid

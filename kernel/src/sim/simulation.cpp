@@ -1,0 +1,245 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "ovoid/errors.hpp"
+#include "sim/integrator.hpp"
+
+namespace ovoid {
+
+Simulation::~Simulation() = default;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+std::string every(std::uint64_t n) { return n == 1 ? "every step" : "every " + std::to_string(n) + " steps"; }
+}  // namespace
+
+void Simulation::timed(std::size_t phase, const std::function<void()>& work) {
+  const auto t0 = Clock::now();
+  work();
+  phases[phase].seconds += seconds_since(t0);
+}
+
+std::string Simulation::plan() const {
+  std::ostringstream o;
+  o << "scene " << name << ": " << particles.size() << " particles now";
+  std::uint64_t inserted = 0;
+  for (const auto& ins : insertions) inserted += ins.count;
+  if (inserted) o << ", " << inserted << " to insert";
+  o << ", " << particles.types.size() << " particle type(s), " << box.walls.size() << " wall(s)\n";
+  o << "time step " << dt << " s (" << dt_reason << ")";
+  if (end_time > 0) o << ", end time " << end_time << " s";
+  if (max_steps > 0) o << ", at most " << max_steps << " steps";
+  o << "\n";
+  if (cells) o << "cells " << cells->nx << " x " << cells->ny << " x " << cells->nz << "\n";
+  o << "phases of a step:\n";
+  for (const auto& p : phases) o << "  " << p.name << "  <- " << p.bound << "  (" << p.when << ")\n";
+  if (!left_out.empty()) {
+    o << "left out (not needed by this scene):\n";
+    for (const auto& l : left_out) o << "  " << l << "\n";
+  }
+  for (const auto& w : warnings) o << "warning: " << w << "\n";
+  return o.str();
+}
+
+void Simulation::insert_due() {
+  for (auto& ins : insertions) {
+    if (ins.done || time + 0.5 * dt < ins.time) continue;
+    ins.done = true;
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const ParticleType& t = particles.types[ins.type];
+    const double r = t.bounding_radius;
+    // Random sequential insertion of non-overlapping bounding spheres.
+    const std::uint64_t max_attempts = 200 * ins.count + 10000;
+    std::uint64_t placed = 0, attempts = 0;
+    std::vector<Vec3> mine;
+    const std::size_t before = particles.size();
+    while (placed < ins.count) {
+      if (++attempts > max_attempts)
+        throw InputError("[insert." + ins.name + "]: the region holds only " + std::to_string(placed) + " of " +
+                         std::to_string(ins.count) + " non-overlapping particles of type " + t.name +
+                         "; enlarge region_lo..region_hi (its solid fraction by bounding spheres must stay "
+                         "below about 0.3) or insert fewer");
+      Vec3 x;
+      bool fits = true;
+      for (int k = 0; k < 3 && fits; ++k) {
+        if (ins.hi[k] - ins.lo[k] < 2 * r) fits = false;
+        x[k] = ins.lo[k] + r + u01(rng) * (ins.hi[k] - ins.lo[k] - 2 * r);
+      }
+      if (!fits)
+        throw InputError("[insert." + ins.name + "]: the region is thinner than one particle (bounding "
+                         "diameter " + std::to_string(2 * r) + " m)");
+      for (std::size_t j = 0; j < particles.size() && fits; ++j) {
+        const double rr = r + particles.types[particles.type[j]].bounding_radius;
+        if (norm2(particles.position[j] - x) < rr * rr) fits = false;
+      }
+      if (!fits) continue;
+      Quat q;
+      if (ins.random_orientation)
+        q = normalized(Quat{gauss(rng), gauss(rng), gauss(rng), gauss(rng)});  // uniform on SO(3)
+      const double s = ins.velocity_spread;
+      const Vec3 v = ins.velocity + Vec3{s * (2 * u01(rng) - 1), s * (2 * u01(rng) - 1), s * (2 * u01(rng) - 1)};
+      particles.add(ins.type, x, q, v);
+      ++placed;
+    }
+    (void)before;
+  }
+}
+
+void Simulation::check_finite() {
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (all_finite(particles.position[i]) && all_finite(particles.velocity[i]) &&
+        all_finite(particles.angular_velocity[i]))
+      continue;
+    ++non_finite;
+    throw RunError("particle " + std::to_string(particles.id[i]) + " has a non-finite position or velocity at step " +
+                   std::to_string(step) + " (t = " + std::to_string(time) + " s), after the integrate phase; "
+                   "the time step " + std::to_string(dt) + " s is too large for its forces: use run.dt = auto "
+                   "or a smaller dt");
+  }
+}
+
+void Simulation::couple_and_solve() {
+  FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
+  timed(ph_couple_, [&] { coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats); });
+  timed(ph_fluid_, [&] {
+    fluid->advance(fctx, *cells, dt * coupling_interval);
+    coupling_.cells_to_particles(particles, *cells);
+  });
+}
+
+std::string Simulation::plugin_of(const std::string& kind) const {
+  for (const auto& [k, n] : plugin_names)
+    if (k == kind) return n;
+  return "-";
+}
+
+void Simulation::initial_forces() {
+  phases.clear();
+  auto add = [&](const std::string& n, const std::string& b, const std::string& w) {
+    phases.push_back({n, b, w, 0});
+    return phases.size() - 1;
+  };
+  ph_integrate_ = add("integrate", "kernel: velocity Verlet + body-frame free rotation", "every step");
+  ph_neighbour_ = add("neighbour", "kernel: linked cells + Verlet list (skin " + std::to_string(neighbours.skin) + " m)",
+                      "every step, rebuilt when a particle moved skin/2");
+  ph_contact_ = add("contact", "contact plugin " + plugin_of("contact"), "every step");
+  if (has_fluid_phase_) {
+    ph_couple_ = add("couple", "kernel: porosity, drag law " + plugin_of("drag"), every(coupling_interval));
+    ph_fluid_ = add("fluid", "fluid plugin " + plugin_of("fluid"), every(coupling_interval));
+    ph_fluid_forces_ = add("fluid_forces", "kernel: drag (implicit) + pressure gradient", "every step");
+    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
+    fluid->initialise(fctx, *cells);
+  }
+  if (!writers.empty()) {
+    std::string names;
+    for (const auto& w : writers) names += (names.empty() ? "" : ", ") + w.name + " (" + every(w.interval) + ")";
+    ph_output_ = add("output", names, "per writer");
+  }
+  insert_due();
+  particles.clear_forces();
+  if (contact) {
+    neighbours.update(particles, box, true);
+    contact_phase_.run(particles, neighbours, box, dt, contact_stats);
+  }
+  if (has_fluid_phase_) {
+    couple_and_solve();
+    coupling_.apply_fluid_forces(particles);
+  }
+}
+
+void Simulation::advance() {
+  const double h = 0.5 * dt;
+  timed(ph_integrate_, [&] {
+    Integrator::kick(particles, h, gravity);
+    Integrator::drift(particles, dt);
+  });
+  ++step;
+  time += dt;
+  const std::size_t before = particles.size();
+  insert_due();
+  particles.clear_forces();
+  if (contact) {
+    timed(ph_neighbour_, [&] { neighbours.update(particles, box, particles.size() != before); });
+    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, dt, contact_stats); });
+  }
+  if (has_fluid_phase_) {
+    if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
+    timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
+  }
+  timed(ph_integrate_, [&] { Integrator::kick(particles, h, gravity); });
+  check_finite();
+  if (contact_stats.max_overlap_ratio > overlap_stop_ratio)
+    throw RunError("an overlap reached " + std::to_string(contact_stats.max_overlap_ratio) +
+                   " of the smallest semi-axis at step " + std::to_string(step) + " (limit run.overlap_stop_ratio = " +
+                   std::to_string(overlap_stop_ratio) + "): the contacts are too soft for the impact speed or dt "
+                   "is too large; use run.dt = auto, a smaller dt, or a stiffer youngs_modulus");
+}
+
+void Simulation::write_frame(bool final) {
+  if (writers.empty()) return;
+  timed(ph_output_, [&] {
+    compute_monitors();
+    Frame f{step, time, &particles, cells ? &*cells : nullptr, &monitors, final};
+    for (auto& w : writers)
+      if (w.writer && (final || step % w.interval == 0)) w.writer->write(f);
+  });
+}
+
+std::string Simulation::run(const std::function<void(double)>& progress) {
+  const auto t0 = Clock::now();
+  std::string status = "completed";
+  try {
+    initial_forces();
+    write_frame(false);
+    auto done = [&] {
+      return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
+    };
+    const std::uint64_t total = max_steps > 0 ? max_steps : static_cast<std::uint64_t>(std::ceil(end_time / dt));
+    while (!done()) {
+      advance();
+      if (!writers.empty()) {
+        bool due = false;
+        for (const auto& w : writers) due = due || step % w.interval == 0;
+        if (due) write_frame(false);
+      }
+      if (step % 200 == 0) {
+        progress(total ? static_cast<double>(step) / total : 0);
+        if (settle_speed > 0) {
+          bool all_in = true;
+          for (const auto& ins : insertions) all_in = all_in && ins.done;
+          compute_monitors();
+          const Figure* rms = monitors.find("rms_speed");
+          if (all_in && rms && rms->value < settle_speed) { status = "settled"; break; }
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    wall_seconds = seconds_since(t0);
+    compute_monitors();
+    for (auto& w : writers)
+      if (w.writer) {
+        try { w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true}, e.what()); }
+        catch (...) {}
+      }
+    throw;
+  }
+  write_frame(true);
+  compute_monitors();
+  for (auto& w : writers)
+    if (w.writer) w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true}, status);
+  wall_seconds = seconds_since(t0);
+  progress(1.0);
+  return status;
+}
+
+std::size_t Simulation::memory_bytes() const {
+  return particles.bytes() + neighbours.bytes() + contact_phase_.bytes() + coupling_.bytes();
+}
+
+}  // namespace ovoid

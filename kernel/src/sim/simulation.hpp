@@ -1,0 +1,132 @@
+// A scene built from a validated run file, and the step loop that runs it.
+// The step is a list of phases; a phase with nothing bound is left out:
+//   integrate (first half kick + drift), neighbour, contact, couple,
+//   fluid (every coupling_interval steps), fluid_forces, integrate (second
+//   half kick), output. Each phase is timed.
+#pragma once
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ovoid/cells.hpp"
+#include "ovoid/contact.hpp"
+#include "ovoid/drag.hpp"
+#include "ovoid/fluid.hpp"
+#include "ovoid/particles.hpp"
+#include "ovoid/writer.hpp"
+#include "sim/box.hpp"
+#include "sim/contact_phase.hpp"
+#include "sim/coupling.hpp"
+#include "sim/neighbour.hpp"
+
+namespace ovoid {
+
+class PluginRegistry;
+struct RawRunFile;
+
+struct PhaseInfo {
+  std::string name;
+  std::string bound;     // plugin or kernel routine bound to it
+  std::string when;      // "every step", "every 10 steps", ...
+  double seconds = 0;    // wall time spent
+};
+
+struct Insertion {
+  std::string name;
+  std::uint32_t type = 0;
+  std::uint64_t count = 0;
+  Vec3 lo, hi, velocity;
+  double velocity_spread = 0;  // m/s, uniform in [-s, s] per component
+  bool random_orientation = true;
+  double time = 0;             // s
+  bool done = false;
+};
+
+struct WriterSlot {
+  std::string label, name;
+  std::uint64_t interval = 1000;
+  std::unique_ptr<Writer> writer;
+};
+
+struct RunOptions {
+  std::string output_dir;
+  int threads = 1;
+  std::vector<std::string> overrides;  // --set, for the summary
+};
+
+class Simulation {
+ public:
+  // Validates the whole run file (both passes) and builds the scene; throws
+  // InputError for bad input. Nothing is written to disk here.
+  static std::unique_ptr<Simulation> build(const RawRunFile& file, PluginRegistry& registry,
+                                           const RunOptions& options);
+  ~Simulation();
+
+  // The phase plan and what the scene leaves out (for `ovoid check`).
+  std::string plan() const;
+  // Runs to the end time (or settling). Calls progress(fraction, this) now and then.
+  // Returns "completed", "settled" or throws RunError after calling writers' finish.
+  std::string run(const std::function<void(double)>& progress);
+
+  // --- state (read by the summary, tests and writers) ---
+  ParticleStore particles;
+  std::optional<CellStore> cells;
+  Box box;
+  double dt = 0;               // s
+  std::string dt_reason;       // how dt was chosen
+  double end_time = 0;         // s
+  std::uint64_t max_steps = 0; // 0: none
+  double settle_speed = 0;     // m/s, 0: off
+  std::uint64_t step = 0;
+  double time = 0;             // s
+  Vec3 gravity;
+  GasProperties gas;
+  int coupling_interval = 1;
+  std::vector<PhaseInfo> phases;
+  std::vector<std::string> left_out;   // phases / stores the scene does not need, and why
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, std::string>> plugin_names;  // kind -> name
+  ContactStats contact_stats;
+  CouplingStats coupling_stats;
+  NeighbourList neighbours;
+  Figures monitors;            // latest monitors
+  std::string name;
+  double wall_seconds = 0;
+  double overlap_stop_ratio = 0.5;
+  std::uint64_t non_finite = 0;
+
+  // plugins (objects die before the registry that made them)
+  std::unique_ptr<ContactModel> contact;
+  std::unique_ptr<FluidSolver> fluid;
+  std::unique_ptr<DragLaw> drag;
+  std::vector<WriterSlot> writers;
+  std::vector<Insertion> insertions;
+  std::mt19937_64 rng;
+
+  void compute_monitors();
+  void insert_due();
+  std::size_t memory_bytes() const;
+  // One step (public for tests and the study command).
+  void advance();
+  void initial_forces();
+  std::string plugin_of(const std::string& kind) const;
+
+ private:
+  Simulation() = default;
+  void timed(std::size_t phase, const std::function<void()>& work);
+  void check_finite();
+  void write_frame(bool final);
+  void couple_and_solve();
+  ContactPhase contact_phase_;
+  Coupling coupling_;
+  std::size_t ph_integrate_ = 0, ph_neighbour_ = 0, ph_contact_ = 0, ph_couple_ = 0, ph_fluid_ = 0,
+              ph_fluid_forces_ = 0, ph_output_ = 0;
+  bool has_fluid_phase_ = false;
+  friend struct SceneBuilder;
+};
+
+}  // namespace ovoid
