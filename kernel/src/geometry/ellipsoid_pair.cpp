@@ -21,6 +21,9 @@ constexpr int kMaxIterations = 60;  // bisection alone reaches 1e-18 in 60
 // Centres closer than this fraction of the reach count as coincident.
 constexpr double kCoincident = 1e-12;
 
+// A usable warm start: inside (0, 1), else 0.5 (also for NaN).
+double start_lambda(double guess) { return guess > 1e-6 && guess < 1 - 1e-6 ? guess : 0.5; }
+
 double largest_semi_axis(const Ellipsoid& e) { return std::max({e.a, e.b, e.c}); }
 
 // Column k of a row-major rotation matrix: body axis k in the world frame.
@@ -92,20 +95,23 @@ Evaluation evaluate(const Sym3& ainv, const Sym3& binv, Vec3 r, double lambda) {
 Evaluation maximise(const Sym3& ainv, const Sym3& binv, Vec3 r, double guess, int& iterations,
                     bool& converged) {
   double lo = 0, hi = 1;
-  double lambda = (guess > 1e-6 && guess < 1 - 1e-6) ? guess : 0.5;  // NaN -> 0.5
+  double lambda = guess;
   Evaluation e;
   converged = false;
   for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
     e = evaluate(ainv, binv, r, lambda);
     if (e.d1 == 0) { converged = true; break; }
     (e.d1 > 0 ? lo : hi) = lambda;
-    double next = e.d2 < 0 ? lambda - e.d1 / e.d2 : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::fabs(next - lambda) <= kLambdaTolerance || hi - lo <= kLambdaTolerance) {
+    const bool newton = e.d2 < 0;
+    const double step = newton ? -e.d1 / e.d2 : 0.0;
+    // A Newton step this small is the error of lambda itself: done (also
+    // when the step rounds to nothing and so cannot enter the bracket).
+    if ((newton && std::fabs(step) <= kLambdaTolerance) || hi - lo <= kLambdaTolerance) {
       converged = true;
       break;
     }
-    lambda = next;
+    const double next = lambda + step;
+    lambda = newton && next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
   iterations = std::min(iterations, kMaxIterations);
   return e;
@@ -141,7 +147,7 @@ void finish(ContactGeometry& g, const Ellipsoid& A, const detail::EllipsoidMatri
 
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B, double lambda_guess) {
   ContactGeometry g;
-  g.lambda = lambda_guess;
+  g.lambda = start_lambda(lambda_guess);  // kept as the next warm start if rejected
   g.iterations = 0;
   const Vec3 r = B.centre - A.centre;
   const double r2 = norm2(r);
@@ -164,7 +170,7 @@ ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B, doub
     finish(g, A, ma, B, mb, shortest_axis(A, RA));
     return g;
   }
-  const Evaluation e = maximise(ma.inv, mb.inv, r, lambda_guess, g.iterations, g.converged);
+  const Evaluation e = maximise(ma.inv, mb.inv, r, g.lambda, g.iterations, g.converged);
   g.lambda = e.lambda;
   g.contact_function = e.F;
   // n is along S_A (x_c - r_A) = (1 - lambda) s at the touching point x_c of
