@@ -1,0 +1,156 @@
+// Test scenes for the contact models' unit tests: sphere types made by hand
+// (closed-form mass and inertia, independent of the kernel's shape code), one
+// contact with its geometry from the sphere positions, and a head-on impact
+// integrated with velocity Verlet on the relative coordinate.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "ovoid/contact.hpp"
+#include "ovoid/particles.hpp"
+
+namespace ovoid::contact::testing {
+
+constexpr double pi = 3.14159265358979323846;
+
+// The seed's Table 2 material: E = 1e7 Pa, nu = 0.3, mu_s = 0.3.
+inline Material seed_material(double restitution = 0.5, double rolling_friction = 0) {
+  Material m;
+  m.youngs_modulus = 1e7;
+  m.poisson_ratio = 0.3;
+  m.friction = 0.3;
+  m.rolling_friction = rolling_friction;
+  m.restitution = restitution;
+  return m;
+}
+
+// Ellipsoid type with semi-axes a, b, c (m): m = rho 4/3 pi abc,
+// I_x' = m (b^2 + c^2) / 5 and cyclic.
+inline ParticleType hand_made_type(const char* name, double a, double b, double c, double density,
+                                   Material material) {
+  ParticleType t;
+  t.name = name;
+  t.a = a; t.b = b; t.c = c;
+  t.density = density;
+  t.material = material;
+  t.volume = 4.0 / 3.0 * pi * a * b * c;
+  t.mass = density * t.volume;
+  t.inertia = {t.mass * (b * b + c * c) / 5, t.mass * (a * a + c * c) / 5, t.mass * (a * a + b * b) / 5};
+  t.d_v = 2 * std::cbrt(a * b * c);
+  t.bounding_radius = std::fmax(a, std::fmax(b, c));
+  t.is_sphere = (a == b && b == c);
+  return t;
+}
+
+inline ParticleType sphere_type(const char* name, double radius, double density, Material material) {
+  return hand_made_type(name, radius, radius, radius, density, material);
+}
+
+// One contact of a ContactBatch with its own storage. Particle i = 0, j = 1
+// (or wall 0).
+struct OneContact {
+  std::uint32_t i = 0, j = 1;
+  Vec3 normal;
+  double overlap = 0;
+  Vec3 point;
+  double r_star = 0;
+  double history[3] = {0, 0, 0};
+  Vec3 force, torque_i, torque_j;
+
+  ContactBatch batch(bool wall = false) {
+    ContactBatch b;
+    b.count = 1;
+    b.is_wall = wall;
+    b.i = &i;
+    b.j = &j;
+    b.normal = &normal;
+    b.overlap = &overlap;
+    b.contact_point = &point;
+    b.r_star = &r_star;
+    b.history = history;
+    b.force_on_i = &force;
+    b.torque_on_i = &torque_i;
+    b.torque_on_j = &torque_j;
+    return b;
+  }
+  // Sphere-sphere geometry from the store: n from i to j, delta = r_i + r_j - d,
+  // C in the middle of the overlap, R* = r_i r_j / (r_i + r_j). False: apart.
+  bool from_spheres(const ParticleStore& s) {
+    const Vec3 d = s.position[j] - s.position[i];
+    const double dist = norm(d), ri = s.type_of(i).a, rj = s.type_of(j).a;
+    normal = d / dist;
+    overlap = ri + rj - dist;
+    point = s.position[i] + (ri - 0.5 * overlap) * normal;
+    r_star = ri * rj / (ri + rj);
+    return overlap > 0;
+  }
+  // Sphere i against the plane z = 0 below it: n = -z, R* = r.
+  bool from_floor(const ParticleStore& s) {
+    const double r = s.type_of(i).a;
+    const Vec3 x = s.position[i];
+    normal = {0, 0, -1};
+    overlap = r - x.z;
+    point = {x.x, x.y, 0.5 * (x.z - r)};
+    r_star = r;
+    return overlap > 0;
+  }
+};
+
+// Result of a head-on impact at speed v (m/s).
+struct Impact {
+  double contact_time = 0;   // s
+  double max_overlap = 0;    // m
+  double max_force = 0;      // N
+  double rebound_speed = 0;  // m/s
+};
+
+// Head-on impact: i rests at the origin (or is the sphere above the floor),
+// j (or the sphere) carries the relative velocity; velocity Verlet on the
+// relative coordinate with relative acceleration -F_on_i / m* (m* = m for a
+// wall), calling the model each step. steps_per_contact sets dt from t_guess.
+template <class Model>
+Impact head_on_impact(Model& model, ParticleStore& s, double m_star, double speed, bool wall,
+                      double t_guess, int steps_per_contact) {
+  OneContact c;
+  const std::uint32_t mover = wall ? 0 : 1;
+  const double r = s.type_of(mover).a;
+  s.velocity[mover] = wall ? Vec3{0, 0, -speed} : Vec3{-speed, 0, 0};
+  s.position[mover] = wall ? Vec3{0, 0, r} : Vec3{s.type_of(0).a + r, 0, 0};  // just touching
+  const double dt = t_guess / steps_per_contact;
+  ContactContext ctx{&s, dt};
+  auto force = [&]() -> Vec3 {
+    const bool touching = wall ? c.from_floor(s) : c.from_spheres(s);
+    if (!touching) return {};
+    const ContactBatch b = c.batch(wall);
+    model.compute(ctx, b);
+    return c.force;
+  };
+  // Relative acceleration of the mover: F_on_mover / m* = -F_on_i / m* (pair);
+  // for the wall the mover is i itself.
+  auto accel = [&](Vec3 f) { return (wall ? 1.0 : -1.0) / m_star * f; };
+  Impact out;
+  Vec3 a = accel(force());
+  double t = 0, last_overlap = 0;
+  for (long n = 0; n < 20L * steps_per_contact; ++n) {
+    s.velocity[mover] += 0.5 * dt * a;
+    s.position[mover] += dt * s.velocity[mover];
+    const Vec3 f = force();
+    a = accel(f);
+    s.velocity[mover] += 0.5 * dt * a;
+    t += dt;
+    const double overlap = c.overlap;
+    if (overlap > 0) {
+      out.max_overlap = std::fmax(out.max_overlap, overlap);
+      out.max_force = std::fmax(out.max_force, norm(f));
+    } else {  // separated: interpolate the moment the overlap crossed 0
+      out.contact_time = t - dt * (-overlap) / (last_overlap - overlap);
+      out.rebound_speed = norm(s.velocity[mover]);
+      return out;
+    }
+    last_overlap = overlap;
+  }
+  return out;  // never separated: contact_time stays 0
+}
+
+}  // namespace ovoid::contact::testing

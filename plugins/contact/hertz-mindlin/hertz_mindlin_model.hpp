@@ -1,0 +1,144 @@
+// The hertz-mindlin contact model: the seed's Table 1 law for spheres and
+// ellipsoids (the kernel supplies n, delta_n, C_ij and R* of each contact).
+// Per type-pair constants (E*, m_ij, c_n from e, mu_s, mu_r) are made once,
+// on the first compute() that sees the particle types.
+#pragma once
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "contact_common.hpp"
+#include "contact_pairs.hpp"
+#include "hertz_mindlin_law.hpp"
+#include "ovoid/contact.hpp"
+#include "ovoid/errors.hpp"
+#include "ovoid/params.hpp"
+
+namespace ovoid::contact::hertz {
+
+class HertzMindlin final : public ContactModel {
+ public:
+  static void declare(ParamSpecs& s) {
+    s.push_back(choice("damping", "restitution", {"restitution", "coefficient"},
+                       "restitution: c_n from each type's restitution e (exact for this law); "
+                       "coefficient: c_n = normal_damping"));
+    s.push_back(real("normal_damping", "0.2", "-",
+                     "c_n of Table 1, used when damping = coefficient (0.2 gives e ~ 0.50)")
+                    .range(0, 10));
+    s.push_back(real("tangential_damping", "auto", "-",
+                     "c_t of Table 1; auto: equal to the pair's c_n")
+                    .range(0, 10)
+                    .allow_auto());
+  }
+
+  HertzMindlin(const ParamSet& p, const PluginContext&)
+      : from_restitution_(p.text("damping") == "restitution"),
+        normal_damping_(p.real("normal_damping")),
+        tangential_damping_(p.is_auto("tangential_damping") ? -1.0 : p.real("tangential_damping")) {
+    check_coefficient("normal_damping", normal_damping_);
+    if (!p.is_auto("tangential_damping")) check_coefficient("tangential_damping", tangential_damping_);
+  }
+
+  int history_width() const override { return 3; }
+
+  void compute(const ContactContext& ctx, const ContactBatch& b) override {
+    if (!ctx.particles) throw RunError("hertz-mindlin: compute() called without a particle store");
+    try {
+      table_.refresh(*ctx.particles, [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
+        return make_pair_constants(i, j, wall);
+      });
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("hertz-mindlin: ") + e.what());
+    }
+    compute_batch(ctx, b, table_, history_width(),
+                  [](const HertzPair& c, const ContactKinematics& k, double* h, double dt) {
+                    return force(c, k, h, dt);
+                  });
+  }
+
+  // Shortest Hertz contact time over all type pairs and walls at the impact
+  // speed, R* from each type's largest radius of curvature (the flattest,
+  // stiffest spot); Rayleigh time from each type's smallest semi-axis.
+  // recommended = min(t_c / 10, 0.3 t_R); hard_limit = t_c / 3.
+  TimeStepLimit time_step_limit(const ParticleStore& store, double impact_speed) const override {
+    if (!(impact_speed > 0) || !std::isfinite(impact_speed))
+      throw std::invalid_argument("hertz-mindlin: impact speed " + std::to_string(impact_speed) +
+                                  " m/s is not accepted; it must be a finite number > 0");
+    const double inf = std::numeric_limits<double>::infinity();
+    double contact_time = inf, rayleigh = inf;
+    std::string contact_pair, rayleigh_type;
+    for_each_type_pair(store, [&](const ParticleType& a, const ParticleType& b, bool wall) {
+      check_material(a);
+      check_material(b);
+      const PairBase base = mix_pair(type_material(a), type_material(b), wall);
+      const double ra = largest_curvature_radius(a.a, a.b, a.c);
+      const double rb = largest_curvature_radius(b.a, b.b, b.c);
+      const double r_star = wall ? ra : ra * rb / (ra + rb);
+      const double t = hertz_contact_time(base.effective_mass, r_star, base.effective_modulus, impact_speed);
+      if (t < contact_time) {
+        contact_time = t;
+        contact_pair = a.name + "-" + (wall ? "wall" : b.name);
+      }
+      const double tr = rayleigh_time(std::min({a.a, a.b, a.c}), a.density,
+                                      a.material.youngs_modulus, a.material.poisson_ratio);
+      if (tr < rayleigh) {
+        rayleigh = tr;
+        rayleigh_type = a.name;
+      }
+    });
+    TimeStepLimit limit;
+    if (contact_time == inf) {
+      limit.recommended = limit.hard_limit = inf;
+      limit.reason = "no particle types";
+      return limit;
+    }
+    limit.hard_limit = contact_time / 3;
+    limit.recommended = std::min(contact_time / 10, 0.3 * rayleigh);
+    std::ostringstream o;
+    o.precision(4);
+    o << (contact_time / 10 <= 0.3 * rayleigh ? "Hertz contact time / 10" : "0.3 Rayleigh time")
+      << ": t_c = " << contact_time << " s (" << contact_pair << " at " << impact_speed
+      << " m/s), t_R = " << rayleigh << " s (type " << rayleigh_type << ")";
+    limit.reason = o.str();
+    return limit;
+  }
+
+  void report(Figures& out) const override {
+    if (table_.types() == 0) return;
+    out.set("normal_damping", table_.pair(0, 0).normal_damping, "-");
+    out.set("tangential_damping", table_.pair(0, 0).tangential_damping, "-");
+  }
+
+ private:
+  static void check_coefficient(const char* name, double v) {
+    if (!(v >= 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("hertz-mindlin: ") + name + " = " + std::to_string(v) +
+                                  " is not accepted; it must be a finite number >= 0");
+  }
+
+  HertzPair make_pair_constants(const TypeMaterial& i, const TypeMaterial& j, bool wall) {
+    const PairBase base = mix_pair(i, j, wall);
+    const double c_n = from_restitution_ ? damping_for(base.restitution) : normal_damping_;
+    return make_pair(base, c_n, tangential_damping_ >= 0 ? tangential_damping_ : c_n);
+  }
+
+  // One bisection per distinct restitution (a few ms each).
+  double damping_for(double e) {
+    auto it = damping_cache_.find(e);
+    if (it != damping_cache_.end()) return it->second;
+    const double c = damping_for_restitution(e);
+    damping_cache_.emplace(e, c);
+    return c;
+  }
+
+  bool from_restitution_;
+  double normal_damping_;
+  double tangential_damping_;  // < 0: auto, equal to c_n
+  PairTable<HertzPair> table_;
+  std::map<double, double> damping_cache_;
+};
+
+}  // namespace ovoid::contact::hertz

@@ -1,0 +1,166 @@
+// Unit tests of hertz-mindlin against closed forms: Hertz's static force law,
+// Johnson's (1985) impact solution, the Table 1 tangential law, Coulomb, the
+// geometry of torques and an independent time-step computation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact_test_scene.hpp"
+#include "hertz_mindlin_model.hpp"
+#include "ovoid_testing.hpp"
+
+namespace {
+
+using namespace ovoid;
+using namespace ovoid::contact::testing;
+using ovoid::contact::hertz::HertzMindlin;
+
+HertzMindlin make_model(ovoid::testing::Values values = {}) {
+  ParamSpecs specs;
+  HertzMindlin::declare(specs);
+  return HertzMindlin(ParamSet("contact", specs, values), PluginContext{});
+}
+
+// Two seed-material spheres of radius r at rest, i at the origin, j on +x.
+ParticleStore two_spheres(double ri, double rj, double overlap, Material mi = seed_material(),
+                          Material mj = seed_material()) {
+  ParticleStore s;
+  s.types = {sphere_type("i", ri, 950, mi), sphere_type("j", rj, 950, mj)};
+  s.add(0, {0, 0, 0});
+  s.add(1, {ri + rj - overlap, 0, 0});
+  return s;
+}
+
+// One material: E* = E / (2 (1 - nu^2)) (seed, Table 1).
+double seed_e_star() { return 1e7 / (2 * (1 - 0.09)); }
+
+TEST(HertzMindlin, NormalElasticForceSphereSphere) {
+  // Reference: Hertz, F = 4/3 E* sqrt(R*) delta^{3/2}; R* = r_i r_j/(r_i + r_j).
+  // Tolerance 1e-12 relative (same closed form, different code path).
+  const double ri = 2e-3, rj = 3e-3, delta = 1e-5;
+  ParticleStore s = two_spheres(ri, rj, delta);
+  OneContact c;
+  ASSERT_TRUE(c.from_spheres(s));
+  auto model = make_model();
+  model.compute({&s, 1e-6}, c.batch());
+  const double expected = 4.0 / 3.0 * seed_e_star() * std::sqrt(ri * rj / (ri + rj)) * std::pow(delta, 1.5);
+  EXPECT_NEAR(c.force.x, -expected, 1e-12 * expected);  // repulsive: along -n on i
+  EXPECT_EQ(c.force.y, 0);
+  EXPECT_EQ(c.force.z, 0);
+}
+
+TEST(HertzMindlin, NormalElasticForceTwoMaterials) {
+  // Reference: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (Johnson 1985, eq. 4.22).
+  Material soft = seed_material(), stiff = seed_material();
+  stiff.youngs_modulus = 2e8;
+  stiff.poisson_ratio = 0.25;
+  const double r = 2e-3, delta = 2e-6;
+  ParticleStore s = two_spheres(r, r, delta, soft, stiff);
+  OneContact c;
+  ASSERT_TRUE(c.from_spheres(s));
+  auto model = make_model();
+  model.compute({&s, 1e-6}, c.batch());
+  const double e_star = 1 / ((1 - 0.09) / 1e7 + (1 - 0.0625) / 2e8);
+  const double expected = 4.0 / 3.0 * e_star * std::sqrt(r / 2) * std::pow(delta, 1.5);
+  EXPECT_NEAR(c.force.x, -expected, 1e-12 * expected);
+}
+
+TEST(HertzMindlin, NormalElasticForceWall) {
+  // Reference: sphere on a plane of the same material: R* = r, E* = E/(2(1 - nu^2)).
+  const double r = 1.85e-3, delta = 3e-6;
+  ParticleStore s;
+  s.types = {sphere_type("p", r, 950, seed_material())};
+  s.add(0, {0, 0, r - delta});
+  OneContact c;
+  ASSERT_TRUE(c.from_floor(s));
+  auto model = make_model();
+  model.compute({&s, 1e-6}, c.batch(true));
+  const double expected = 4.0 / 3.0 * seed_e_star() * std::sqrt(r) * std::pow(delta, 1.5);
+  EXPECT_NEAR(c.force.z, expected, 1e-12 * expected);  // n = -z: pushed up
+  EXPECT_EQ(c.torque_j.x, 0);
+}
+
+// Johnson (1985) sec. 11.4: delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^{2/5},
+// t_c = 2 delta_max/v * int_0^1 (1 - x^{5/2})^{-1/2} dx. The integral is done
+// here by the midpoint rule after x = 1 - u^2 (smooth integrand), independently
+// of the plugin's Gamma-function form.
+double johnson_time_factor() {
+  const int n = 200000;
+  double sum = 0;
+  for (int k = 0; k < n; ++k) {
+    const double u = (k + 0.5) / n, x = 1 - u * u;
+    sum += 2 * u / std::sqrt(1 - std::pow(x, 2.5));
+  }
+  return 2 * sum / n;
+}
+
+TEST(HertzMindlin, UndampedImpactMatchesJohnson) {
+  // Tolerance 1 % (the brief); measured figures are far closer.
+  const double r = 1.85e-3, v = 1.0;
+  ParticleStore s = two_spheres(r, r, -1e-3, seed_material(1.0), seed_material(1.0));
+  const double m_star = s.types[0].mass / 2, r_star = r / 2, e_star = seed_e_star();
+  const double delta_max = std::pow(15 * m_star * v * v / (16 * e_star * std::sqrt(r_star)), 0.4);
+  const double t_c = johnson_time_factor() * delta_max / v;
+  EXPECT_NEAR(johnson_time_factor(), 2.9432, 1e-4);  // Johnson's printed 2.94
+  auto model = make_model();
+  const Impact out = head_on_impact(model, s, m_star, v, false, t_c, 20000);
+  EXPECT_NEAR(out.contact_time / t_c, 1, 0.01);
+  EXPECT_NEAR(out.max_overlap / delta_max, 1, 0.01);
+  const double f_max = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta_max, 1.5);
+  EXPECT_NEAR(out.max_force / f_max, 1, 0.01);
+  // Energy: e = 1 gives c_n = 0; with mu_s irrelevant (head-on), KE returns to 1e-6.
+  EXPECT_NEAR(out.rebound_speed * out.rebound_speed / (v * v), 1, 1e-6);
+}
+
+TEST(HertzMindlin, UndampedFrictionlessWallImpactConservesEnergy) {
+  // Reference: energy conservation of the elastic law; 1e-6 relative in KE.
+  Material m = seed_material(1.0);
+  m.friction = 0;
+  const double r = 1.85e-3, v = 0.7;
+  ParticleStore s;
+  s.types = {sphere_type("p", r, 950, m)};
+  s.add(0, {0, 0, r});
+  const double mass = s.types[0].mass;
+  const double t_c = johnson_time_factor() *
+                     std::pow(15 * mass * v * v / (16 * seed_e_star() * std::sqrt(r)), 0.4) / v;
+  auto model = make_model();
+  const Impact out = head_on_impact(model, s, mass, v, true, t_c, 20000);
+  EXPECT_NEAR(out.contact_time / t_c, 1, 0.01);
+  EXPECT_NEAR(out.rebound_speed * out.rebound_speed / (v * v), 1, 1e-6);
+}
+
+TEST(HertzMindlin, RestitutionFromDampingMap) {
+  // Reference: the definition of e (rebound / impact speed), measured by an
+  // independent Verlet integration of the plugin's force; tolerance 0.5 %.
+  // Speed-independence of e for this law is checked at two speeds.
+  for (double e : {0.1, 0.5, 0.9}) {
+    for (double v : {0.3, 3.0}) {
+      const double r = 1.85e-3;
+      ParticleStore s = two_spheres(r, r, -1e-3, seed_material(e), seed_material(e));
+      const double m_star = s.types[0].mass / 2;
+      const double t_c = johnson_time_factor() *
+                         std::pow(15 * m_star * v * v / (16 * seed_e_star() * std::sqrt(r / 2)), 0.4) / v;
+      auto model = make_model();
+      const Impact out = head_on_impact(model, s, m_star, v, false, t_c, 10000);
+      EXPECT_NEAR(out.rebound_speed / v, e, 0.005 * e) << "e = " << e << ", v = " << v;
+    }
+  }
+}
+
+TEST(HertzMindlin, DampingMapMatchesAntypovElliott) {
+  // Reference: Antypov & Elliott (2011, EPL 94, 50004) solved this unclamped
+  // damped Hertz oscillator exactly; in Table 1's form their result is
+  // c_n = sqrt(5/6) (-ln e) / sqrt(ln^2 e + pi^2) (the Tsuji/LIGGGHTS formula).
+  // Tolerance 1e-8 in c_n: the RK4 + bisection map is accurate to ~1e-10.
+  using namespace ovoid::contact::hertz;
+  for (double e : {0.01, 0.1, 0.5, 0.9, 0.99}) {
+    const double l = std::log(e);
+    const double exact = std::sqrt(5.0 / 6.0) * (-l) / std::sqrt(l * l + pi * pi);
+    EXPECT_NEAR(damping_for_restitution(e), exact, 1e-8) << "e = " << e;
+  }
+  EXPECT_EQ(damping_for_restitution(1), 0);
+  EXPECT_THROW(damping_for_restitution(0), std::invalid_argument);
+  EXPECT_THROW(damping_for_restitution(1.2), std::invalid_argument);
+}
+
+}  // namespace
