@@ -130,7 +130,8 @@ std::string check_value(const ParamSpec& s, const std::string& raw) {
 ParamSet::ParamSet(std::string section, ParamSpecs specs, std::map<std::string, std::string> values)
     : section_(std::move(section)), specs_(std::move(specs)), values_(std::move(values)) {
   for (const auto& s : specs_)
-    if (!values_.count(s.name) && !s.default_value.empty()) values_[s.name] = s.default_value;
+    if (!values_.count(s.name) && (!s.default_value.empty() || s.type == ParamType::text))
+      values_[s.name] = s.default_value;  // text may default to empty
 }
 
 bool ParamSet::has(const std::string& name) const { return values_.count(name) != 0; }

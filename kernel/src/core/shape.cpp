@@ -129,6 +129,8 @@ double surface_area_thomsen(double a, double b, double c) {
 }
 
 double sphericity(double a, double b, double c) {
+  check_semi_axes(a, b, c);
+  if (a == b && b == c) return 1.0;  // exact, not 1 - ulp: drag laws are steep at phi = 1
   const double dv = volume_equivalent_diameter(a, b, c);
   return std::min(1.0, pi * dv * dv / surface_area(a, b, c));  // round-off can exceed 1 by ulps
 }

@@ -63,7 +63,8 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
     for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
       const ParticleType& tj = p.types[p.type[j]];
-      const Vec3 xj = p.position[j] + nl.shift[k];
+      const Vec3 sh = nl.shift_of(k);
+      const Vec3 xj = p.position[j] + sh;
       const Vec3 d = xj - p.position[i];
       const double reach = ti.bounding_radius + tj.bounding_radius;
       geometry::ContactGeometry g;
@@ -71,7 +72,7 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
         if (ti.is_sphere && tj.is_sphere) {
           g = geometry::sphere_sphere(p.position[i], ti.a, xj, tj.a);
         } else {
-          g = geometry::ellipsoid_ellipsoid(body(p, i, {}), body(p, j, nl.shift[k]), nl.lambda[k]);
+          g = geometry::ellipsoid_ellipsoid(body(p, i, {}), body(p, j, sh), nl.lambda[k]);
           nl.lambda[k] = g.lambda;
           if (!g.converged) ++stats.detection_failures;
         }

@@ -77,6 +77,7 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   partner.clear();
   shift.clear();
   std::vector<std::uint32_t> mine;
+  const bool periodic = box.periodic[0] || box.periodic[1] || box.periodic[2];
   for (std::size_t i = 0; i < n; ++i) {
     first[i] = static_cast<std::uint32_t>(partner.size());
     const Vec3 xi = p.position[i];
@@ -108,10 +109,12 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
       const double rc = ri + p.types[p.type[j]].bounding_radius + skin;
       if (norm2(p.position[j] + s - xi) > rc * rc) continue;
       partner.push_back(j);
-      shift.push_back(s);
+      if (periodic) shift.push_back(s);
     }
   }
   first[n] = static_cast<std::uint32_t>(partner.size());
+  partner.shrink_to_fit();
+  shift.shrink_to_fit();
   history.assign(partner.size() * width, 0.0);
   lambda.assign(partner.size(), 0.5);
   active.assign(partner.size(), 0);

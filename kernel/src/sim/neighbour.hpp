@@ -22,7 +22,8 @@ class NeighbourList {
   // Pairs (i, j) with i < j in CSR form: partners of i are j[first[i] .. first[i+1]).
   std::vector<std::uint32_t> first;
   std::vector<std::uint32_t> partner;
-  std::vector<Vec3> shift;          // periodic image shift added to x_j
+  std::vector<Vec3> shift;          // periodic image shift added to x_j (empty: no periodic axis)
+  Vec3 shift_of(std::size_t k) const { return shift.empty() ? Vec3{} : shift[k]; }
   std::vector<double> history;      // partner.size() * width
   std::vector<double> lambda;       // Perram-Wertheim warm start per pair
   std::vector<std::uint8_t> active; // pair was touching last step

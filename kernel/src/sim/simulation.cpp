@@ -57,8 +57,7 @@ void Simulation::insert_due() {
     // Random sequential insertion of non-overlapping bounding spheres.
     const std::uint64_t max_attempts = 200 * ins.count + 10000;
     std::uint64_t placed = 0, attempts = 0;
-    std::vector<Vec3> mine;
-    const std::size_t before = particles.size();
+    particles.reserve(particles.size() + ins.count);
     while (placed < ins.count) {
       if (++attempts > max_attempts)
         throw InputError("[insert." + ins.name + "]: the region holds only " + std::to_string(placed) + " of " +
@@ -87,7 +86,6 @@ void Simulation::insert_due() {
       particles.add(ins.type, x, q, v);
       ++placed;
     }
-    (void)before;
   }
 }
 
