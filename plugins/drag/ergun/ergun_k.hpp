@@ -15,7 +15,7 @@ struct Law {
   static constexpr const char* name = "ergun";
   static constexpr double re_max = 1e3;  // Re = rho d U / mu of Ergun's packed-bed data
   ErgunConstants constants;
-  TypeData prepare(const ParticleType& t) const { return {t.volume, t.d_v, t.sphericity}; }
+  TypeData prepare(const ParticleType& t) const { return {t.volume, t.d_v, law_sphericity(t)}; }
   double k(const TypeData& t, const ParticleState& p) const {
     return ergun_k(constants, p.gas.density, p.gas.viscosity, t.volume, t.d_v, t.phi, p.porosity,
                    p.slip_speed);

@@ -46,8 +46,8 @@ struct Law {
   StokesForm form = StokesForm::projected;
 
   TypeData prepare(const ParticleType& t) const {
-    return {t.d_v, t.a, t.b, t.c, t.sphericity, stokes_factor_isometric(t.sphericity),
-            newton_factor(t.sphericity), t.is_sphere};
+    const double phi = law_sphericity(t);
+    return {t.d_v, t.a, t.b, t.c, phi, stokes_factor_isometric(phi), newton_factor(phi), t.is_sphere};
   }
   double k(const TypeData& t, const ParticleState& p) const {
     double k1 = t.k1_iso;

@@ -1,6 +1,6 @@
 // Gidaspow (1994): Ergun (a = 150, b = 1.75, surface-volume diameter phi d_v)
 // below the switch porosity (0.8), Wen & Yu above. The switch is a step: K
-// jumps there (by a factor of ~1.5-2 at low Re); that is Gidaspow's model.
+// jumps there (Ergun/Wen-Yu = 1.03 to 3.7 for Re 5 to 1000); that is Gidaspow's model.
 #pragma once
 #include "drag_common/law_plugin.hpp"
 
@@ -11,7 +11,7 @@ struct Law {
   static constexpr const char* name = "gidaspow";
   static constexpr double re_max = 1e5;
   double switch_porosity = 0.8;
-  TypeData prepare(const ParticleType& t) const { return {t.volume, t.d_v, t.sphericity}; }
+  TypeData prepare(const ParticleType& t) const { return {t.volume, t.d_v, law_sphericity(t)}; }
   double k(const TypeData& t, const ParticleState& p) const {
     if (p.porosity < switch_porosity)
       return ergun_k(ErgunConstants{}, p.gas.density, p.gas.viscosity, t.volume, t.d_v, t.phi,

@@ -31,7 +31,7 @@ struct Law {
   struct TypeData { double d_v = 0; Coefficients coeff{}; };
   static constexpr const char* name = "haider-levenspiel";
   static constexpr double re_max = 2.6e5;
-  TypeData prepare(const ParticleType& t) const { return {t.d_v, coefficients(t.sphericity)}; }
+  TypeData prepare(const ParticleType& t) const { return {t.d_v, coefficients(law_sphericity(t))}; }
   double k(const TypeData& t, const ParticleState& p) const {
     return k_from_cd_re(cd_re(t.coeff, p.re), p.gas.viscosity, t.d_v, p.porosity,
                         di_felice_chi(p.re));

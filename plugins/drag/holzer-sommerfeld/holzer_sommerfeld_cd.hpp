@@ -35,7 +35,7 @@ struct Law {
   SecondTerm second = SecondTerm::paper;
 
   TypeData prepare(const ParticleType& t) const {
-    return {t.d_v, t.a, t.b, t.c, t.sphericity, 0.5 * shape::surface_area(t.a, t.b, t.c),
+    return {t.d_v, t.a, t.b, t.c, law_sphericity(t), 0.5 * shape::surface_area(t.a, t.b, t.c),
             0.25 * pi * t.d_v * t.d_v, t.is_sphere};
   }
   double k(const TypeData& t, const ParticleState& p) const {

@@ -63,6 +63,11 @@ struct ParticleState {
   GasProperties gas;
 };
 
+// Sphericity a law should use: exactly 1 for a sphere. Laws with
+// (-log10 phi)^0.2 or ^0.5743 have an infinite slope at phi = 1, so the
+// round-off of an exact area (1 - 1e-16) would otherwise show up at 1e-9..1e-3.
+inline double law_sphericity(const ParticleType& t) { return t.is_sphere ? 1.0 : t.sphericity; }
+
 // Unit slip direction in the body frame; the body x' axis when there is no
 // slip (K is then only used as the implicit coupling coefficient).
 inline Vec3 slip_direction_body(const ParticleState& p) {
