@@ -1,0 +1,46 @@
+// Pressure-correction equation of SIMPLEC on the MAC grid:
+//   sum_faces eps_f A_f d_f (p'_P - p'_N) = -(net outflow of u* + (eps^{n+1} - eps^n) V / dt),
+// p' = 0 at the outlet, no correction through walls and the inlet. The matrix
+// is symmetric positive definite with a fixed pattern, so the pattern is
+// analysed once and only the values change per outer iteration.
+// Solver choice: a sparse Cholesky (SimplicialLDLT, fill-reducing ordering)
+// up to `direct_limit` cells - on the seed's 10 x 1 x 30 grid one numeric
+// factorisation costs microseconds and solves exactly; above it, conjugate
+// gradients with an incomplete-Cholesky preconditioner, whose memory stays
+// proportional to the cells in 3-D where Cholesky fill grows fast.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "mac_grid.hpp"
+
+namespace ovoid::fluid {
+
+enum class PressureSolver { automatic, direct, iterative };
+
+class PressureCorrection {
+ public:
+  PressureCorrection();
+  ~PressureCorrection();
+  PressureCorrection(PressureCorrection&&) noexcept;
+  PressureCorrection& operator=(PressureCorrection&&) noexcept;
+
+  static constexpr std::size_t direct_limit = 20000;
+
+  void build(const MacGrid& grid, PressureSolver choice);
+  // Solves for p' (one per cell) from the face coefficients d and the cell
+  // imbalance (m^3/s); returns the solver's iterations (1 for the direct one).
+  // Throws ovoid::RunError if the solve fails.
+  int solve(const std::array<FaceField, 3>& faces, const std::vector<double>& imbalance,
+            double relative_tolerance, std::vector<double>& correction);
+  bool direct() const { return direct_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  bool direct_ = true;
+};
+
+}  // namespace ovoid::fluid

@@ -1,0 +1,88 @@
+// fvm on hand-made fixed beds (no particles: porosity and drag set here, S = 0).
+#include <gtest/gtest.h>
+
+#include "../common/fluid_test_support.hpp"
+#include "fvm_solver.hpp"
+
+namespace {
+using namespace ovoid;
+using namespace ovoid::fluid::test;
+using ovoid::fluid::FvmSolver;
+
+constexpr double d_v = 3.7e-3, phi = 0.764;  // seed Table 2 plastic particles
+const Vec3 box_lo{0, 0, 0}, box_hi{0.12, 0.033, 0.13};  // seed Table 2 slot, m
+
+double figure(const FluidSolver& s, const CellStore& c, const char* name) {
+  Figures f;
+  s.monitors(c, f);
+  return f.find(name)->value;
+}
+
+void run(FluidSolver& s, CellStore& c, int steps, double dt) {
+  s.initialise(fluid_context(), c);
+  for (int n = 0; n < steps; ++n) s.advance(fluid_context(n * dt), c, dt);
+}
+
+// Reference: Ergun (1952) -dp/dz times H, the solver seeing only beta =
+// eps^2 (-dp/dz)/U (see fluid_test_support.hpp). Tolerance 0.5 %: a missing
+// porosity on grad p (factor 1/eps = 2.5) or on u (factor eps) fails it.
+void expect_ergun_bed(const std::string& cells, double U, const std::string& model) {
+  const double eps = 0.4;
+  auto s = make_solver<FvmSolver>({{"cells", cells}, {"superficial_velocity", std::to_string(U)},
+                                   {"viscosity_model", model}});
+  CellStore c = make_cells(s->grid(), box_lo, box_hi);
+  for (std::size_t P = 0; P < c.size(); ++P) {
+    c.porosity[P] = eps;
+    c.drag_beta[P] = ergun_beta(U, eps, d_v, phi);
+  }
+  run(*s, c, 20, 1e-3);
+  const double expected = ergun_gradient(U, eps, d_v, phi) * box_hi.z;
+  EXPECT_NEAR(figure(*s, c, "pressure_drop"), expected, 5e-3 * expected)
+      << cells << ", U = " << U << ", " << model;
+  EXPECT_LT(figure(*s, c, "mass_balance_error"), 1e-5);
+  const std::size_t mid = c.index(c.nx / 2, c.ny / 2, c.nz / 2);
+  EXPECT_NEAR(c.gas_velocity[mid].z, U / eps, 5e-3 * U / eps);
+}
+
+TEST(FluidFvm, FixedBedPressureDropMatchesErgunInTheSlot) {
+  for (double U : {0.2, 0.6, 1.2}) expect_ergun_bed("10,1,30", U, "laminar");
+}
+TEST(FluidFvm, FixedBedPressureDropMatchesErgunIn3D) {
+  for (double U : {0.2, 1.2}) expect_ergun_bed("6,4,20", U, "laminar");
+}
+TEST(FluidFvm, FixedBedPressureDropMatchesErgunWithKEpsilon) {
+  expect_ergun_bed("10,1,30", 0.6, "k-epsilon");
+}
+
+// Reference: Ergun per layer, as for plug-flow: porosity 0.36 below z = H/2
+// and 0.48 above; slopes between cell centres of one layer equal Ergun's
+// -dp/dz plus the gas weight rho g (0.5 %). Within one cell of the interface
+// the gas also accelerates (rho eps u du/dz, absent from plug flow), so those
+// slopes are left out; the total drop still matches the two layers (0.5 %).
+TEST(FluidFvm, LayeredBedHasPiecewiseLinearPressure) {
+  const double U = 0.8, eps_low = 0.36, eps_high = 0.48;
+  auto s = make_solver<FvmSolver>({{"cells", "10,1,30"}, {"superficial_velocity", "0.8"},
+                                   {"viscosity_model", "laminar"}});
+  CellStore c = make_cells(s->grid(), box_lo, box_hi);
+  for (int k = 0; k < 30; ++k)
+    for (int i = 0; i < 10; ++i) {
+      const double eps = k < 15 ? eps_low : eps_high;
+      c.porosity[c.index(i, 0, k)] = eps;
+      c.drag_beta[c.index(i, 0, k)] = ergun_beta(U, eps, d_v, phi);
+    }
+  run(*s, c, 20, 1e-3);
+  const double dz = c.spacing.z;
+  for (int k = 0; k + 1 < 30; ++k) {
+    if (k >= 13 && k <= 16) continue;  // within one cell of the interface
+    const double eps = k < 15 ? eps_low : eps_high;
+    const double expected = ergun_gradient(U, eps, d_v, phi) + rho_air * g;
+    const double slope = (c.pressure[c.index(5, 0, k)] - c.pressure[c.index(5, 0, k + 1)]) / dz;
+    EXPECT_NEAR(slope, expected, 5e-3 * expected) << "k = " << k;
+    EXPECT_NEAR(-c.pressure_gradient[c.index(5, 0, k)].z, expected, 5e-3 * expected) << "k = " << k;
+  }
+  const double total = (ergun_gradient(U, eps_low, d_v, phi) + ergun_gradient(U, eps_high, d_v, phi)) *
+                       box_hi.z / 2;
+  EXPECT_NEAR(figure(*s, c, "pressure_drop"), total, 5e-3 * total);
+}
+
+}  // namespace
