@@ -36,7 +36,7 @@ struct ContactGeometry {
 ContactGeometry sphere_sphere(Vec3 ca, double ra, Vec3 cb, double rb);
 // General ellipsoids; lambda_guess warm-starts the 1-D search.
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B,
-                                    double lambda_guess = 0.5);
+                                    double lambda_guess = -1);
 // Ellipsoid against the plane {x : dot(x - plane_point, n) = 0}, n the unit
 // normal pointing out of the solid side, into the domain. Closed form.
 ContactGeometry ellipsoid_plane(const Ellipsoid& A, Vec3 plane_point, Vec3 plane_normal);

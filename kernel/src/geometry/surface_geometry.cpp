@@ -54,7 +54,7 @@ void principal_curvatures(const Ellipsoid& A, Vec3 surface_point, double& k1, do
   Vec3 t1, t2;
   detail::tangent_basis(nb, t1, t2);
   const detail::Sym3 shape{inv_semi2.x, 0, 0, inv_semi2.y, 0, inv_semi2.z};
-  const detail::Sym2 K = detail::curvature_tensor(shape, t1, t2, grad_norm);
+  const detail::Sym2 K = detail::curvature_tensor(shape, t1, t2, 1.0 / grad_norm);
   double e1 = 1, e2 = 0;
   eigen2(K, k1, k2, e1, e2);
   const Vec3 d1 = e1 * t1 + e2 * t2;

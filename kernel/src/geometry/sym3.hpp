@@ -51,16 +51,14 @@ inline Sym3 rotate_diagonal(const double R[9], double d0, double d1, double d2) 
   return {e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)};
 }
 
-// World-frame matrices of one ellipsoid: inv = R D^2 R^T (its support
-// function is sqrt(n^T inv n)) and shape = R D^-2 R^T (x inside iff
-// (x - c)^T shape (x - c) <= 1).
-struct EllipsoidMatrices {
-  Sym3 inv, shape;
-};
-
-inline EllipsoidMatrices ellipsoid_matrices(const Ellipsoid& e, const double R[9]) {
-  const double a2 = e.a * e.a, b2 = e.b * e.b, c2 = e.c * e.c;
-  return {rotate_diagonal(R, a2, b2, c2), rotate_diagonal(R, 1.0 / a2, 1.0 / b2, 1.0 / c2)};
+// World-frame matrices of one ellipsoid: R D^2 R^T (its support function is
+// sqrt(n^T M n)) and the shape matrix R D^-2 R^T (x inside iff
+// (x - c)^T S (x - c) <= 1). R is the ellipsoid's rotation matrix.
+inline Sym3 inverse_shape_matrix(const Ellipsoid& e, const double R[9]) {
+  return rotate_diagonal(R, e.a * e.a, e.b * e.b, e.c * e.c);
+}
+inline Sym3 shape_matrix(const Ellipsoid& e, const double R[9]) {
+  return rotate_diagonal(R, 1.0 / (e.a * e.a), 1.0 / (e.b * e.b), 1.0 / (e.c * e.c));
 }
 
 // Orthonormal tangent basis (t1, t2) of the unit normal n, with (t1, t2, n)
@@ -80,10 +78,11 @@ struct Sym2 {
 
 // Second fundamental form (curvature tensor, 1/m) of an ellipsoid surface in
 // the tangent basis (t1, t2): II(u, v) = u^T S v / |S x| for the surface
-// point x (relative to the centre) of the shape matrix S. grad_norm = |S x|.
-inline Sym2 curvature_tensor(const Sym3& shape, Vec3 t1, Vec3 t2, double grad_norm) {
+// point x (relative to the centre) of the shape matrix S.
+// inv_grad_norm = 1 / |S x| (at a support point along n: h(n), in m).
+inline Sym2 curvature_tensor(const Sym3& shape, Vec3 t1, Vec3 t2, double inv_grad_norm) {
   const Vec3 s1 = mul(shape, t1), s2 = mul(shape, t2);
-  const double k = 1.0 / grad_norm;
+  const double k = inv_grad_norm;
   return {k * dot(t1, s1), k * dot(t1, s2), k * dot(t2, s2)};
 }
 
