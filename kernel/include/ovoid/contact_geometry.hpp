@@ -1,13 +1,30 @@
 // Contact geometry of ellipsoids, spheres and planes: pure geometry, shared by
 // the kernel's contact phase, the tests and any plugin that wants it.
+// Full description and accuracy figures: docs/contact-geometry.md.
 //
-// Ellipsoid-ellipsoid: Perram-Wertheim contact function
+// Ellipsoid-ellipsoid (geometric potential idea of Lin & Ng 1995, as in the
+// seed; contact function of Perram & Wertheim 1985):
 //   F(lambda) = lambda (1 - lambda) r^T [ (1-lambda) A^-1 + lambda B^-1 ]^-1 r,
-// maximised over lambda in [0, 1] (a 1-D bracketed maximum that always
-// converges); the ellipsoids overlap iff max F < 1. The normal comes from the
-// touching point of the scaled ellipsoids; the "deepest" points C_i, C_j (seed,
-// Lin & Ng 1995) are the support points of each body along that normal, the
-// contact point is their midpoint and the overlap their distance along n.
+// r = r_B - r_A, A and B the shape matrices (x inside A iff
+// (x - r_A)^T A (x - r_A) <= 1). F is concave; its maximum over [0, 1] is
+// found by Newton on F'(lambda) = 0 safeguarded by bisection (always
+// converges; at most 60 iterations). The ellipsoids overlap iff max F < 1;
+// sqrt(max F) is the factor by which both would have to be scaled about their
+// centres to just touch. Before the search: bounding spheres (largest
+// semi-axes), then separating axes (centre line and the six body axes, with
+// the ellipsoids' exact extents).
+// From lambda*: the scaled ellipsoids touch at x_c, where the normal is
+// n ~ A (x_c - r_A) ~ s = G^-1 r; the "deepest" points C_i, C_j are the
+// support points of A along +n and of B along -n; overlap
+// delta = (C_i - C_j).n = (r.n)(1/sqrt(F) - 1); contact point = midpoint.
+// This is the support-point (common-normal) approximation of the deepest
+// points: it agrees with the exact geometric-potential deepest points and the
+// penetration depth to second order in delta (see the doc for figures).
+// R* = 1 / (2 sqrt(A'B')) (Hertz), A', B' the eigenvalues of (K_A + K_B)/2,
+// K the curvature tensors of both surfaces at C_i, C_j in the common tangent
+// plane: A'+B' = (k1+k2+k1'+k2')/2 and B'-A' from the angle between the
+// principal directions, computed without angles as R* = 1/sqrt(det(K_A+K_B)).
+// Equal spheres: R/2; sphere on a plane: R.
 #pragma once
 #include "ovoid/vec3.hpp"
 
@@ -19,6 +36,9 @@ struct Ellipsoid {
   double a = 0, b = 0, c = 0;  // semi-axes along body x', y', z', m
 };
 
+// When touching is false only touching, lambda, contact_function, iterations
+// and converged are defined (a pair that reached the lambda search also gets
+// normal, overlap <= 0 and the deepest points; r_star stays 0).
 struct ContactGeometry {
   bool touching = false;
   Vec3 normal;          // unit, from body A towards body B (for a plane: into the plane)
@@ -27,24 +47,38 @@ struct ContactGeometry {
   Vec3 deepest_a, deepest_b;  // C_i, C_j, m
   double r_star = 0;    // effective radius R* = 1 / (2 sqrt(A' B')), m (Hertz)
   double lambda = 0.5;  // Perram-Wertheim maximiser (warm start for the next step)
-  double contact_function = 0;  // max F; < 1 means overlap
-  int iterations = 0;
-  bool converged = true;
+  // max F; < 1 means overlap. For a pair rejected before the search, a lower
+  // bound (>= 1 when the separating-axis test rejected it).
+  double contact_function = 0;
+  int iterations = 0;     // evaluations of F in the lambda search (0: not searched)
+  bool converged = true;  // false: the iteration cap was hit (geometry still finite)
 };
 
-// Spheres: closed form. ra, rb radii (m).
+// Spheres: closed form. ra, rb radii (m). R* = ra rb / (ra + rb); lambda =
+// ra / (ra + rb). Coincident centres: normal +z. All fields always filled.
 ContactGeometry sphere_sphere(Vec3 ca, double ra, Vec3 cb, double rb);
-// General ellipsoids; lambda_guess warm-starts the 1-D search.
+// General ellipsoids. lambda_guess warm-starts the 1-D search: pass the
+// previous step's lambda of this pair; a value outside (0, 1) (the default,
+// also NaN or a zeroed history) starts from h_A/(h_A + h_B), the supports
+// along the centre line (exact for spheres). Coincident centres (closer than
+// 1e-12 of the summed largest semi-axes): normal along A's shortest axis.
+// Never NaN for positive semi-axes and unit quaternions.
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B,
                                     double lambda_guess = -1);
 // Ellipsoid against the plane {x : dot(x - plane_point, n) = 0}, n the unit
-// normal pointing out of the solid side, into the domain. Closed form.
+// normal pointing out of the solid side, into the domain. Closed form: C_i the
+// support point along -n, C_j its projection on the plane, point = midpoint,
+// overlap = depth of C_i (< 0: gap), R* = 1/sqrt(k1 k2) at C_i = abc / h(n)^2.
+// All fields always filled; lambda = 0; contact_function = (height / h(n))^2.
 ContactGeometry ellipsoid_plane(const Ellipsoid& A, Vec3 plane_point, Vec3 plane_normal);
 
-// Support point: the point of the ellipsoid surface farthest along unit dir d.
+// Support point: the point of the ellipsoid surface farthest along dir d
+// (need not be unit): centre + R D^2 R^T d / sqrt(d^T R D^2 R^T d).
 Vec3 support_point(const Ellipsoid& A, Vec3 d);
-// Principal curvatures (1/m) of the surface at a surface point, and their
-// directions (world frame, unit, tangent).
+// Principal curvatures k1 >= k2 (1/m) of the surface at a surface point (a
+// point off the surface is first projected radially onto it), and their
+// directions (world frame, unit, tangent): eigen-pairs of the second
+// fundamental form u^T S v / |S x| in the tangent plane.
 void principal_curvatures(const Ellipsoid& A, Vec3 surface_point, double& k1, double& k2,
                           Vec3& dir1, Vec3& dir2);
 
