@@ -70,11 +70,13 @@ inline void store_history(double* history, Vec3 d) {
 }
 
 // Caps |d| at max_length (slip); returns true when it was capped. The unit
-// direction is returned in `direction` (zero for a zero displacement).
-inline bool cap_length(Vec3& d, double max_length, Vec3& direction) {
-  const double length = norm(d);
+// direction (zero for a zero displacement) and the length after capping are
+// returned too.
+inline bool cap_length(Vec3& d, double max_length, Vec3& direction, double& length) {
+  length = norm(d);
   direction = length > 0 ? d / length : Vec3{};
   if (length < max_length) return false;
+  length = max_length;
   d = max_length * direction;
   return true;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ovoid/errors.hpp"
 #include "ovoid/particles.hpp"
 
 namespace ovoid::contact {
@@ -51,6 +52,7 @@ inline void check_material(const ParticleType& t) {
   if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5)) bad("poisson_ratio", m.poisson_ratio, "in (-1, 0.5)");
   if (!(m.friction >= 0)) bad("friction", m.friction, ">= 0");
   if (!(m.rolling_friction >= 0)) bad("rolling_friction (m)", m.rolling_friction, ">= 0");
+  if (!(m.restitution >= 0 && m.restitution <= 1)) bad("restitution", m.restitution, "in [0, 1]");
 }
 
 // Constants every ovoid contact law shares for one pair of types (or a type
@@ -124,6 +126,18 @@ class PairTable {
   std::vector<Pair> pairs_, walls_;
   std::size_t n_ = 0;
 };
+
+// Refreshes a model's table for the store of this call; a material the law
+// cannot use becomes an InputError that names the model, type and value.
+template <class Table, class Make>
+void refresh_table(const char* model, const ParticleStore* store, Table& table, Make&& make) {
+  if (!store) throw RunError(std::string(model) + ": compute() called without a particle store");
+  try {
+    table.refresh(*store, make);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(model) + ": " + e.what());
+  }
+}
 
 // Calls f(type_a, type_b, wall) for every unordered pair of types and every
 // type against a wall (then type_b is type_a): for time-step estimates.

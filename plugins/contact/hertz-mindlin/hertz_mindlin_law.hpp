@@ -41,11 +41,12 @@ inline Vec3 tangential_force(const HertzPair& c, const ContactKinematics& k, dou
   }
   Vec3 d = advance_tangential_displacement(history, k.normal, k.slip, dt);
   Vec3 dir;
-  const bool sliding = cap_length(d, max_displacement, dir);
+  double length = 0;
+  const bool sliding = cap_length(d, max_displacement, dir, length);
   store_history(history, d);
   const double coulomb = c.base.friction * f_cn;
   if (sliding) return (-coulomb) * dir;
-  const double s = 1 - norm(d) / max_displacement;  // 1 - delta_t/delta_t,max in (0, 1]
+  const double s = 1 - length / max_displacement;  // 1 - delta_t/delta_t,max in (0, 1]
   const double root = std::sqrt(s);
   const double elastic = coulomb * (1 - s * root);
   const double eta_t = c.tangential_damping *

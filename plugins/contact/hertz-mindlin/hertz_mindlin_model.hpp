@@ -14,7 +14,6 @@
 #include "contact_pairs.hpp"
 #include "hertz_mindlin_law.hpp"
 #include "ovoid/contact.hpp"
-#include "ovoid/errors.hpp"
 #include "ovoid/params.hpp"
 
 namespace ovoid::contact::hertz {
@@ -45,14 +44,10 @@ class HertzMindlin final : public ContactModel {
   int history_width() const override { return 3; }
 
   void compute(const ContactContext& ctx, const ContactBatch& b) override {
-    if (!ctx.particles) throw RunError("hertz-mindlin: compute() called without a particle store");
-    try {
-      table_.refresh(*ctx.particles, [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
-        return make_pair_constants(i, j, wall);
-      });
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("hertz-mindlin: ") + e.what());
-    }
+    refresh_table("hertz-mindlin", ctx.particles, table_,
+                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
+                    return make_pair_constants(i, j, wall);
+                  });
     compute_batch(ctx, b, table_, history_width(),
                   [](const HertzPair& c, const ContactKinematics& k, double* h, double dt) {
                     return force(c, k, h, dt);

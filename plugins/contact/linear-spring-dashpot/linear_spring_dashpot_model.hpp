@@ -1,0 +1,95 @@
+// The linear-spring-dashpot contact model: k_n and k_t springs, dashpots from
+// each type pair's restitution, Coulomb friction and rolling friction. Per
+// type-pair constants are made once, on the first compute() that sees the
+// particle types.
+#pragma once
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "contact_common.hpp"
+#include "contact_pairs.hpp"
+#include "linear_spring_dashpot_law.hpp"
+#include "ovoid/contact.hpp"
+#include "ovoid/params.hpp"
+
+namespace ovoid::contact::linear {
+
+class LinearSpringDashpot final : public ContactModel {
+ public:
+  static void declare(ParamSpecs& s) {
+    s.push_back(real("normal_stiffness", "", "N/m", "k_n: normal spring, F_n = k_n delta_n")
+                    .positive()
+                    .required());
+    s.push_back(real("tangential_stiffness", "auto", "N/m",
+                     "k_t: tangential spring; auto: 2/7 k_n (equal normal and tangential "
+                     "periods for a sphere)")
+                    .positive()
+                    .allow_auto());
+  }
+
+  LinearSpringDashpot(const ParamSet& p, const PluginContext&)
+      : normal_stiffness_(p.real("normal_stiffness")),
+        tangential_stiffness_(p.is_auto("tangential_stiffness") ? 2.0 / 7.0 * normal_stiffness_
+                                                                 : p.real("tangential_stiffness")) {
+    check_stiffness("normal_stiffness", normal_stiffness_);
+    check_stiffness("tangential_stiffness", tangential_stiffness_);
+  }
+
+  int history_width() const override { return 3; }
+
+  void compute(const ContactContext& ctx, const ContactBatch& b) override {
+    refresh_table("linear-spring-dashpot", ctx.particles, table_,
+                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
+                    return make_pair(mix_pair(i, j, wall), normal_stiffness_, tangential_stiffness_);
+                  });
+    compute_batch(ctx, b, table_, history_width(),
+                  [](const LinearPair& c, const ContactKinematics& k, double* h, double dt) {
+                    return force(c, k, h, dt);
+                  });
+  }
+
+  // Undamped contact time pi / sqrt(k_n / m_ij) of the lightest pair (walls:
+  // m_ij = m_i); independent of the impact speed. recommended = t_c / 10,
+  // hard_limit = t_c / 3 (omega dt = 1.05, inside Verlet's stability bound 2).
+  TimeStepLimit time_step_limit(const ParticleStore& store, double impact_speed) const override {
+    if (!(impact_speed > 0) || !std::isfinite(impact_speed))
+      throw std::invalid_argument("linear-spring-dashpot: impact speed " + std::to_string(impact_speed) +
+                                  " m/s is not accepted; it must be a finite number > 0");
+    double t_c = std::numeric_limits<double>::infinity();
+    std::string which = "no particle types";
+    for_each_type_pair(store, [&](const ParticleType& a, const ParticleType& b, bool wall) {
+      check_material(a);
+      check_material(b);
+      const double t = contact_time(normal_stiffness_, mix_pair(type_material(a), type_material(b), wall).effective_mass);
+      if (t < t_c) {
+        t_c = t;
+        which = a.name + "-" + (wall ? "wall" : b.name);
+      }
+    });
+    TimeStepLimit limit;
+    limit.recommended = t_c / 10;
+    limit.hard_limit = t_c / 3;
+    std::ostringstream o;
+    o.precision(4);
+    o << "linear contact time / 10: t_c = " << t_c << " s (" << which << ", k_n = " << normal_stiffness_
+      << " N/m)";
+    limit.reason = o.str();
+    return limit;
+  }
+
+ private:
+  static void check_stiffness(const char* name, double v) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("linear-spring-dashpot: ") + name + " = " +
+                                  std::to_string(v) + " N/m is not accepted; it must be a finite number > 0");
+  }
+
+  double normal_stiffness_;
+  double tangential_stiffness_;
+  PairTable<LinearPair> table_;
+};
+
+}  // namespace ovoid::contact::linear
