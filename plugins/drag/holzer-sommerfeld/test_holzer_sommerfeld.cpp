@@ -8,6 +8,7 @@
 #include "drag_common/single_particle.hpp"
 #include "drag_common/standard_curve.hpp"
 #include "holzer_sommerfeld_cd.hpp"
+#include "ovoid_testing.hpp"
 
 namespace {
 
@@ -99,6 +100,20 @@ TEST(HolzerSommerfeld, FiniteAtZeroSlip) {
   const double par = disc.section() / (0.5 * disc.area() - pi * disc.a * disc.q);
   const double cd_re0 = 8 / std::sqrt(par) + 16 / std::sqrt(disc.phi());
   EXPECT_NEAR(p.k(law, 0.0, 0, 1.0, air) / (0.125 * pi * cd_re0 * air.viscosity * disc.dv()), 1.0, 1e-10);
+}
+
+TEST(HolzerSommerfeld, LoadsByNameWithItsParameters) {
+  // The built plugin, loaded by name like a run file does, gives the same C_D
+  // as the law compiled into this test (seed second term, edge-on disc, Re = 1);
+  // tolerance 1e-14.
+  auto plugin = ovoid::testing::make_plugin<DragLaw>("drag", "holzer-sommerfeld", {{"second_term", "seed"}});
+  ASSERT_NE(plugin, nullptr);
+  holzer_sommerfeld::Law seed_law;
+  seed_law.second = holzer_sommerfeld::SecondTerm::seed;
+  LawPlugin<holzer_sommerfeld::Law> local(seed_law, {0.3, 1.0});
+  const Disc disc;
+  SingleParticle p(disc.a, disc.q, disc.q);
+  EXPECT_NEAR(p.cd(*plugin, 1.0, pi / 2, 1.0, air) / p.cd(local, 1.0, pi / 2, 1.0, air), 1.0, 1e-14);
 }
 
 }  // namespace
