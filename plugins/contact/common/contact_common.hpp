@@ -32,7 +32,7 @@ inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& 
   ContactKinematics c;
   const std::uint32_t i = b.i[k];
   c.normal = b.normal[k];
-  c.overlap = b.overlap[k];
+  c.overlap = std::max(b.overlap[k], 0.0);  // a pair reported apart gets no force
   c.r_star = b.r_star[k];
   c.arm_i = b.contact_point[k] - p.position[i];
   Vec3 g = p.velocity[i] + cross(p.angular_velocity[i], c.arm_i);

@@ -154,6 +154,42 @@ TEST(HertzMindlinTangential, RollingFrictionNeverReversesSpin) {
   EXPECT_LT(norm(after), 1e-12);  // the limit stops it exactly
 }
 
+TEST(HertzMindlinTangential, ObliqueSpinningImpactOnlyDissipates) {
+  // Reference: energy balance. An elastic (e = 1) sphere with mu_s = 0.3 hits
+  // the floor at 45 degrees with backspin; friction may only remove kinetic
+  // energy (translation + rotation), never add it: KE_after <= KE_before
+  // (round-off margin 1e-9), and some is removed (sliding happened).
+  const double r = 1.85e-3;
+  ParticleStore s;
+  s.types = {sphere_type("p", r, 950, seed_material(1.0))};
+  s.add(0, {0, 0, r}, {}, {0.5, 0, -0.5}, {0, -400, 0});
+  const double m = s.types[0].mass, inertia = s.types[0].inertia.x;
+  auto energy = [&] {
+    return 0.5 * m * norm2(s.velocity[0]) + 0.5 * inertia * norm2(s.angular_velocity[0]);
+  };
+  const double before = energy(), dt = 1e-8;
+  auto model = make_model();
+  OneContact c;
+  c.j = 0;
+  for (int n = 0; n < 200000; ++n) {  // velocity Verlet, spin by explicit halves
+    auto kick = [&] {
+      if (!c.from_floor(s)) { c.force = c.torque_i = {}; return; }
+      model.compute({&s, dt}, c.batch(true));
+    };
+    kick();
+    s.velocity[0] += 0.5 * dt / m * c.force;
+    s.angular_velocity[0] += 0.5 * dt / inertia * c.torque_i;
+    s.position[0] += dt * s.velocity[0];
+    kick();
+    s.velocity[0] += 0.5 * dt / m * c.force;
+    s.angular_velocity[0] += 0.5 * dt / inertia * c.torque_i;
+    if (c.overlap <= 0 && s.velocity[0].z > 0) break;
+  }
+  EXPECT_GT(s.velocity[0].z, 0);  // it rebounded
+  EXPECT_LE(energy(), before * (1 + 1e-9));
+  EXPECT_LT(energy(), 0.999 * before);
+}
+
 TEST(HertzMindlinTangential, TimeStepLimitForSeedEllipsoids) {
   // Independent computation of the seed case (Table 2): 1.682 x 5.5 x 5.5 mm,
   // rho = 950, E = 1e7 Pa, nu = 0.3, v = 1 m/s. R* from the largest radius of
