@@ -9,7 +9,7 @@
 namespace ovoid::fluid {
 
 namespace {
-constexpr double C_mu = 0.09, C1 = 1.44, C2 = 1.92, sigma_k = 1.0, sigma_e = 1.3;
+constexpr double C_mu = 0.09, C1 = 1.44, C2 = 1.92, C3 = 1.2, sigma_k = 1.0, sigma_e = 1.3;
 constexpr double kappa = 0.41, E_wall = 9.793, y_plus_laminar = 11.225;
 constexpr double k_floor = 1e-12, e_floor = 1e-14;  // keep mu_t finite in quiescent gas
 using Ijk = std::array<int, 3>;
@@ -65,7 +65,9 @@ void KEpsilon::find_walls(const MacGrid& g) {
 }
 
 void KEpsilon::initialise(const MacGrid& g, const CellStore& cells, const FluidContext& ctx, double U) {
-  if (length_ == 0) length_ = 0.07 * (cells.hi.x - cells.lo.x);
+  max_length_ = cells.hi.x - cells.lo.x;
+  if (!g.slot) max_length_ = std::min(max_length_, cells.hi.y - cells.lo.y);
+  if (length_ == 0) length_ = 0.07 * max_length_;
   const std::size_t n = g.cells();
   const Inlet in = inlet_values(U / cells.porosity[0]);
   k_.assign(n, in.k);
@@ -81,7 +83,7 @@ void KEpsilon::initialise(const MacGrid& g, const CellStore& cells, const FluidC
   update_viscosity(ctx);
 }
 
-// G = mu_t 2 S:S from central differences of the cell-centre velocity
+// G = mu_t 2 S_d:S_d from central differences of the cell-centre velocity
 // (one-sided at the domain edges; wall cells are overwritten by the wall law).
 void KEpsilon::production(const MacGrid& g, const CellStore& cells) {
   for (int k = 0; k < g.n[2]; ++k)
@@ -98,9 +100,16 @@ void KEpsilon::production(const MacGrid& g, const CellStore& cells) {
           const double span = (has_lo && has_hi ? 2.0 : 1.0) * g.h[b];
           for (int a = 0; a < 3; ++a) grad[a][b] = (uh[a] - ul[a]) / span;
         }
+        // Deviatoric strain only: the interstitial velocity is not
+        // divergence-free where the porosity varies, and that dilatation is
+        // flow through pores, not a source of turbulence.
+        const double div = (grad[0][0] + grad[1][1] + grad[2][2]) / 3.0;
         double ss = 0;
         for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) ss += grad[a][b] * (grad[a][b] + grad[b][a]);
+          for (int b = 0; b < 3; ++b) {
+            const double s_ab = 0.5 * (grad[a][b] + grad[b][a]) - (a == b ? div : 0.0);
+            ss += 2.0 * s_ab * s_ab;
+          }
         const std::size_t P = g.cell(c);
         G_[P] = mu_t_[P] * ss;
       }
@@ -122,9 +131,23 @@ void KEpsilon::wall_treatment(const CellStore& cells, const FluidContext& ctx) {
       const double tau_w = mu_wall_[P] * u_tan / y;
       G_[P] = tau_w * u_tau / (kappa * y);
     }
-    e_[P] = std::max(u_tau * u_tau * u_tau / (kappa * y), e_floor);
     fixed_e_[P] = 1;
   }
+  wall_dissipation();
+}
+
+// Wall cells: e from the log-law equilibrium, e = C_mu^(3/4) k^(3/2) / (kappa y);
+// set again after k is solved so mu_t of a wall cell never sees a stale e.
+void KEpsilon::wall_dissipation() {
+  for (std::size_t P = 0; P < k_.size(); ++P)
+    if (fixed_e_[P])
+      e_[P] = std::max(std::pow(C_mu, 0.75) * std::pow(k_[P], 1.5) / (kappa * wall_distance_[P]), e_floor);
+}
+
+// Eddies cannot be larger than the domain: e >= C_mu^(3/4) k^(3/2) / l_max.
+void KEpsilon::limit_length_scale() {
+  for (std::size_t P = 0; P < k_.size(); ++P)
+    e_[P] = std::max(e_[P], std::pow(C_mu, 0.75) * std::pow(k_[P], 1.5) / max_length_);
 }
 
 void KEpsilon::solve(const MacGrid& g, const std::array<FaceField, 3>& faces, const CellStore& cells,
@@ -141,12 +164,15 @@ void KEpsilon::solve(const MacGrid& g, const std::array<FaceField, 3>& faces, co
         const double V = g.volume, aP0 = rho * eps_old[P] * V / dt;
         const double ratio = e_[P] / k_[P];
         double aP = aP0, b = aP0 * phi[P];
+        // Drag damping by particles that do not follow the gas fluctuations:
+        // -2 beta k in k and -C3 (e/k) 2 beta k in e (Elghobashi & Abou-Arab 1983).
+        const double damping = 2.0 * cells.drag_beta[P] * V;
         if (dissipation_equation) {
           b += cells.porosity[P] * C1 * ratio * G_[P] * V;
-          aP += cells.porosity[P] * C2 * rho * ratio * V;
+          aP += cells.porosity[P] * C2 * rho * ratio * V + C3 * damping;
         } else {
           b += cells.porosity[P] * G_[P] * V;
-          aP += cells.porosity[P] * rho * ratio * V;  // dissipation implicit in k
+          aP += cells.porosity[P] * rho * ratio * V + damping;  // dissipation implicit in k
         }
         for (int d = 0; d < 3; ++d) {
           a_[P][2 * d] = a_[P][2 * d + 1] = 0;
@@ -204,7 +230,9 @@ void KEpsilon::advance(const MacGrid& g, const std::array<FaceField, 3>& faces, 
   production(g, cells);
   wall_treatment(cells, ctx);
   solve(g, faces, cells, ctx, eps_old, dt, in.k, false, k_);
+  wall_dissipation();
   solve(g, faces, cells, ctx, eps_old, dt, in.e, true, e_);
+  limit_length_scale();
   update_viscosity(ctx);
 }
 
