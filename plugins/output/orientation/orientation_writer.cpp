@@ -1,6 +1,7 @@
 #include "orientation_writer.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "orientation_svg.hpp"
@@ -73,12 +74,14 @@ std::string OrientationWriter::csv() const {
 }
 
 std::string OrientationWriter::caption() const {
-  const auto ev = stats_.q_eigenvalues();
+  char figures[96];  // a caption reads best with a few significant digits
+  std::snprintf(figures, sizeof figures, " (last t = %.6g s); bins of %g deg; ", last_time_,
+                stats_.bin_degrees());
+  char order[32];
+  std::snprintf(order, sizeof order, "; S = %.4f", stats_.q_eigenvalues()[0]);
   return "axis a of " + std::to_string(stats_.samples()) + " particle samples over " +
-         std::to_string(frames_) + (frames_ == 1 ? " frame" : " frames") + " (last t = " +
-         number_text(last_time_) + " s); bins of " + number_text(stats_.bin_degrees()) +
-         " deg; a and -a are one orientation, drawn at alpha and alpha + 180; S = " +
-         number_text(std::round(ev[0] * 1e4) / 1e4);
+         std::to_string(frames_) + (frames_ == 1 ? " frame" : " frames") + figures +
+         "a and -a are one orientation, drawn at alpha and alpha + 180" + order;
 }
 
 void OrientationWriter::save() const {
