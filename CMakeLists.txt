@@ -57,6 +57,13 @@ if(OVOID_TESTS)
   add_subdirectory(tests)
 endif()
 
+# Benchmarks: executables that print figures (never timed tests).
+file(GLOB OVOID_BENCH_DIRS "${PROJECT_SOURCE_DIR}/bench/*/CMakeLists.txt")
+foreach(listfile IN LISTS OVOID_BENCH_DIRS)
+  get_filename_component(dir "${listfile}" DIRECTORY)
+  add_subdirectory("${dir}")
+endforeach()
+
 # CMake package for out-of-tree plugins: find_package(ovoid) + ovoid_add_plugin().
 include(CMakePackageConfigHelpers)
 set(OVOID_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/ovoid")

@@ -7,6 +7,8 @@ function(ovoid_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;LIBRARIES;PLUGINS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ovoid_kernel ovoid_test_support GTest::gtest_main ${ARG_LIBRARIES})
+  # tests may look at kernel internals (kernel/src); plugins may not
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   foreach(p IN LISTS ARG_PLUGINS)
     add_dependencies(${name} ovoid_plugin_${p})

@@ -19,6 +19,7 @@ file(GLOB OVOID_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/c
 add_executable(ovoid_cli ${OVOID_CLI_SOURCES})
 set_target_properties(ovoid_cli PROPERTIES OUTPUT_NAME ovoid)
 target_include_directories(ovoid_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(ovoid_cli PRIVATE OVOID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ovoid_cli PRIVATE ovoid_kernel Boost::filesystem Boost::program_options nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)
 # bin/ovoid finds lib/libovoid.so in the build tree and in an install.

@@ -23,7 +23,7 @@ std::string refusal(const std::string& name) {
 }  // namespace
 
 TEST(Plugins, BuildPluginFolderIsFoundByName) {
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   const PluginEntry& e = r.require("contact", "hertz-mindlin", "test");
   EXPECT_EQ(e.kind, "contact");
   EXPECT_NE(e.file.find("ovoid-hertz-mindlin.so"), std::string::npos);
@@ -55,7 +55,7 @@ TEST(Plugins, TextFileNamedLikeAPluginIsRefused) {
 }
 
 TEST(Plugins, LoadAllListsGoodOnesAndRefusesBadOnes) {
-  PluginRegistry r({bad_dir(), testing::plugin_dir()});
+  PluginRegistry r({bad_dir(), ovoid::testing::plugin_dir()});
   r.load_all();
   EXPECT_EQ(r.problems().size(), 4u);
   bool found = false;
@@ -64,7 +64,7 @@ TEST(Plugins, LoadAllListsGoodOnesAndRefusesBadOnes) {
 }
 
 TEST(Plugins, MisspeltNameGetsTheNearestSuggested) {
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   try {
     r.require("contact", "hertz-mindlun", "run.ini [contact] model");
     FAIL() << "expected an InputError";
@@ -76,7 +76,7 @@ TEST(Plugins, MisspeltNameGetsTheNearestSuggested) {
 }
 
 TEST(Plugins, WrongKindIsNamed) {
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   try {
     r.require("drag", "hertz-mindlin", "run.ini [drag] model");
     FAIL() << "expected an InputError";
@@ -86,7 +86,7 @@ TEST(Plugins, WrongKindIsNamed) {
 }
 
 TEST(Plugins, CreatedObjectHasTheInterfaceOfItsKind) {
-  auto m = testing::make_plugin<ContactModel>("contact", "hertz-mindlin");
+  auto m = ovoid::testing::make_plugin<ContactModel>("contact", "hertz-mindlin");
   ASSERT_TRUE(m);
   EXPECT_GE(m->history_width(), 3);
 }

@@ -27,11 +27,11 @@ model = hertz-mindlin
 )";
 
 std::string file_with(const std::string& text) {
-  return testing::write_file(testing::temp_dir("runfile") + "/scene.ini", text);
+  return ovoid::testing::write_file(ovoid::testing::temp_dir("runfile") + "/scene.ini", text);
 }
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   try {
     const RawRunFile f = read_run_file(file_with(text), sets);
     Simulation::build(f, r, RunOptions{});
@@ -96,7 +96,7 @@ TEST(RunFile, SetOverridesAndIsValidatedTheSameWay) {
   EXPECT_NE(e.find("[run] dt (from --set) = -1"), std::string::npos) << e;
   const std::string typo = error_of(kGood, {"run.dtt=1e-6"});
   EXPECT_NE(typo.find("did you mean 'dt'"), std::string::npos) << typo;
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   const RawRunFile f = read_run_file(file_with(kGood), {"run.dt=2e-6"});
   EXPECT_DOUBLE_EQ(Simulation::build(f, r, RunOptions{})->dt, 2e-6);
 }
@@ -119,7 +119,7 @@ TEST(RunFile, DtAboveTheContactLimitIsRefused) {
 }
 
 TEST(RunFile, AutoDtComesFromTheContactModel) {
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   const RawRunFile f = read_run_file(file_with(replace(kGood, "dt = 1e-5", "dt = auto")), {});
   auto sim = Simulation::build(f, r, RunOptions{});
   EXPECT_GT(sim->dt, 0);
@@ -129,7 +129,7 @@ TEST(RunFile, AutoDtComesFromTheContactModel) {
 TEST(RunFile, InsertionRegionTooSmallForTheCount) {
   const std::string text = replace(kGood, "[particle.one]\ntype = glass\nposition = 0.025,0.025,0.01\n",
                                    "[insert.pour]\ntype = glass\ncount = 5000\nregion_lo = 0,0,0\nregion_hi = 0.05,0.05,0.05\n");
-  PluginRegistry r({testing::plugin_dir()});
+  PluginRegistry r({ovoid::testing::plugin_dir()});
   const RawRunFile f = read_run_file(file_with(text), {});
   auto sim = Simulation::build(f, r, RunOptions{});
   try {

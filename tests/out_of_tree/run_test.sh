@@ -12,11 +12,15 @@ cmake -S "$src_dir/tests/out_of_tree/stokes" -B "$work/build" -DCMAKE_PREFIX_PAT
       -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" >/dev/null
 ovoid="$work/prefix/bin/ovoid"
+# (outputs captured first: grep -q closing a pipe early would fail it under pipefail)
 # the installed ovoid finds its own plugins without flags
-"$ovoid" plugins | grep -q "hertz-mindlin"
+listing=$("$ovoid" plugins)
+grep -q "hertz-mindlin" <<<"$listing"
 # and the third-party plugin by name
-"$ovoid" describe stokes --plugin-path "$work/build" | grep -q "factor"
-OVOID_PLUGIN_PATH="$work/build" "$ovoid" plugins --json | grep -q '"name": "stokes"'
+description=$("$ovoid" describe stokes --plugin-path "$work/build")
+grep -q "factor" <<<"$description"
+listing=$(OVOID_PLUGIN_PATH="$work/build" "$ovoid" plugins --json)
+grep -q '"name": "stokes"' <<<"$listing"
 # never from the current directory implicitly
 (cd "$work/build" && ! "$ovoid" describe stokes >/dev/null 2>&1)
 echo "out-of-tree plugin: built, found and described"

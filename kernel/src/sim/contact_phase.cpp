@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "ovoid/contact_geometry.hpp"
 
 namespace ovoid {
@@ -23,6 +25,17 @@ void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t wh
   normal.push_back(t.normal); point.push_back(t.point);
   overlap.push_back(t.overlap); r_star.push_back(t.r_star);
   history.insert(history.end(), hist, hist + width);
+}
+
+void ContactPhase::Batch::append(const Batch& o) {
+  i.insert(i.end(), o.i.begin(), o.i.end());
+  j.insert(j.end(), o.j.begin(), o.j.end());
+  slot.insert(slot.end(), o.slot.begin(), o.slot.end());
+  normal.insert(normal.end(), o.normal.begin(), o.normal.end());
+  point.insert(point.end(), o.point.begin(), o.point.end());
+  overlap.insert(overlap.end(), o.overlap.begin(), o.overlap.end());
+  r_star.insert(r_star.end(), o.r_star.begin(), o.r_star.end());
+  history.insert(history.end(), o.history.begin(), o.history.end());
 }
 
 ContactBatch ContactPhase::Batch::view(bool is_wall) {
@@ -54,11 +67,30 @@ geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shift) {
 double smallest_semi_axis(const ParticleType& t) { return std::min({t.a, t.b, t.c}); }
 }  // namespace
 
-void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
-  Batch& b = pair_batch_;
-  b.clear();
+namespace {
+// Perram-Wertheim: the bodies touch when both are scaled by mu = sqrt(F)
+// about their centres. Scaling grows an ellipsoid by at least (mu - 1) times
+// its smallest semi-axis in every direction, so the surfaces are at least
+// (mu - 1)(c_A + c_B) apart. Until the two particles have together travelled
+// (translation plus rotation sweep) that far, they cannot touch.
+void remember_gap(NeighbourList& nl, std::uint32_t k, const geometry::ContactGeometry& g, const ParticleType& ti,
+                  const ParticleType& tj, double travel) {
+  const double mu = std::sqrt(std::max(g.contact_function, 0.0));
+  nl.gap[k] = g.touching || mu <= 1 ? 0.0 : (mu - 1) * (smallest_semi_axis(ti) + smallest_semi_axis(tj));
+  nl.travel_at_gap[k] = travel;
+}
+}  // namespace
+
+void ContactPhase::update_travel(const ParticleStore& p, double dt) {
   const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  if (travel_.size() != n) travel_.assign(n, 0.0);  // a size change comes with a list rebuild
+  for (std::size_t i = 0; i < n; ++i)
+    travel_[i] += dt * (norm(p.velocity[i]) + norm(p.angular_velocity[i]) * p.types[p.type[i]].bounding_radius);
+}
+
+void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
+                              Batch& b, ContactStats& stats) {
+  for (std::size_t i = begin; i < end; ++i) {
     const ParticleType& ti = p.types[p.type[i]];
     for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
@@ -71,10 +103,14 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
       if (norm2(d) < reach * reach) {
         if (ti.is_sphere && tj.is_sphere) {
           g = geometry::sphere_sphere(p.position[i], ti.a, xj, tj.a);
+        } else if (nl.gap[k] > travel_[i] + travel_[j] - nl.travel_at_gap[k]) {
+          // Still apart: they cannot have closed the last proven gap yet.
+          g.touching = false;
         } else {
           g = geometry::ellipsoid_ellipsoid(body(p, i, {}), body(p, j, sh), nl.lambda[k]);
           nl.lambda[k] = g.lambda;
           if (!g.converged) ++stats.detection_failures;
+          remember_gap(nl, k, g, ti, tj, travel_[i] + travel_[j]);
         }
       }
       double* hist = nl.history.data() + static_cast<std::size_t>(k) * width_;
@@ -87,6 +123,31 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
       stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, ratio);
       b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
     }
+  }
+}
+
+void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
+  // Each thread detects over its own contiguous range of particles into its
+  // own batch; batches are joined in thread order, so the contact order (and
+  // the result) is the same for a given thread count.
+  const int threads = omp_get_max_threads();
+  if (static_cast<int>(per_thread_.size()) < threads) per_thread_.resize(threads);
+  std::vector<ContactStats> part(threads);
+  const std::size_t n = p.size();
+  #pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    Batch& b = per_thread_[t];
+    b.clear();
+    pair_range(p, nl, n * t / nt, n * (t + 1) / nt, b, part[t]);
+  }
+  Batch& all = pair_batch_;
+  all.clear();
+  for (int t = 0; t < threads; ++t) {
+    const Batch& b = per_thread_[t];
+    all.append(b);
+    stats.detection_failures += part[t].detection_failures;
+    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, part[t].max_overlap_ratio);
   }
 }
 
@@ -148,6 +209,7 @@ void ContactPhase::scatter(ParticleStore& p, const Batch& b, bool is_wall) {
 void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt,
                        ContactStats& stats) {
   stats.max_overlap_ratio = 0;
+  update_travel(p, dt);
   pairs(p, nl, stats);
   walls(p, box, stats);
   ContactContext ctx{&p, dt};

@@ -37,15 +37,21 @@ class ContactPhase {
     void clear();
     void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
              const double* hist);
+    void append(const Batch& other);
     ContactBatch view(bool is_wall);
   };
+  void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Batch& b,
+                  ContactStats& stats);
   void pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats);
+  void update_travel(const ParticleStore& p, double dt);
   void walls(ParticleStore& p, const Box& box, ContactStats& stats);
   void scatter(ParticleStore& p, const Batch& b, bool is_wall);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
   Batch pair_batch_, wall_batch_;
+  std::vector<Batch> per_thread_;
+  std::vector<double> travel_;  // path of each particle's surface since the start, m
 };
 
 }  // namespace ovoid

@@ -13,7 +13,7 @@ void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
   Quat r{c, 0, 0, 0};
   if (k == 0) r.x = s; else if (k == 1) r.y = s; else r.z = s;
   q = q * r;
-  const double ct = std::cos(theta), st = std::sin(theta);
+  const double ct = 1 - 2 * s * s, st = 2 * s * c;  // double-angle: no second sincos
   const int a = (k + 1) % 3, b = (k + 2) % 3;
   const double La = L[a], Lb = L[b];
   L[a] = ct * La + st * Lb;

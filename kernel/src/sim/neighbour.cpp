@@ -12,7 +12,8 @@ void NeighbourList::configure(double skin_, int history_width) {
 
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(first) + cap(partner) + cap(shift) + cap(history) + cap(lambda) + cap(active) +
+  return cap(first) + cap(partner) + cap(shift) + cap(history) + cap(lambda) + cap(active) + cap(gap) +
+         cap(travel_at_gap) +
          cap(reference_) + cap(cell_head_) + cap(cell_next_);
 }
 
@@ -116,8 +117,10 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   partner.shrink_to_fit();
   shift.shrink_to_fit();
   history.assign(partner.size() * width, 0.0);
-  lambda.assign(partner.size(), 0.5);
+  lambda.assign(partner.size(), -1.0);  // no warm start yet
   active.assign(partner.size(), 0);
+  gap.assign(partner.size(), 0.0);
+  travel_at_gap.assign(partner.size(), 0.0);
   if (!old.empty()) {
     for (std::size_t i = 0; i < n; ++i)
       for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
