@@ -1,12 +1,13 @@
 // Cost of one fvm fluid step on the seed's slot (10 x 1 x 30 cells, 120 x 33
 // x 130 mm, Table 2), with a porosity field that changes every step as a
 // fluidised bed's does. Prints microseconds per step; not a test.
-// Usage: bench_fluid_fvm [laminar|k-epsilon] [coupling interval] [steps]
+// Usage: bench_fluid_fvm [laminar|k-epsilon] [coupling interval] [steps] [key=value ...]
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include "../common/fluid_test_support.hpp"
@@ -19,8 +20,14 @@ int main(int argc, char** argv) {
   const int interval = argc > 2 ? std::atoi(argv[2]) : 50;
   const int steps = argc > 3 ? std::atoi(argv[3]) : 2000;
   const double dt = 3.696e-5 * interval, U = 1.2;  // seed DEM time step times the interval
-  auto s = make_solver<fluid::FvmSolver>({{"cells", "10,1,30"}, {"superficial_velocity", "1.2"},
-                                          {"viscosity_model", model}});
+  std::map<std::string, std::string> values{
+      {"cells", "10,1,30"}, {"superficial_velocity", "1.2"}, {"viscosity_model", model}};
+  for (int a = 4; a < argc; ++a) {  // further [fluid] settings, key=value
+    const std::string kv = argv[a];
+    const auto eq = kv.find('=');
+    if (eq != std::string::npos) values[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  auto s = make_solver<fluid::FvmSolver>(values);
   CellStore c = make_cells(s->grid(), {0, 0, 0}, {0.12, 0.033, 0.13});
   auto set_bed = [&](double t) {  // a bubbling-like porosity wave over a bed of 0.4-0.6
     for (int k = 0; k < 30; ++k)

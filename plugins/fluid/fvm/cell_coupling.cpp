@@ -16,18 +16,16 @@ Ijk above(Ijk c, int d) {
 }
 }  // namespace
 
-void load_faces(const MacGrid& g, const CellStore& cells, double density, Vec3 gravity,
+void load_faces(const CellStore& cells, double density, Vec3 gravity,
                 std::array<FaceField, 3>& faces) {
   for (int d = 0; d < 3; ++d) {
     FaceField& F = faces[d];
     for (std::size_t f = 0; f < F.u.size(); ++f) {
-      const Ijk ijk = g.face_ijk(d, f);
-      const Ijk lo = below(ijk, d);
       double eps = 0, beta_per_eps2 = 0, s_per_eps = 0;
       int count = 0;
-      for (const Ijk& c : {lo, ijk}) {
-        if (!g.inside(c)) continue;
-        const std::size_t i = g.cell(c);
+      for (std::ptrdiff_t c : {F.low_cell[f], F.up_cell[f]}) {
+        if (c < 0) continue;
+        const auto i = static_cast<std::size_t>(c);
         const double e = cells.porosity[i];
         eps += e;
         beta_per_eps2 += cells.drag_beta[i] / (e * e);

@@ -17,7 +17,7 @@ namespace ovoid::fluid {
 // S_f = eps_f mean(S/eps) + rho eps_f g. These weights make the face momentum
 // balance equal the sum of the two half-cell balances for flow through a
 // porosity step, so a layered bed's pressure drop is exact.
-void load_faces(const MacGrid& g, const CellStore& cells, double density, Vec3 gravity,
+void load_faces(const CellStore& cells, double density, Vec3 gravity,
                 std::array<FaceField, 3>& faces);
 // Inlet faces carry the interstitial velocity U / eps_face (superficial U).
 void set_inlet(const MacGrid& g, double superficial_velocity, FaceField& w);

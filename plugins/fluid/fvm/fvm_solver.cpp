@@ -19,18 +19,18 @@ void FvmSolver::declare(ParamSpecs& specs) {
   specs.push_back(choice("viscosity_model", "k-epsilon", {"laminar", "k-epsilon"},
                          "effective viscosity mu_e: gas viscosity, or plus the standard k-epsilon "
                          "turbulent viscosity (Launder-Spalding, wall functions)"));
-  specs.push_back(integer("iterations", "100", "maximum SIMPLEC outer iterations per fluid step")
+  specs.push_back(integer("iterations", "200", "maximum SIMPLEC outer iterations per fluid step")
                       .range(1, 100000));
-  specs.push_back(real("tolerance", "1e-5", "-",
+  specs.push_back(real("tolerance", "1e-4", "-",
                        "relative continuity residual of the momentum predictor that ends the outer "
                        "iterations (residual flow / inlet plus porosity-change flow)")
                       .positive().range(0, 0.1));
-  specs.push_back(real("relaxation_velocity", "0.8", "-", "under-relaxation of the momentum equations")
+  specs.push_back(real("relaxation_velocity", "0.7", "-", "under-relaxation of the momentum equations")
                       .positive().range(0, 1));
   specs.push_back(real("relaxation_pressure", "1.0", "-",
                        "under-relaxation of the pressure correction (SIMPLEC allows 1)")
                       .positive().range(0, 1));
-  specs.push_back(integer("momentum_sweeps", "2",
+  specs.push_back(integer("momentum_sweeps", "1",
                           "symmetric Gauss-Seidel sweeps of each momentum equation per outer iteration")
                       .range(1, 1000));
   specs.push_back(choice("convection", "hybrid", {"hybrid", "upwind"},
@@ -98,11 +98,7 @@ void FvmSolver::initialise(const FluidContext& ctx, CellStore& cells) {
   require_gas_properties(ctx.gas_density, ctx.gas_viscosity, "fvm");
   check_cells(cells);
   grid_ = MacGrid(cells);
-  for (int d = 0; d < 3; ++d) {
-    faces_[d].resize(grid_.faces(d));
-    for (std::size_t f = 0; f < faces_[d].u.size(); ++f)
-      faces_[d].fixed[f] = grid_.fixed(d, grid_.face_ijk(d, f)) ? 1 : 0;
-  }
+  for (int d = 0; d < 3; ++d) faces_[d].connect(grid_, d);
   momentum_.build(grid_);
   pressure_correction_.build(grid_, settings_.pressure_solver);
   const std::size_t n = grid_.cells();
@@ -116,7 +112,7 @@ void FvmSolver::initialise(const FluidContext& ctx, CellStore& cells) {
   inlet_area_ = grid_.area[2] * grid_.n[0] * grid_.n[1];
 
   superficial_velocity_ = inlet_.at(ctx.time);
-  load_faces(grid_, cells, ctx.gas_density, ctx.gravity, faces_);
+  load_faces(cells, ctx.gas_density, ctx.gravity, faces_);
   for (int d = 0; d < 3; ++d) faces_[d].eps_old = faces_[d].eps;
   for (std::size_t f = 0; f < faces_[2].u.size(); ++f)
     faces_[2].u[f] = superficial_velocity_ / faces_[2].eps[f];  // plug flow as first guess
@@ -147,7 +143,7 @@ double FvmSolver::reference_flow(double U, double dt) const {
   return std::max(q, 1e-6 * inlet_area_);  // no inflow: measure against 1 um/s
 }
 
-void FvmSolver::predict_momentum(const FluidContext& ctx, double dt) {
+void FvmSolver::predict_momentum(const FluidContext& ctx, double dt, bool update_d) {
   MomentumInput in;
   in.grid = &grid_;
   in.faces = &faces_;
@@ -158,6 +154,7 @@ void FvmSolver::predict_momentum(const FluidContext& ctx, double dt) {
   in.dt = dt;
   in.relaxation = settings_.relax_velocity;
   in.convection = settings_.convection;
+  in.update_d = update_d;
   for (int d = 0; d < 3; ++d) {
     if (!grid_.solved(d)) continue;
     momentum_.assemble(d, in, faces_[d]);
@@ -170,10 +167,8 @@ void FvmSolver::correct(const std::vector<double>& pc) {
     FaceField& F = faces_[d];
     for (std::size_t f = 0; f < F.u.size(); ++f) {
       if (F.fixed[f]) continue;
-      auto ijk = grid_.face_ijk(d, f);
-      const double up = grid_.is_outlet(d, ijk) ? 0.0 : pc[grid_.cell(ijk)];
-      ijk[d] -= 1;
-      F.u[f] += F.d[f] * (pc[grid_.cell(ijk)] - up);
+      const double up = F.up_cell[f] < 0 ? 0.0 : pc[static_cast<std::size_t>(F.up_cell[f])];  // outlet: p' = 0
+      F.u[f] += F.d[f] * (pc[static_cast<std::size_t>(F.low_cell[f])] - up);
     }
   }
   for (std::size_t P = 0; P < pressure_.size(); ++P) pressure_[P] += settings_.relax_pressure * pc[P];
@@ -182,13 +177,13 @@ void FvmSolver::correct(const std::vector<double>& pc) {
 int FvmSolver::iterate(const FluidContext& ctx, double U, double dt) {
   const double ref = reference_flow(U, dt);
   for (int it = 1; it <= settings_.max_iterations; ++it) {
-    predict_momentum(ctx, dt);
+    predict_momentum(ctx, dt, it == 1);
+    if (it == 1) pressure_correction_.factorize(faces_);
     outer_residual_ = continuity_imbalance(grid_, faces_, eps_now_, eps_old_, dt, imbalance_) / ref;
     if (!std::isfinite(outer_residual_))
       throw RunError("fvm: the gas velocity became non-finite at t = " + std::to_string(ctx.time) +
                      " s; reduce the coupling interval (fluid dt = " + std::to_string(dt) + " s)");
-    linear_iterations_ +=
-        pressure_correction_.solve(faces_, imbalance_, 0.01 * settings_.tolerance, correction_);
+    linear_iterations_ += pressure_correction_.solve(imbalance_, 0.01 * settings_.tolerance, correction_);
     correct(correction_);
     if (outer_residual_ < settings_.tolerance) return it;
   }
@@ -205,7 +200,7 @@ void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   superficial_velocity_ = inlet_.at(ctx.time + dt);
   eps_now_ = cells.porosity;
   for (auto& F : faces_) F.u_old = F.u;
-  load_faces(grid_, cells, ctx.gas_density, ctx.gravity, faces_);
+  load_faces(cells, ctx.gas_density, ctx.gravity, faces_);
   set_inlet(grid_, superficial_velocity_, faces_[2]);
   update_viscosity(cells, ctx.gas_viscosity);
   linear_iterations_ = 0;

@@ -37,18 +37,18 @@ class FvmSolver : public FluidSolver {
   const KEpsilon* turbulence() const { return turbulence_.get(); }
 
  private:
-  struct Settings {
-    int max_iterations = 50;
-    double tolerance = 1e-5;
-    double relax_velocity = 0.8, relax_pressure = 1.0;
-    int momentum_sweeps = 2;
+  struct Settings {  // from the parameters (defaults in declare())
+    int max_iterations = 0;
+    double tolerance = 0;
+    double relax_velocity = 0, relax_pressure = 0;
+    int momentum_sweeps = 0;
     Convection convection = Convection::hybrid;
     PressureSolver pressure_solver = PressureSolver::automatic;
   };
   void check_cells(const CellStore& cells) const;
   void update_viscosity(const CellStore& cells, double mu);
   double reference_flow(double U, double dt) const;
-  void predict_momentum(const FluidContext& ctx, double dt);
+  void predict_momentum(const FluidContext& ctx, double dt, bool update_d);
   void correct(const std::vector<double>& correction);
   int iterate(const FluidContext& ctx, double U, double dt);
 

@@ -11,6 +11,7 @@ namespace ovoid::fluid {
 namespace {
 constexpr double C_mu = 0.09, C1 = 1.44, C2 = 1.92, C3 = 1.2, sigma_k = 1.0, sigma_e = 1.3;
 constexpr double kappa = 0.41, E_wall = 9.793, y_plus_laminar = 11.225;
+const double C_mu_14 = std::sqrt(std::sqrt(C_mu)), C_mu_34 = C_mu_14 * C_mu_14 * C_mu_14;
 constexpr double k_floor = 1e-12, e_floor = 1e-14;  // keep mu_t finite in quiescent gas
 using Ijk = std::array<int, 3>;
 Ijk shifted(Ijk c, int d, int by) {
@@ -43,7 +44,7 @@ KEpsilon::KEpsilon(const ParamSet& params) : intensity_(params.real("turbulence_
 KEpsilon::Inlet KEpsilon::inlet_values(double u) const {
   Inlet in;
   in.k = std::max(1.5 * intensity_ * intensity_ * u * u, k_floor);
-  in.e = std::max(std::pow(C_mu, 0.75) * std::pow(in.k, 1.5) / length_, e_floor);
+  in.e = std::max(C_mu_34 * in.k * std::sqrt(in.k) / length_, e_floor);
   return in;
 }
 
@@ -124,7 +125,7 @@ void KEpsilon::wall_treatment(const CellStore& cells, const FluidContext& ctx) {
     if (y == 0) continue;
     Vec3 u = cells.gas_velocity[P];
     u[wall_normal_[P]] = 0;
-    const double u_tan = norm(u), u_tau = std::pow(C_mu, 0.25) * std::sqrt(k_[P]);
+    const double u_tan = norm(u), u_tau = C_mu_14 * std::sqrt(k_[P]);
     const double y_plus = rho * u_tau * y / mu;
     if (y_plus > y_plus_laminar) {
       mu_wall_[P] = rho * kappa * u_tau * y / std::log(E_wall * y_plus);
@@ -141,13 +142,13 @@ void KEpsilon::wall_treatment(const CellStore& cells, const FluidContext& ctx) {
 void KEpsilon::wall_dissipation() {
   for (std::size_t P = 0; P < k_.size(); ++P)
     if (fixed_e_[P])
-      e_[P] = std::max(std::pow(C_mu, 0.75) * std::pow(k_[P], 1.5) / (kappa * wall_distance_[P]), e_floor);
+      e_[P] = std::max(C_mu_34 * k_[P] * std::sqrt(k_[P]) / (kappa * wall_distance_[P]), e_floor);
 }
 
 // Eddies cannot be larger than the domain: e >= C_mu^(3/4) k^(3/2) / l_max.
 void KEpsilon::limit_length_scale() {
   for (std::size_t P = 0; P < k_.size(); ++P)
-    e_[P] = std::max(e_[P], std::pow(C_mu, 0.75) * std::pow(k_[P], 1.5) / max_length_);
+    e_[P] = std::max(e_[P], C_mu_34 * k_[P] * std::sqrt(k_[P]) / max_length_);
 }
 
 void KEpsilon::solve(const MacGrid& g, const std::array<FaceField, 3>& faces, const CellStore& cells,

@@ -10,10 +10,20 @@ MacGrid::MacGrid(const CellStore& cells) {
   slot = cells.ny == 1;
 }
 
-void FaceField::resize(std::size_t count) {
+void FaceField::connect(const MacGrid& g, int dir) {
+  const std::size_t count = g.faces(dir);
   for (auto* v : {&u, &u_old, &eps, &eps_old, &beta, &source, &aP, &b, &d}) v->assign(count, 0.0);
   a.assign(count, {});
   fixed.assign(count, 0);
+  low_cell.assign(count, -1);
+  up_cell.assign(count, -1);
+  for (std::size_t f = 0; f < count; ++f) {
+    auto ijk = g.face_ijk(dir, f);
+    fixed[f] = g.fixed(dir, ijk) ? 1 : 0;
+    if (g.inside(ijk)) up_cell[f] = static_cast<std::ptrdiff_t>(g.cell(ijk));
+    ijk[dir] -= 1;
+    if (g.inside(ijk)) low_cell[f] = static_cast<std::ptrdiff_t>(g.cell(ijk));
+  }
 }
 
 }  // namespace ovoid::fluid

@@ -74,7 +74,9 @@ struct FaceField {
   std::vector<double> aP, b, d;     // diagonal, source, pressure-correction coefficient
   std::vector<std::array<double, 6>> a;  // neighbour coefficients (sides -x,+x,-y,+y,-z,+z)
   std::vector<unsigned char> fixed;      // 1: velocity prescribed (wall, inlet)
-  void resize(std::size_t count);
+  std::vector<std::ptrdiff_t> low_cell, up_cell;  // cells below/above along d (-1: none)
+  // Sizes the fields for direction d of the grid and sets the face topology.
+  void connect(const MacGrid& g, int d);
   // Volumetric flux through face f (m^3/s) with face area A.
   double flux(std::size_t f, double A) const { return eps[f] * u[f] * A; }
 };

@@ -74,6 +74,7 @@ void MomentumEquations::build(const MacGrid& g) {
   for (int d = 0; d < 3; ++d) {
     const std::size_t nf = g.faces(d);
     links_[d].assign(nf, {});
+    neighbours_[d].assign(nf, {});
     fraction_[d].assign(nf, 1.0);
     for (std::size_t f = 0; f < nf; ++f) {
       const Ijk ijk = g.face_ijk(d, f);
@@ -83,6 +84,8 @@ void MomentumEquations::build(const MacGrid& g) {
         for (int up = 0; up < 2; ++up)
           links_[d][f][2 * e + up] = e == d ? along_link(g, d, ijk, up == 1)
                                             : cross_link(g, d, e, ijk, up == 1, fraction_[d][f]);
+      for (int s = 0; s < 6; ++s)
+        neighbours_[d][f][s] = links_[d][f][s].kind == MomentumLink::face ? links_[d][f][s].neighbour : f;
     }
   }
 }
@@ -111,8 +114,7 @@ void MomentumEquations::assemble(int d, const MomentumInput& in, FaceField& F) c
     if (F.fixed[f]) {
       F.aP[f] = 1;
       F.b[f] = F.u[f];
-      F.d[f] = 0;
-      continue;
+      continue;  // d stays 0: no correction of a prescribed velocity
     }
     double aP = 0, b = 0;
     for (int s = 0; s < 6; ++s) {
@@ -127,19 +129,19 @@ void MomentumEquations::assemble(int d, const MomentumInput& in, FaceField& F) c
     }
     const double V = g.volume * fraction_[d][f];
     const double aP0 = in.density * F.eps_old[f] * V / in.dt;
-    const Ijk ijk = g.face_ijk(d, f);
-    const double p_low = (*in.pressure)[g.cell(shifted(ijk, d, -1))];
-    const double p_up = g.is_outlet(d, ijk) ? 0.0 : (*in.pressure)[g.cell(ijk)];
+    const double p_low = (*in.pressure)[static_cast<std::size_t>(F.low_cell[f])];
+    const double p_up = F.up_cell[f] < 0 ? 0.0 : (*in.pressure)[static_cast<std::size_t>(F.up_cell[f])];
     F.aP[f] = aP + aP0 + F.beta[f] * V;
     F.b[f] = b + aP0 * F.u_old[f] + F.source[f] * V - F.eps[f] * (p_up - p_low) * g.area[d];
-    relax_free_face(f, g.area[d], in.relaxation, F);
+    relax_free_face(f, g.area[d], in, F);
   }
 }
 
-void MomentumEquations::relax_free_face(std::size_t f, double area, double alpha,
+void MomentumEquations::relax_free_face(std::size_t f, double area, const MomentumInput& in,
                                         FaceField& F) const {
-  F.aP[f] /= alpha;
-  F.b[f] += (1 - alpha) * F.aP[f] * F.u[f];
+  F.aP[f] /= in.relaxation;
+  F.b[f] += (1 - in.relaxation) * F.aP[f] * F.u[f];
+  if (!in.update_d) return;
   // SIMPLEC: neighbour corrections taken equal to this face's, so only the
   // part of a_P not balanced by free neighbours resists the pressure change.
   double free_sum = 0;
@@ -153,8 +155,8 @@ void MomentumEquations::sweep(int d, FaceField& F, int sweeps) const {
   auto update = [&](std::size_t f) {
     if (F.fixed[f]) return;
     double sum = F.b[f];
-    for (int s = 0; s < 6; ++s)
-      if (F.a[f][s] != 0) sum += F.a[f][s] * F.u[links_[d][f][s].neighbour];
+    const auto& nb = neighbours_[d][f];
+    for (int s = 0; s < 6; ++s) sum += F.a[f][s] * F.u[nb[s]];  // a = 0 where no free neighbour
     F.u[f] = sum / F.aP[f];
   };
   for (int n = 0; n < sweeps; ++n) {

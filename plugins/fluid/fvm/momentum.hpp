@@ -36,6 +36,7 @@ struct MomentumInput {
   double dt = 0;                                     // s
   double relaxation = 1;                             // alpha_u
   Convection convection = Convection::hybrid;
+  bool update_d = true;                              // recompute the SIMPLEC d
 };
 
 class MomentumEquations {
@@ -53,8 +54,9 @@ class MomentumEquations {
   double side_flux(const MomentumLink& l, const std::array<FaceField, 3>& faces,
                    const MacGrid& g) const;
   double side_gamma(const MomentumLink& l, const MomentumInput& in) const;
-  void relax_free_face(std::size_t f, double area, double alpha, FaceField& F) const;
+  void relax_free_face(std::size_t f, double area, const MomentumInput& in, FaceField& F) const;
   std::array<std::vector<std::array<MomentumLink, 6>>, 3> links_;
+  std::array<std::vector<std::array<std::size_t, 6>>, 3> neighbours_;  // compact, for the sweeps
   std::array<std::vector<double>, 3> fraction_;
 };
 

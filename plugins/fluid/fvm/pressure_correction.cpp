@@ -85,9 +85,7 @@ void PressureCorrection::build(const MacGrid& g, PressureSolver choice) {
   if (direct_) m.cholesky.analyzePattern(m.A);
 }
 
-int PressureCorrection::solve(const std::array<FaceField, 3>& faces,
-                              const std::vector<double>& imbalance, double relative_tolerance,
-                              std::vector<double>& correction) {
+void PressureCorrection::factorize(const std::array<FaceField, 3>& faces) {
   Impl& m = *impl_;
   double* v = m.A.valuePtr();
   std::fill(v, v + m.A.nonZeros(), 0.0);
@@ -100,18 +98,29 @@ int PressureCorrection::solve(const std::array<FaceField, 3>& faces,
     v[s.low_up] -= c;
     v[s.up_low] -= c;
   }
-  for (std::size_t i = 0; i < imbalance.size(); ++i) m.rhs[static_cast<Eigen::Index>(i)] = -imbalance[i];
-  int iterations = 1;
   if (direct_) {
     m.cholesky.factorize(m.A);
     if (m.cholesky.info() != Eigen::Success)
       throw RunError("fvm: the pressure-correction matrix is not positive definite "
                      "(porosity or drag out of range?)");
+  } else {
+    m.cg.compute(m.A);
+    if (m.cg.info() != Eigen::Success)
+      throw RunError("fvm: incomplete Cholesky of the pressure-correction matrix failed; "
+                     "try [fluid] pressure_solver = direct");
+  }
+}
+
+int PressureCorrection::solve(const std::vector<double>& imbalance, double relative_tolerance,
+                              std::vector<double>& correction) {
+  Impl& m = *impl_;
+  for (std::size_t i = 0; i < imbalance.size(); ++i) m.rhs[static_cast<Eigen::Index>(i)] = -imbalance[i];
+  int iterations = 1;
+  if (direct_) {
     m.x = m.cholesky.solve(m.rhs);
   } else {
     m.cg.setTolerance(relative_tolerance);
     m.cg.setMaxIterations(static_cast<Eigen::Index>(10 * m.rhs.size() + 100));
-    m.cg.compute(m.A);
     m.x = m.cg.solve(m.rhs);
     iterations = static_cast<int>(m.cg.iterations());
     if (m.cg.info() != Eigen::Success)

@@ -2,7 +2,9 @@
 //   sum_faces eps_f A_f d_f (p'_P - p'_N) = -(net outflow of u* + (eps^{n+1} - eps^n) V / dt),
 // p' = 0 at the outlet, no correction through walls and the inlet. The matrix
 // is symmetric positive definite with a fixed pattern, so the pattern is
-// analysed once and only the values change per outer iteration.
+// analysed once; the values are set (and factorised) once per fluid step,
+// since the converged fields do not depend on d as long as the matrix and
+// the velocity correction use the same d.
 // Solver choice: a sparse Cholesky (SimplicialLDLT, fill-reducing ordering)
 // up to `direct_limit` cells - on the seed's 10 x 1 x 30 grid one numeric
 // factorisation costs microseconds and solves exactly; above it, conjugate
@@ -30,11 +32,13 @@ class PressureCorrection {
   static constexpr std::size_t direct_limit = 20000;
 
   void build(const MacGrid& grid, PressureSolver choice);
-  // Solves for p' (one per cell) from the face coefficients d and the cell
-  // imbalance (m^3/s); returns the solver's iterations (1 for the direct one).
-  // Throws ovoid::RunError if the solve fails.
-  int solve(const std::array<FaceField, 3>& faces, const std::vector<double>& imbalance,
-            double relative_tolerance, std::vector<double>& correction);
+  // Fills the matrix from the face coefficients d and factorises it (direct)
+  // or builds the preconditioner (CG). Throws ovoid::RunError on failure.
+  void factorize(const std::array<FaceField, 3>& faces);
+  // Solves for p' (one per cell) from the cell imbalance (m^3/s) with the
+  // last factorised matrix; returns the solver's iterations (1 if direct).
+  int solve(const std::vector<double>& imbalance, double relative_tolerance,
+            std::vector<double>& correction);
   bool direct() const { return direct_; }
 
  private:
