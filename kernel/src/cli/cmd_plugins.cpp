@@ -43,7 +43,8 @@ std::vector<std::pair<std::string, ParamSpecs>> kernel_sections() {
           {"[gas]", sections::gas()},           {"[type.NAME]", sections::type()},
           {"[insert.NAME]", sections::insert()}, {"[particle.NAME]", sections::particle()},
           {"[contact]", sections::contact()},   {"[fluid]", sections::fluid()},
-          {"[drag]", sections::drag()},         {"[output.LABEL]", sections::output()}};
+          {"[drag]", sections::drag()},         {"[output.LABEL]", sections::output()},
+          {"[study]", sections::study()}};
 }
 }  // namespace
 

@@ -121,6 +121,7 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
       nl.active[k] = 1;
       const double ratio = g.overlap / std::min(smallest_semi_axis(ti), smallest_semi_axis(tj));
       stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, ratio);
+      stats.max_overlap = std::max(stats.max_overlap, g.overlap);
       b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
     }
   }
@@ -148,6 +149,7 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
     all.append(b);
     stats.detection_failures += part[t].detection_failures;
     stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, part[t].max_overlap_ratio);
+    stats.max_overlap = std::max(stats.max_overlap, part[t].max_overlap);
   }
 }
 
@@ -184,6 +186,7 @@ void ContactPhase::walls(ParticleStore& p, const Box& box, ContactStats& stats) 
       }
       wall_active[slot] = 1;
       stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, g.overlap / smallest_semi_axis(t));
+      stats.max_overlap = std::max(stats.max_overlap, g.overlap);
       b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(slot),
             Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
     }
@@ -209,6 +212,7 @@ void ContactPhase::scatter(ParticleStore& p, const Batch& b, bool is_wall) {
 void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt,
                        ContactStats& stats) {
   stats.max_overlap_ratio = 0;
+  stats.max_overlap = 0;
   update_travel(p, dt);
   pairs(p, nl, stats);
   walls(p, box, stats);

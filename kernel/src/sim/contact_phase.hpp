@@ -18,6 +18,7 @@ struct ContactStats {
   std::uint64_t wall_contacts = 0;    // particle-wall contacts this step
   std::uint64_t detection_failures = 0;  // since the start: Perram-Wertheim did not converge
   double max_overlap_ratio = 0;       // this step: overlap / smallest semi-axis of the pair
+  double max_overlap = 0;             // this step: largest overlap, m
 };
 
 class ContactPhase {

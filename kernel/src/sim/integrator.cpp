@@ -9,7 +9,15 @@ namespace {
 // quaternion turns by theta, and the body-frame L turns by -theta.
 void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
   const double theta = dt * L[k] / inertia[k];
-  const double c = std::cos(0.5 * theta), s = std::sin(0.5 * theta);
+  const double x = 0.5 * theta, x2 = x * x;
+  double c, s;
+  if (std::fabs(x) < 1e-2) {  // the usual DEM case: Taylor series to round-off, no sincos
+    s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
+    c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+  } else {
+    c = std::cos(x);
+    s = std::sin(x);
+  }
   Quat r{c, 0, 0, 0};
   if (k == 0) r.x = s; else if (k == 1) r.y = s; else r.z = s;
   q = q * r;

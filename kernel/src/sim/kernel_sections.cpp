@@ -107,9 +107,21 @@ ParamSpecs output() {
   };
 }
 
+ParamSpecs study() {
+  return {
+      text("quantities", "", "comma-separated summary.json keys that are this scene's quantities of "
+           "interest (nested keys with dots, e.g. output.impact.contact_time)").required(),
+      text("reference", "finest", "comma-separated reference values (one per quantity, analytic or "
+           "published), or 'finest' to compare against the finest run of the sweep"),
+      text("reference_source", "", "where the reference values come from (a formula or a citation)"),
+      real_list("tolerance", "", "-", "relative error each quantity must meet at the scene's default "
+                "settings (verification tests)").at_least(0),
+  };
+}
+
 std::vector<std::string> known() {
   return {"run", "domain", "gas", "contact", "fluid", "drag", "type.NAME", "insert.NAME",
-          "particle.NAME", "output.LABEL"};
+          "particle.NAME", "output.LABEL", "study"};
 }
 
 ParamSpecs merged(const ParamSpecs& kernel, const ParamSpecs& plugin, const std::string& plugin_name) {

@@ -18,6 +18,7 @@ ParamSpecs contact();    // [contact]   kernel keys (model) + the model's
 ParamSpecs fluid();      // [fluid]     kernel keys + the solver's
 ParamSpecs drag();       // [drag]      kernel keys + the law's
 ParamSpecs output();     // [output.LABEL] kernel keys + the writer's
+ParamSpecs study();      // [study]     quantities of interest for `ovoid study`
 
 // Section names a run file may use (patterns with NAME), for suggestions.
 std::vector<std::string> known();

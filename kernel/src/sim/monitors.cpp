@@ -79,6 +79,7 @@ void Simulation::compute_monitors() {
   monitors.set("wall_contacts", static_cast<double>(contact_stats.wall_contacts), "-");
   monitors.set("coordination_number", 2.0 * contact_stats.pair_contacts / n, "-");
   monitors.set("max_overlap_ratio", contact_stats.max_overlap_ratio, "-");
+  monitors.set("max_overlap", contact_stats.max_overlap, "m");
   const double h = bed_height(particles, box.lo.z);
   monitors.set("bed_height", h, "m");
   double vol = 0;

@@ -31,7 +31,7 @@ struct SceneBuilder {
   }
 
   void check_section_names() {
-    static const std::set<std::string> plain = {"run", "domain", "gas", "contact", "fluid", "drag"};
+    static const std::set<std::string> plain = {"run", "domain", "gas", "contact", "fluid", "drag", "study"};
     static const std::set<std::string> named = {"type", "insert", "particle", "output"};
     for (const auto& s : file.order) {
       const auto dot = s.find('.');
@@ -315,6 +315,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
     b.ctx.gas_viscosity = sim->gas.viscosity;
   }
   b.writers();
+  if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
   choose_time_step(b, run);
   strict_parse(file, b.schema);
   for (int k = 0; k < 3; ++k)
