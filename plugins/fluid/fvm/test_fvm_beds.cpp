@@ -3,6 +3,7 @@
 
 #include "../common/fluid_test_support.hpp"
 #include "fvm_solver.hpp"
+#include "ovoid_testing.hpp"
 
 namespace {
 using namespace ovoid;
@@ -52,6 +53,26 @@ TEST(FluidFvm, FixedBedPressureDropMatchesErgunIn3D) {
 }
 TEST(FluidFvm, FixedBedPressureDropMatchesErgunWithKEpsilon) {
   expect_ergun_bed("10,1,30", 0.6, "k-epsilon");
+}
+
+// The registered plugin is the same model: loaded by name with the seed's
+// defaults (k-epsilon, 10 x 1 x 30), it reproduces Ergun (0.5 %).
+TEST(FluidFvm, LoadsByNameAndMatchesErgun) {
+  const double U = 0.9, eps = 0.4;
+  auto s = ovoid::testing::make_plugin<FluidSolver>("fluid", "fvm", {{"superficial_velocity", "0.9"}},
+                                                    plugin_context());
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->grid().nx, 10);
+  EXPECT_EQ(s->grid().ny, 1);
+  EXPECT_EQ(s->grid().nz, 30);
+  CellStore c = make_cells(s->grid(), box_lo, box_hi);
+  for (std::size_t P = 0; P < c.size(); ++P) {
+    c.porosity[P] = eps;
+    c.drag_beta[P] = ergun_beta(U, eps, d_v, phi);
+  }
+  run(*s, c, 10, 1e-3);
+  const double expected = ergun_gradient(U, eps, d_v, phi) * box_hi.z;
+  EXPECT_NEAR(figure(*s, c, "pressure_drop"), expected, 5e-3 * expected);
 }
 
 // Reference: Ergun per layer, as for plug-flow: porosity 0.36 below z = H/2

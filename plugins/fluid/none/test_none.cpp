@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "none_solver.hpp"
+#include "ovoid_testing.hpp"
 
 TEST(FluidNone, RequestsNoCellsAndDeclaresNoParameters) {
   ovoid::ParamSpecs specs;
@@ -26,4 +27,10 @@ TEST(FluidNone, LeavesAnEmptyCellStoreUntouched) {
   solver.monitors(cells, figures);
   EXPECT_EQ(cells.size(), 0u);
   EXPECT_TRUE(figures.all().empty());
+}
+
+TEST(FluidNone, LoadsByNameFromThisBuild) {
+  auto solver = ovoid::testing::make_plugin<ovoid::FluidSolver>("fluid", "none");
+  ASSERT_NE(solver, nullptr);
+  EXPECT_EQ(solver->grid().nx + solver->grid().ny + solver->grid().nz, 0);
 }

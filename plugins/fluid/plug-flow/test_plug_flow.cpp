@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../common/fluid_test_support.hpp"
+#include "ovoid_testing.hpp"
 #include "plug_flow_solver.hpp"
 
 namespace {
@@ -130,6 +131,25 @@ TEST(FluidPlugFlow, InletRampAddsGasAcceleration) {
   s->advance(fluid_context(0.25, rho_air, mu_air, 0), c, 0.01);
   EXPECT_NEAR(drop(*s, c), rho_air * 2.0, 1e-9);
   EXPECT_NEAR(drop(*s, c, "superficial_velocity"), 0.26, 1e-12);
+}
+
+// The registered plugin is the same model: loaded by name, it reproduces the
+// Ergun drop of a uniform bed (0.5 %).
+TEST(FluidPlugFlow, LoadsByNameAndMatchesErgun) {
+  const double U = 0.7, eps = 0.38;
+  auto s = ovoid::testing::make_plugin<FluidSolver>(
+      "fluid", "plug-flow", {{"superficial_velocity", "0.7"}, {"cells_z", "12"}}, plugin_context());
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->grid().nz, 12);
+  CellStore c = make_cells(s->grid(), {0, 0, 0}, {0.12, 0.033, H});
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    c.porosity[k] = eps;
+    c.drag_beta[k] = ergun_beta(U, eps, d_v, phi);
+  }
+  s->initialise(fluid_context(), c);
+  s->advance(fluid_context(), c, 1e-3);
+  const double expected = ergun_gradient(U, eps, d_v, phi) * H;
+  EXPECT_NEAR(drop(*s, c), expected, 5e-3 * expected);
 }
 
 TEST(FluidPlugFlow, RejectsBadParameters) {
