@@ -42,6 +42,12 @@ void require_gas_properties(double density, double viscosity, const std::string&
                                 std::to_string(density) + " and " + std::to_string(viscosity));
 }
 
+bool porosity_unset(const std::vector<double>& porosity) {
+  for (double e : porosity)
+    if (e != 1.0) return false;
+  return true;
+}
+
 int positive_count(double value, const std::string& what) {
   if (!std::isfinite(value) || value < 1 || value > 1e6 || std::floor(value) != value)
     throw std::invalid_argument(what + " must be a whole number >= 1, got " +

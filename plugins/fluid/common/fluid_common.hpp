@@ -3,6 +3,7 @@
 // each fluid plugin (this folder is not a plugin of its own).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "ovoid/params.hpp"
 #include "ovoid/plugin.hpp"
@@ -21,6 +22,11 @@ void check_gas_properties(double density, double viscosity);
 // Throws std::invalid_argument unless density > 0 and viscosity > 0, naming
 // the [gas] keys to set (called when the solver really needs them).
 void require_gas_properties(double density, double viscosity, const std::string& solver);
+
+// True if no porosity has been filled in yet (every cell exactly 1, as a new
+// CellStore): the first step must then not read the bed's appearance as a
+// porosity change d(eps)/dt.
+bool porosity_unset(const std::vector<double>& porosity);
 
 // Reads an integer-valued parameter component, e.g. a cell count given as a
 // vec3 "10,1,30": throws unless it is a whole number >= 1.

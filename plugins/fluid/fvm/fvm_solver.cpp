@@ -104,18 +104,13 @@ void FvmSolver::initialise(const FluidContext& ctx, CellStore& cells) {
   const std::size_t n = grid_.cells();
   correction_.assign(n, 0.0);
   imbalance_.assign(n, 0.0);
-  eps_now_ = cells.porosity;
-  eps_old_ = cells.porosity;
   eps_mu_.assign(n, 0.0);
   eps_mu_wall_.assign(n, 0.0);
   height_ = cells.hi.z - cells.lo.z;
   inlet_area_ = grid_.area[2] * grid_.n[0] * grid_.n[1];
 
-  superficial_velocity_ = inlet_.at(ctx.time);
-  load_faces(cells, ctx.gas_density, ctx.gravity, faces_);
-  for (int d = 0; d < 3; ++d) faces_[d].eps_old = faces_[d].eps;
-  for (std::size_t f = 0; f < faces_[2].u.size(); ++f)
-    faces_[2].u[f] = superficial_velocity_ / faces_[2].eps[f];  // plug flow as first guess
+  start_from_plug_flow(ctx, cells);
+  history_unset_ = porosity_unset(cells.porosity);
   pressure_.assign(n, 0.0);
   for (int k = 0; k < grid_.n[2]; ++k)  // hydrostatic gas as first guess
     for (int j = 0; j < grid_.n[1]; ++j)
@@ -125,6 +120,21 @@ void FvmSolver::initialise(const FluidContext& ctx, CellStore& cells) {
   inlet_pressure_ = write_cells(grid_, faces_, pressure_, cells).inlet_pressure;
   gas_density_ = ctx.gas_density;
   gravity_z_ = ctx.gravity.z;
+}
+
+// Gas in plug flow through the bed as it is now, with no porosity history.
+// If the porosity was filled only after initialise(), the first step starts
+// from here again rather than see the whole bed appear within one dt.
+void FvmSolver::start_from_plug_flow(const FluidContext& ctx, const CellStore& cells) {
+  superficial_velocity_ = inlet_.at(ctx.time);
+  eps_now_ = cells.porosity;
+  eps_old_ = cells.porosity;
+  load_faces(cells, ctx.gas_density, ctx.gravity, faces_);
+  for (int d = 0; d < 3; ++d) {
+    FaceField& F = faces_[d];
+    F.eps_old = F.eps;
+    for (std::size_t f = 0; f < F.u.size(); ++f) F.u[f] = d == 2 ? superficial_velocity_ / F.eps[f] : 0.0;
+  }
 }
 
 void FvmSolver::update_viscosity(const CellStore& cells, double mu) {
@@ -197,6 +207,8 @@ int FvmSolver::iterate(const FluidContext& ctx, double U, double dt) {
 void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw RunError("fvm: fluid time step must be > 0 s");
   check_cells(cells);
+  if (history_unset_) start_from_plug_flow(ctx, cells);
+  history_unset_ = false;
   superficial_velocity_ = inlet_.at(ctx.time + dt);
   eps_now_ = cells.porosity;
   for (auto& F : faces_) F.u_old = F.u;

@@ -46,6 +46,7 @@ class FvmSolver : public FluidSolver {
     PressureSolver pressure_solver = PressureSolver::automatic;
   };
   void check_cells(const CellStore& cells) const;
+  void start_from_plug_flow(const FluidContext& ctx, const CellStore& cells);
   void update_viscosity(const CellStore& cells, double mu);
   double reference_flow(double U, double dt) const;
   void predict_momentum(const FluidContext& ctx, double dt, bool update_d);
@@ -64,6 +65,7 @@ class FvmSolver : public FluidSolver {
   std::vector<double> pressure_, correction_, imbalance_;  // per cell
   std::vector<double> eps_now_, eps_old_;                   // cell porosity, -
   std::vector<double> eps_mu_, eps_mu_wall_;                // eps mu_e, eps mu_wall, Pa s
+  bool history_unset_ = true;  // no porosity at initialise(): see start_from_plug_flow
 
   // Monitors of the last step.
   double superficial_velocity_ = 0, inlet_pressure_ = 0, outlet_flow_ = 0;

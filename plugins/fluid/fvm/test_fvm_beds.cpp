@@ -75,6 +75,24 @@ TEST(FluidFvm, LoadsByNameAndMatchesErgun) {
   EXPECT_NEAR(figure(*s, c, "pressure_drop"), expected, 5e-3 * expected);
 }
 
+// Reference: Ergun. initialise() may come before the kernel's first couple
+// phase (porosity 1 everywhere): the first step must take the bed as given,
+// not expel 60 % of its volume through the outlet within one step.
+TEST(FluidFvm, PorosityFilledAfterInitialiseIsNotAPorosityChange) {
+  const double U = 0.5, eps = 0.4;
+  auto s = make_solver<FvmSolver>({{"cells", "10,1,30"}, {"superficial_velocity", "0.5"}});
+  CellStore c = make_cells(s->grid(), box_lo, box_hi);
+  s->initialise(fluid_context(), c);
+  for (std::size_t P = 0; P < c.size(); ++P) {
+    c.porosity[P] = eps;
+    c.drag_beta[P] = ergun_beta(U, eps, d_v, phi);
+  }
+  s->advance(fluid_context(), c, 1.85e-3);
+  EXPECT_NEAR(figure(*s, c, "outlet_superficial_velocity"), U, 1e-3 * U);
+  const double expected = ergun_gradient(U, eps, d_v, phi) * box_hi.z;
+  EXPECT_NEAR(figure(*s, c, "pressure_drop"), expected, 5e-3 * expected);
+}
+
 // Reference: Ergun per layer, as for plug-flow: porosity 0.36 below z = H/2
 // and 0.48 above; slopes between cell centres of one layer equal Ergun's
 // -dp/dz plus the gas weight rho g (0.5 %). Within one cell of the interface

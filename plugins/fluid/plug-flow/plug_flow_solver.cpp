@@ -40,6 +40,7 @@ void PlugFlow::initialise(const FluidContext& ctx, CellStore& cells) {
   check_gas_properties(ctx.gas_density, ctx.gas_viscosity);
   const std::size_t nz = cells.size();
   porosity_old_ = cells.porosity;
+  history_unset_ = porosity_unset(cells.porosity);
   face_flux_.assign(nz + 1, inlet_.at(ctx.time));
   layer_flux_old_.assign(nz, inlet_.at(ctx.time));
   superficial_velocity_ = inlet_.at(ctx.time);
@@ -90,6 +91,10 @@ void PlugFlow::integrate_pressure(const FluidContext& ctx, CellStore& cells, dou
 void PlugFlow::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   if (!(dt > 0)) throw RunError("plug-flow: fluid time step must be > 0 s");
   check_grid(cells);
+  // If the porosity was filled only after initialise(), the first step takes
+  // the bed as it is, without a porosity change.
+  if (history_unset_) porosity_old_ = cells.porosity;
+  history_unset_ = false;
   superficial_velocity_ = inlet_.at(ctx.time + dt);
   update_fluxes(cells, superficial_velocity_, dt);
   integrate_pressure(ctx, cells, dt);

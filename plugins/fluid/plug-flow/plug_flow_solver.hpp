@@ -42,6 +42,7 @@ class PlugFlow : public FluidSolver {
   double superficial_velocity_ = 0;    // U at the end of the last step, m/s
   double gas_density_ = 0, gravity_z_ = 0, height_ = 0;  // kg/m^3, m/s^2, m (last step)
   double mass_balance_error_ = 0;      // relative continuity residual, -
+  bool history_unset_ = true;         // no porosity at initialise(): see advance()
 };
 
 }  // namespace ovoid::fluid

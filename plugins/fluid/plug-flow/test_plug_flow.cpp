@@ -152,6 +152,25 @@ TEST(FluidPlugFlow, LoadsByNameAndMatchesErgun) {
   EXPECT_NEAR(drop(*s, c), expected, 5e-3 * expected);
 }
 
+// Reference: Ergun, as above. The kernel may call initialise() before its
+// first couple phase (porosity still 1 everywhere); the first step must take
+// the bed as given, not as a porosity change that expels 60 % of the bed
+// volume within one step (the outlet flux would be 32 m/s instead of U).
+TEST(FluidPlugFlow, PorosityFilledAfterInitialiseIsNotAPorosityChange) {
+  const double U = 0.5, eps = 0.4, dt = 1.85e-3;
+  auto s = make_solver<PlugFlow>({{"superficial_velocity", "0.5"}});
+  CellStore c = make_cells(s->grid(), {0, 0, 0}, {0.12, 0.033, H});
+  s->initialise(fluid_context(), c);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    c.porosity[k] = eps;
+    c.drag_beta[k] = ergun_beta(U, eps, d_v, phi);
+  }
+  s->advance(fluid_context(), c, dt);
+  EXPECT_NEAR(drop(*s, c, "outlet_superficial_velocity"), U, 1e-12);
+  const double expected = ergun_gradient(U, eps, d_v, phi) * H;
+  EXPECT_NEAR(drop(*s, c), expected, 5e-3 * expected);
+}
+
 TEST(FluidPlugFlow, RejectsBadParameters) {
   EXPECT_THROW(make_solver<PlugFlow>({{"cells_z", "0"}}), std::invalid_argument);
   EXPECT_THROW(make_solver<PlugFlow>({{"superficial_velocity", "1:0.5, 1:0.7"}}),
