@@ -1,0 +1,96 @@
+#include "impact_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "ovoid/errors.hpp"
+
+namespace ovoid::output {
+
+namespace {
+double monitor(const Frame& f, const char* name) {
+  const Figure* m = f.monitors ? f.monitors->find(name) : nullptr;
+  return m ? m->value : 0.0;
+}
+}  // namespace
+
+void ImpactWriter::declare(ParamSpecs& specs) {
+  specs.push_back(integer("particle", "0", "local index of the particle whose rebound velocity "
+                                           "and spin are reported").at_least(0));
+  specs.push_back(vec3("normal", "0,0,1", "-", "direction the rebound angle is measured from "
+                                               "(the wall's normal into the domain); any length > 0"));
+}
+
+ImpactWriter::ImpactWriter(const ParamSet& params, const PluginContext&)
+    : particle_(static_cast<std::size_t>(params.integer("particle"))),
+      normal_(normalized(params.vec3("normal"))) {
+  if (norm2(normal_) == 0)
+    throw std::invalid_argument("impact: normal = 0,0,0 is not accepted; give a non-zero vector, "
+                                "e.g. 0,0,1 for a floor");
+}
+
+void ImpactWriter::track_contact(const Frame& f) {
+  // The kernel counts pair and wall contacts after each step's contact phase.
+  const bool touching = monitor(f, "contacts") + monitor(f, "wall_contacts") > 0;
+  if (touching && !in_contact_) {
+    ++impacts_;
+    if (!first_start_) first_start_ = f.time;
+  } else if (!touching && in_contact_ && first_start_ && !first_end_) {
+    first_end_ = f.time;
+  }
+  in_contact_ = touching;
+}
+
+void ImpactWriter::track_extremes(const Frame& f) {
+  max_overlap_ = std::max(max_overlap_, monitor(f, "max_overlap"));
+  if (!f.particles) return;
+  for (const Vec3& force : f.particles->contact_force)
+    max_contact_force_ = std::max(max_contact_force_, norm(force));
+}
+
+void ImpactWriter::track_particle(const Frame& f) {
+  if (!f.particles) return;
+  if (particle_ >= f.particles->size())
+    throw RunError("[output] impact: particle = " + std::to_string(particle_) +
+                   " is not a particle of this scene; accepted: 0 to " +
+                   std::to_string(f.particles->size()) + " - 1 (local indices, in the order of "
+                   "the [particle.*] sections)");
+  velocity_ = f.particles->velocity[particle_];
+  angular_velocity_ = f.particles->angular_velocity[particle_];
+  seen_particle_ = true;
+}
+
+void ImpactWriter::write(const Frame& f) {
+  if (last_step_ && *last_step_ == f.step) return;  // the final frame can come twice
+  last_step_ = f.step;
+  track_contact(f);
+  track_extremes(f);
+  track_particle(f);
+}
+
+void ImpactWriter::finish(const Frame& last, const std::string& /*status*/) { write(last); }
+
+void ImpactWriter::report(Figures& out) const {
+  out.set("impacts", static_cast<double>(impacts_), "-");
+  if (first_start_ && first_end_) out.set("contact_time", *first_end_ - *first_start_, "s");
+  out.set("max_overlap", max_overlap_, "m");
+  out.set("max_contact_force", max_contact_force_, "N");
+  if (!seen_particle_) return;
+  const Vec3 v = velocity_, w = angular_velocity_;
+  out.set("rebound_vx", v.x, "m/s");
+  out.set("rebound_vy", v.y, "m/s");
+  out.set("rebound_vz", v.z, "m/s");
+  out.set("rebound_wx", w.x, "rad/s");
+  out.set("rebound_wy", w.y, "rad/s");
+  out.set("rebound_wz", w.z, "rad/s");
+  out.set("rebound_speed", norm(v), "m/s");
+  const double vn = dot(v, normal_);
+  const double vt = norm(v - vn * normal_);
+  out.set("rebound_normal_speed", vn, "m/s");
+  out.set("rebound_tangential_speed", vt, "m/s");
+  // From the normal: 0 straight back along it, 90 grazing, > 90 still approaching.
+  if (norm2(v) > 0) out.set("rebound_angle", std::atan2(vt, vn) * 180 / std::acos(-1.0), "deg");
+}
+
+}  // namespace ovoid::output

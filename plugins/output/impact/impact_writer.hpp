@@ -1,0 +1,42 @@
+// impact: figures of one collision for verification scenes (Chung & Ooi 2011
+// style): contact duration, largest overlap and contact force, and the rebound
+// velocity and spin of one chosen particle. Nothing is written to disk; the
+// figures go to summary.json under output.<label>.*. The contact is resolved
+// only as finely as the section's interval (use interval = 1).
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "ovoid/writer.hpp"
+
+namespace ovoid::output {
+
+class ImpactWriter final : public Writer {
+ public:
+  static void declare(ParamSpecs& specs);
+  ImpactWriter(const ParamSet& params, const PluginContext& ctx);
+
+  void write(const Frame& frame) override;
+  void finish(const Frame& last, const std::string& status) override;
+  void report(Figures& figures) const override;
+
+ private:
+  void track_contact(const Frame& frame);
+  void track_extremes(const Frame& frame);
+  void track_particle(const Frame& frame);
+
+  std::size_t particle_ = 0;  // local index of the watched particle
+  Vec3 normal_;               // unit normal the rebound angle is measured from
+  std::optional<std::uint64_t> last_step_;
+  bool in_contact_ = false;
+  std::uint64_t impacts_ = 0;           // contact episodes seen
+  std::optional<double> first_start_;   // s: first frame with a contact
+  std::optional<double> first_end_;     // s: first frame without, after it
+  double max_overlap_ = 0;              // m
+  double max_contact_force_ = 0;        // N
+  bool seen_particle_ = false;
+  Vec3 velocity_, angular_velocity_;    // of the watched particle, last frame
+};
+
+}  // namespace ovoid::output
