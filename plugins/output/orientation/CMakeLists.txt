@@ -1,8 +1,8 @@
-set(OVOID_ORIENTATION_SOURCES orientation_writer.cpp orientation_stats.cpp orientation_svg.cpp)
-ovoid_add_plugin(orientation SOURCES orientation.cpp ${OVOID_ORIENTATION_SOURCES}
-                 LIBRARIES ovoid_output_common Eigen3::Eigen)
+# The histogram and the rose plots live in plugins/output/common (ovoid_output_plots),
+# shared with the report writer.
+ovoid_add_plugin(orientation SOURCES orientation.cpp orientation_writer.cpp LIBRARIES ovoid_output_plots)
 
 if(OVOID_TESTS)
-  ovoid_add_test(test_output_orientation SOURCES test_orientation.cpp ${OVOID_ORIENTATION_SOURCES}
-                 LABELS unit PLUGINS orientation LIBRARIES ovoid_output_common Eigen3::Eigen)
+  ovoid_add_test(test_output_orientation SOURCES test_orientation.cpp orientation_writer.cpp
+                 LABELS unit PLUGINS orientation LIBRARIES ovoid_output_plots)
 endif()

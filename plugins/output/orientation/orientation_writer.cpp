@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "orientation_svg.hpp"
+#include "output_common/orientation_svg.hpp"
 #include "output_common/atomic_file.hpp"
 #include "output_common/number_text.hpp"
 #include "output_common/output_files.hpp"

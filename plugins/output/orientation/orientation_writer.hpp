@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "orientation_stats.hpp"
+#include "output_common/orientation_stats.hpp"
 #include "ovoid/writer.hpp"
 
 namespace ovoid::output {

@@ -1,8 +1,9 @@
-#include "orientation_svg.hpp"
+#include "output_common/orientation_svg.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "output_common/svg_text.hpp"
 
 namespace ovoid::output {
 
@@ -10,11 +11,7 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 constexpr double panel_w = 320, radius = 115, top = 60;
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string fmt(double v) { return svg_fixed(v, 2); }
 
 struct Point {
   double x, y;
@@ -73,35 +70,31 @@ std::string panel(const OrientationStats& stats, Plane p, double cx, double cy, 
   return s + "</g>\n";
 }
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 }  // namespace
 
-std::string orientation_svg(const OrientationStats& stats, const std::string& caption) {
+std::string orientation_svg_element(const OrientationStats& stats, const std::string& caption) {
   std::uint64_t max_count = 1;  // one radial scale for all three plots, so they compare
   for (Plane p : all_planes)
     for (std::uint64_t c : stats.counts(p)) max_count = std::max(max_count, c);
   const double height = top + 2 * radius + 80;
-  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"ovoid-roses\" width=\"" +
                   fmt(3 * panel_w) + "\" height=\"" + fmt(height) + "\" viewBox=\"0 0 " + fmt(3 * panel_w) +
                   " " + fmt(height) + "\">\n";
-  s += "<style>.grid{fill:none;stroke:#bbb;stroke-width:0.7}.bin{fill:#3a6fb0;fill-opacity:0.85;"
-       "stroke:#1d3d66;stroke-width:0.3}text{font-family:sans-serif;font-size:11px;text-anchor:middle;"
-       "dominant-baseline:middle}.title{font-size:14px;font-weight:bold}</style>\n";
+  // Selectors are scoped to this plot: the element may sit inside an HTML page.
+  s += "<style>.ovoid-roses .grid{fill:none;stroke:#bbb;stroke-width:0.7}.ovoid-roses .bin{fill:#3a6fb0;"
+       "fill-opacity:0.85;stroke:#1d3d66;stroke-width:0.3}.ovoid-roses text{font-family:sans-serif;"
+       "font-size:11px;text-anchor:middle;dominant-baseline:middle}.ovoid-roses .title{font-size:14px;"
+       "font-weight:bold}</style>\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (Plane p : all_planes)
     s += panel(stats, p, panel_w * (static_cast<int>(p) + 0.5), top + radius, max_count);
   s += "<text class=\"caption\" x=\"" + fmt(1.5 * panel_w) + "\" y=\"" + fmt(height - 12) + "\">" +
-       escape(caption) + "</text>\n</svg>\n";
+       xml_escape(caption) + "</text>\n</svg>\n";
   return s;
+}
+
+std::string orientation_svg(const OrientationStats& stats, const std::string& caption) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + orientation_svg_element(stats, caption);
 }
 
 }  // namespace ovoid::output

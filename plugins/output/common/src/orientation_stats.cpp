@@ -1,4 +1,4 @@
-#include "orientation_stats.hpp"
+#include "output_common/orientation_stats.hpp"
 
 #include <cmath>
 
