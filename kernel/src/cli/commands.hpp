@@ -14,5 +14,6 @@ int cmd_plugins(const Args& args);
 int cmd_describe(const Args& args);
 int cmd_shape(const Args& args);
 int cmd_drag(const Args& args);
+int cmd_study(const Args& args);
 
 }  // namespace ovoid::cli

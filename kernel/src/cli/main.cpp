@@ -15,6 +15,7 @@ const char* kUsage =
     "  describe NAME  list a plugin's parameters (or 'kernel' for the kernel's sections)\n"
     "  shape a b c    geometry of an ellipsoid with semi-axes a, b, c (m)\n"
     "  drag NAME      drag coefficient of a single particle against Re\n"
+    "  study FILE     error against run time over a sweep of one value (e.g. run.dt)\n"
     "\n"
     "'ovoid COMMAND --help' describes a command. Exit status: 0 success, 2 bad input,\n"
     "1 failure during a run.\n";
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   if (cmd == "--version") { std::cout << "ovoid " << OVOID_VERSION << "\n"; return 0; }
   const std::map<std::string, int (*)(const Args&)> commands = {
       {"run", cmd_run},         {"check", cmd_check}, {"plugins", cmd_plugins}, {"describe", cmd_describe},
-      {"shape", cmd_shape},     {"drag", cmd_drag}};
+      {"shape", cmd_shape},     {"drag", cmd_drag},
+      {"study", cmd_study}};
   auto it = commands.find(cmd);
   if (it == commands.end()) {
     std::cerr << "ovoid: unknown command '" << cmd << "'\n" << kUsage;

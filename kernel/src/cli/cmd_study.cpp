@@ -1,0 +1,108 @@
+// ovoid study: error against run time over a sweep of one run-file value.
+#include <fstream>
+#include <iostream>
+
+#include <boost/filesystem.hpp>
+#include <omp.h>
+
+#include "cli/options.hpp"
+#include "plugins/registry.hpp"
+#include "runfile/runfile.hpp"
+#include "study/study.hpp"
+
+namespace fs = boost::filesystem;
+
+namespace ovoid::cli {
+
+namespace {
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path.string(), std::ios::trunc);
+  out << text;
+  if (!out) throw RunError("cannot write " + path.string());
+}
+}  // namespace
+
+int cmd_study(const Args& args) {
+  std::string file_path, out;
+  std::vector<std::string> plugin_paths;
+  study::StudyOptions o;
+  bool force = false;
+  po::options_description desc(
+      "ovoid study FILE --vary section.key=V1,V2,... [--reference analytic|finest|FILE] [--repeat N] [--out DIR]\n"
+      "            [--set section.key=value ...] [--threads N] [--plugin-path DIR] [--force]");
+  desc.add_options()("help,h", "describe this command")
+      ("file", po::value(&file_path), "run file (.ini) with a [study] section")
+      ("vary", po::value(&o.vary), "the run-file key to vary and its values, e.g. run.dt=4e-6,2e-6,1e-6")
+      ("reference", po::value(&o.reference), "analytic ([study] reference), finest (the smallest varied value) "
+       "or a summary.json to compare against (default: analytic when the run file gives numbers, else finest)")
+      ("repeat", po::value(&o.repeat)->default_value(1), "timed runs per value after one warm-up; the minimum counts")
+      ("out,o", po::value(&out), "output folder (default: out/<run file stem>-study)")
+      ("set", po::value(&o.sets)->composing(), "override a run-file value for every run: section.key=value")
+      ("threads,t", po::value(&o.threads)->default_value(1), "OpenMP threads")
+      ("plugin-path", po::value(&plugin_paths)->composing(), "folder to search for plugins first (repeatable)")
+      ("force", po::bool_switch(&force), "write into an existing non-empty output folder");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  po::variables_map vm;
+  bool help = false;
+  const std::string about =
+      "Runs a scene once per value of one run-file key and reports, per run, the error of the [study]\n"
+      "quantities against the reference, the wall time of Simulation::run and the observed order.\n"
+      "Writes DIR/study.csv, DIR/study.svg and each run under DIR/runs/<index>/.";
+  if (!parse_args(args, desc, pos, vm, about, help)) return 2;
+  if (help) return 0;
+  if (file_path.empty()) { std::cerr << "ovoid study: give the run file\n"; return 2; }
+  if (o.threads < 1) { std::cerr << "ovoid study: --threads must be at least 1\n"; return 2; }
+  omp_set_num_threads(o.threads);
+  PluginRegistry registry(PluginRegistry::search_path(plugin_paths));
+  RawRunFile file;
+  study::StudyPlan plan;
+  fs::path dir;
+  try {
+    file = read_run_file(file_path, o.sets);
+    plan = study::make_plan(file, o);
+    study::check_runs(file, registry, plan, o);
+    dir = out.empty() ? fs::path("out") / (fs::path(file_path).stem().string() + "-study") : fs::path(out);
+    boost::system::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+      throw InputError("--out " + dir.string() + " exists and is not a folder");
+    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force)
+      throw InputError("output folder " + dir.string() + " exists and is not empty; choose another --out "
+                       "or add --force to write into it");
+    for (std::size_t i = 0; i < plan.values.size(); ++i) {
+      fs::create_directories(dir / "runs" / std::to_string(i), ec);
+      if (ec) throw InputError("cannot create " + (dir / "runs" / std::to_string(i)).string() + ": " + ec.message());
+    }
+  } catch (const InputError& e) {
+    std::cerr << "ovoid study: " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << file_path << ": " << plan.dotted() << " over " << plan.values.size() << " values, "
+            << plan.quantities.size() << " quantit" << (plan.quantities.size() == 1 ? "y" : "ies") << "; reference: "
+            << plan.reference_note << "\n";
+  study::StudyResult result;
+  try {
+    std::size_t n = 0;
+    result = study::run_study(
+        file, registry, plan, o, [&](std::size_t i) { return (dir / "runs" / std::to_string(i)).string(); },
+        [&](const study::StudyRow& row) {
+          std::cout << "  run " << ++n << "/" << plan.values.size() << ": " << plan.dotted() << " = "
+                    << row.value_text << ", " << row.status << ", Simulation::run " << row.wall_seconds << " s\n"
+                    << std::flush;
+        });
+  } catch (const InputError& e) {
+    std::cerr << "ovoid study: " << e.what() << "\n";
+    return 2;
+  } catch (const RunError& e) {
+    std::cerr << "ovoid study: " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "\n" << study::table_text(result);
+  write_text(dir / "study.csv", study::csv_text(result));
+  write_text(dir / "study.svg", study::svg_text(result));
+  std::cout << "\n  table: " << (dir / "study.csv").string() << "\n  plots: " << (dir / "study.svg").string()
+            << "\n  runs:  " << (dir / "runs").string() << "/<index>/summary.json\n";
+  return 0;
+}
+
+}  // namespace ovoid::cli

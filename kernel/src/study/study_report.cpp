@@ -1,0 +1,114 @@
+// The reports of a study: terminal table, study.csv and study.svg.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "study/loglog_svg.hpp"
+#include "study/study.hpp"
+
+namespace ovoid::study {
+
+namespace {
+std::string fmt(const char* f, double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+std::string opt(const char* f, const std::optional<double>& v, const std::string& none) {
+  return v ? fmt(f, *v) : none;
+}
+std::string error_name(const StudyResult& r, std::size_t k) {
+  return r.plan.quantities[k] + (r.absolute[k] ? "_abs_error" : "_rel_error");
+}
+std::vector<double> reference_values(const StudyResult& r) {
+  if (r.plan.reference_kind == "finest" && r.plan.reference_row < r.rows.size())
+    return r.rows[r.plan.reference_row].q;
+  return r.plan.reference;
+}
+}  // namespace
+
+std::string table_text(const StudyResult& r) {
+  const StudyPlan& p = r.plan;
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::string> head = {"#", p.dotted(), "wall s"};
+  for (std::size_t k = 0; k < p.quantities.size(); ++k) {
+    head.push_back(p.quantities[k]);
+    head.push_back(r.absolute[k] ? "abs error" : "rel error");
+  }
+  head.push_back("max error");
+  head.push_back("order");
+  cells.push_back(head);
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const StudyRow& row = r.rows[i];
+    std::vector<std::string> c = {std::to_string(i), row.value_text, fmt("%.4g", row.wall_seconds)};
+    const bool is_ref = p.reference_kind == "finest" && i == p.reference_row;
+    for (std::size_t k = 0; k < p.quantities.size(); ++k) {
+      c.push_back(fmt("%.8g", row.q[k]));
+      c.push_back(opt("%.3e", row.error[k], is_ref ? "reference" : "-"));
+    }
+    c.push_back(opt("%.3e", row.max_error, is_ref ? "reference" : "-"));
+    c.push_back(opt("%.2f", row.order, "-"));
+    cells.push_back(c);
+  }
+  const std::vector<double> ref = reference_values(r);
+  std::vector<std::string> c = {"ref", "", ""};
+  for (std::size_t k = 0; k < p.quantities.size(); ++k) {
+    c.push_back(k < ref.size() ? fmt("%.8g", ref[k]) : "");
+    c.push_back("");
+  }
+  cells.push_back(c);
+  std::vector<std::size_t> width(head.size(), 0);
+  for (const auto& row : cells)
+    for (std::size_t j = 0; j < row.size(); ++j) width[j] = std::max(width[j], row[j].size());
+  std::ostringstream s;
+  for (const auto& row : cells) {
+    for (std::size_t j = 0; j < row.size(); ++j)
+      s << (j ? "  " : "") << row[j] << std::string(width[j] - row[j].size(), ' ');
+    s << "\n";
+  }
+  s << "reference: " << p.reference_note << "\n"
+    << "error: |q - q_ref| / |q_ref| per quantity";
+  bool any_abs = false;
+  for (std::size_t k = 0; k < r.absolute.size(); ++k)
+    if (r.absolute[k]) { s << (any_abs ? ", " : "; absolute |q - q_ref| for ") << p.quantities[k]; any_abs = true; }
+  if (any_abs) s << " (reference 0)";
+  s << "; max error: the largest over the quantities\n"
+    << "wall s: Simulation::run only (the step loop and the scene's writers), minimum of " << p.repeat
+    << " timed run" << (p.repeat > 1 ? "s" : "") << " after one warm-up; building the scene, error evaluation "
+    << "and writing the study files are not timed\n"
+    << "order: log(e_k-1/e_k) / log(h_k-1/h_k) of the max error against the previous row, h = " << p.dotted() << "\n";
+  return s.str();
+}
+
+std::string csv_text(const StudyResult& r) {
+  const StudyPlan& p = r.plan;
+  std::ostringstream s;
+  s << "index," << p.dotted() << ",wall_seconds";
+  for (std::size_t k = 0; k < p.quantities.size(); ++k) s << "," << p.quantities[k] << "," << error_name(r, k);
+  s << ",max_error,order\n";
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const StudyRow& row = r.rows[i];
+    s << i << "," << row.value_text << "," << fmt("%.9g", row.wall_seconds);
+    for (std::size_t k = 0; k < p.quantities.size(); ++k)
+      s << "," << fmt("%.12g", row.q[k]) << "," << opt("%.9g", row.error[k], "");
+    s << "," << opt("%.9g", row.max_error, "") << "," << opt("%.6g", row.order, "") << "\n";
+  }
+  return s.str();
+}
+
+std::string svg_text(const StudyResult& r) {
+  PlotSeries by_time, by_h;
+  for (const auto& row : r.rows) {
+    if (!row.max_error) continue;
+    by_time.x.push_back(row.wall_seconds);
+    by_time.y.push_back(*row.max_error);
+    by_h.x.push_back(row.value);
+    by_h.y.push_back(*row.max_error);
+  }
+  const bool any_abs = std::find(r.absolute.begin(), r.absolute.end(), true) != r.absolute.end();
+  const std::string y = any_abs ? "max error (absolute where q_ref = 0)" : "max relative error";
+  return loglog_svg({{"error against run time", "wall time of Simulation::run (s)", y, {by_time}},
+                     {"error against " + r.plan.dotted(), r.plan.dotted(), y, {by_h}}});
+}
+
+}  // namespace ovoid::study
