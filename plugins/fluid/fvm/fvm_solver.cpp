@@ -153,7 +153,7 @@ double FvmSolver::reference_flow(double U, double dt) const {
   return std::max(q, 1e-6 * inlet_area_);  // no inflow: measure against 1 um/s
 }
 
-void FvmSolver::predict_momentum(const FluidContext& ctx, double dt, bool update_d) {
+MomentumInput FvmSolver::momentum_input(const FluidContext& ctx, double dt, bool update_d) const {
   MomentumInput in;
   in.grid = &grid_;
   in.faces = &faces_;
@@ -165,6 +165,11 @@ void FvmSolver::predict_momentum(const FluidContext& ctx, double dt, bool update
   in.relaxation = settings_.relax_velocity;
   in.convection = settings_.convection;
   in.update_d = update_d;
+  return in;
+}
+
+void FvmSolver::predict_momentum(const FluidContext& ctx, double dt, bool update_d) {
+  const MomentumInput in = momentum_input(ctx, dt, update_d);
   for (int d = 0; d < 3; ++d) {
     if (!grid_.solved(d)) continue;
     momentum_.assemble(d, in, faces_[d]);
@@ -215,6 +220,7 @@ void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   load_faces(cells, ctx.gas_density, ctx.gravity, faces_);
   set_inlet(grid_, superficial_velocity_, faces_[2]);
   update_viscosity(cells, ctx.gas_viscosity);
+  momentum_.prepare_viscous(momentum_input(ctx, dt, true));
   linear_iterations_ = 0;
   iterations_ = iterate(ctx, superficial_velocity_, dt);
   mass_balance_error_ = continuity_imbalance(grid_, faces_, eps_now_, eps_old_, dt, imbalance_) /

@@ -49,6 +49,7 @@ class FvmSolver : public FluidSolver {
   void start_from_plug_flow(const FluidContext& ctx, const CellStore& cells);
   void update_viscosity(const CellStore& cells, double mu);
   double reference_flow(double U, double dt) const;
+  MomentumInput momentum_input(const FluidContext& ctx, double dt, bool update_d) const;
   void predict_momentum(const FluidContext& ctx, double dt, bool update_d);
   void correct(const std::vector<double>& correction);
   int iterate(const FluidContext& ctx, double U, double dt);

@@ -24,6 +24,7 @@ MomentumLink along_link(const MacGrid& g, int d, const Ijk& f, bool upper) {
   l.flux_dir = d;
   l.flux_faces = {static_cast<std::ptrdiff_t>(g.face(d, f)), static_cast<std::ptrdiff_t>(l.neighbour)};
   l.cells[0] = static_cast<std::ptrdiff_t>(g.cell(c));
+  l.area = g.area[d];
   l.area_over_distance = g.area[d] / g.h[d];
   return l;
 }
@@ -46,6 +47,7 @@ MomentumLink cross_link(const MacGrid& g, int d, int e, const Ijk& f, bool upper
   const Ijk nb = shifted(f, e, upper ? 1 : -1);
   const bool has_neighbour = nb[e] >= 0 && nb[e] < g.n[e];
   const double area = g.area[e] * fraction;
+  l.area = area;
   if (has_neighbour) {
     l.kind = MomentumLink::face;
     l.neighbour = g.face(d, nb);
@@ -75,6 +77,8 @@ void MomentumEquations::build(const MacGrid& g) {
     const std::size_t nf = g.faces(d);
     links_[d].assign(nf, {});
     neighbours_[d].assign(nf, {});
+    diffusion_[d].assign(nf, {});
+    eps_mu_area_[d].assign(nf, {});
     fraction_[d].assign(nf, 1.0);
     for (std::size_t f = 0; f < nf; ++f) {
       const Ijk ijk = g.face_ijk(d, f);
@@ -98,13 +102,50 @@ double MomentumEquations::side_flux(const MomentumLink& l, const std::array<Face
   return l.sign * q;
 }
 
-double MomentumEquations::side_gamma(const MomentumLink& l, const MomentumInput& in) const {
-  const std::vector<double>& emu = l.kind == MomentumLink::wall ? *in.eps_mu_wall : *in.eps_mu;
+namespace {
+double mean_eps_mu(const MomentumLink& l, const std::vector<double>& emu) {
   double sum = 0;
   int count = 0;
   for (std::ptrdiff_t c : l.cells)
     if (c >= 0) { sum += emu[static_cast<std::size_t>(c)]; ++count; }
-  return count ? sum / count * l.area_over_distance : 0.0;
+  return count ? sum / count : 0.0;
+}
+}  // namespace
+
+void MomentumEquations::prepare_viscous(const MomentumInput& in) {
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t f = 0; f < links_[d].size(); ++f)
+      for (int s = 0; s < 6; ++s) {
+        const MomentumLink& l = links_[d][f][s];
+        if (l.kind == MomentumLink::open) continue;
+        const double emu = mean_eps_mu(l, *in.eps_mu);
+        const double emu_wall = l.kind == MomentumLink::wall ? mean_eps_mu(l, *in.eps_mu_wall) : emu;
+        diffusion_[d][f][s] = emu_wall * l.area_over_distance;
+        eps_mu_area_[d][f][s] = emu * l.area;
+      }
+}
+
+// Net outward flux of eps mu_e d u_e / d x_d over the sides of the control
+// volume of face f (direction d): the (grad u)^T part of the stress. Along a
+// wall u_e = 0, so that side carries none; the outlet side none (zero gradient).
+double MomentumEquations::transposed_stress(int d, std::size_t f, const MomentumInput& in) const {
+  const MacGrid& g = *in.grid;
+  const auto& faces = *in.faces;
+  double total = 0;
+  for (int s = 0; s < 6; ++s) {
+    const MomentumLink& l = links_[d][f][s];
+    if (l.kind == MomentumLink::open || l.kind == MomentumLink::wall) continue;
+    double dude = 0;  // d u_e / d x_d on this side
+    if (s / 2 == d) {
+      dude = l.sign * (faces[d].u[l.neighbour] - faces[d].u[f]) / g.h[d];
+    } else {
+      if (l.flux_faces[0] < 0 || l.flux_faces[1] < 0) continue;
+      const auto& ue = faces[l.flux_dir].u;
+      dude = (ue[static_cast<std::size_t>(l.flux_faces[1])] - ue[static_cast<std::size_t>(l.flux_faces[0])]) / g.h[d];
+    }
+    total += l.sign * eps_mu_area_[d][f][s] * dude;
+  }
+  return total;
 }
 
 void MomentumEquations::assemble(int d, const MomentumInput& in, FaceField& F) const {
@@ -120,7 +161,7 @@ void MomentumEquations::assemble(int d, const MomentumInput& in, FaceField& F) c
     for (int s = 0; s < 6; ++s) {
       const MomentumLink& l = links_[d][f][s];
       if (l.kind == MomentumLink::open) continue;
-      const double c = coefficient(in.density * side_flux(l, *in.faces, g), side_gamma(l, in),
+      const double c = coefficient(in.density * side_flux(l, *in.faces, g), diffusion_[d][f][s],
                                    in.convection);
       aP += c;  // wall and inlet sides: boundary velocity 0 (no-slip, no swirl)
       if (l.kind != MomentumLink::face) continue;
@@ -132,7 +173,8 @@ void MomentumEquations::assemble(int d, const MomentumInput& in, FaceField& F) c
     const double p_low = (*in.pressure)[static_cast<std::size_t>(F.low_cell[f])];
     const double p_up = F.up_cell[f] < 0 ? 0.0 : (*in.pressure)[static_cast<std::size_t>(F.up_cell[f])];
     F.aP[f] = aP + aP0 + F.beta[f] * V;
-    F.b[f] = b + aP0 * F.u_old[f] + F.source[f] * V - F.eps[f] * (p_up - p_low) * g.area[d];
+    F.b[f] = b + aP0 * F.u_old[f] + F.source[f] * V - F.eps[f] * (p_up - p_low) * g.area[d] +
+             transposed_stress(d, f, in);
     relax_free_face(f, g.area[d], in, F);
   }
 }

@@ -1,7 +1,10 @@
 // Face momentum equations of the volume-averaged gas on the MAC grid:
-//   d(rho eps u)/dt + div(rho eps u u) = -eps grad p - beta u + S + div(eps mu_e grad u) + rho eps g
+//   d(rho eps u)/dt + div(rho eps u u) = -eps grad p - beta u + S + div(eps tau) + rho eps g,
+//   tau = mu_e (grad u + grad u^T),
 // implicit Euler in time, upwind or hybrid convection, implicit drag on the
-// diagonal, no-slip walls, zero-gradient outlet. The time term uses the
+// diagonal, no-slip walls, zero-gradient outlet. div(eps mu_e grad u) is
+// implicit; the transposed part div(eps mu_e grad u^T) is a deferred source
+// from the latest velocities. The time term uses the
 // non-conservative form (continuity subtracted), which keeps a_P >= sum a_nb.
 #pragma once
 #include <array>
@@ -22,6 +25,7 @@ struct MomentumLink {
   int flux_dir = 0;                          // direction of the faces carrying the flux
   std::array<std::ptrdiff_t, 2> flux_faces{-1, -1};  // averaged with weight 1/2 each
   std::array<std::ptrdiff_t, 4> cells{-1, -1, -1, -1};  // cells averaged for eps mu
+  double area = 0;                           // of the control-volume side, m^2
   double area_over_distance = 0;             // m
   double sign = 1;                           // +1 upper side, -1 lower side (outward flux)
 };
@@ -42,6 +46,9 @@ struct MomentumInput {
 class MomentumEquations {
  public:
   void build(const MacGrid& grid);
+  // Per-step viscous coefficients of every side from eps mu_e (fixed over a
+  // fluid step): call after the viscosity changed, before assemble().
+  void prepare_viscous(const MomentumInput& in);
   // Coefficients of direction d (into F.a, F.aP, F.b, F.d): a_P already
   // divided by the relaxation factor, fixed neighbours moved into b.
   void assemble(int d, const MomentumInput& in, FaceField& F) const;
@@ -53,10 +60,12 @@ class MomentumEquations {
  private:
   double side_flux(const MomentumLink& l, const std::array<FaceField, 3>& faces,
                    const MacGrid& g) const;
-  double side_gamma(const MomentumLink& l, const MomentumInput& in) const;
+  double transposed_stress(int d, std::size_t f, const MomentumInput& in) const;
   void relax_free_face(std::size_t f, double area, const MomentumInput& in, FaceField& F) const;
   std::array<std::vector<std::array<MomentumLink, 6>>, 3> links_;
   std::array<std::vector<std::array<std::size_t, 6>>, 3> neighbours_;  // compact, for the sweeps
+  std::array<std::vector<std::array<double, 6>>, 3> diffusion_;   // Gamma A / dist, kg/s
+  std::array<std::vector<std::array<double, 6>>, 3> eps_mu_area_; // eps mu_e A, Pa s m^2
   std::array<std::vector<double>, 3> fraction_;
 };
 

@@ -184,4 +184,44 @@ TEST(FluidFvm, RejectsBadParameters) {
   }
 }
 
+// Reference: 1-D steady flow through a smoothly varying porosity
+// eps(z) = 0.5 + 0.2 cos(pi z / H), beta = 0, g = 0, Re = 0.07. Continuity
+// gives w = U/eps; the momentum equation with tau_zz = 2 mu dw/dz gives
+//   -dp/dz = [rho U dw/dz - d/dz(2 eps mu dw/dz)] / eps,
+// integrated here by Simpson's rule (4000 intervals). Tolerance 2 %; without
+// the (grad u)^T half of the stress the viscous part would halve (the drop
+// falls by ~45 %). The cells are 10 m wide so the side walls do not matter.
+TEST(FluidFvm, NormalViscousStressOfGasAcceleratingThroughPorosity) {
+  const double U = 1e-4, H = 0.01, pi = std::acos(-1.0);
+  auto eps = [&](double z) { return 0.5 + 0.2 * std::cos(pi * z / H); };
+  auto deps = [&](double z) { return -0.2 * pi / H * std::sin(pi * z / H); };
+  auto d2eps = [&](double z) { return -0.2 * pi * pi / (H * H) * std::cos(pi * z / H); };
+  auto drop_integrand = [&](double z, double stress_factor) {
+    const double e = eps(z), e1 = deps(z), e2 = d2eps(z);
+    const double convective = -rho_air * U * U * e1 / (e * e);
+    const double viscous = -stress_factor * mu_air * U * (e2 * e - e1 * e1) / (e * e);
+    return (convective - viscous) / e;
+  };
+  auto reference = [&](double stress_factor) {
+    const int n = 4000;
+    double sum = 0;
+    for (int i = 0; i <= n; ++i) {
+      const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+      sum += w * drop_integrand(H * i / n, stress_factor);
+    }
+    return sum * H / (3 * n);
+  };
+  auto s = make_solver<FvmSolver>({{"cells", "1,1,80"}, {"superficial_velocity", "1e-4"},
+                                   {"viscosity_model", "laminar"}, {"tolerance", "1e-8"}});
+  CellStore c = make_cells(s->grid(), {0, 0, 0}, {10.0, 1.0, H});
+  for (int k = 0; k < 80; ++k) c.porosity[c.index(0, 0, k)] = eps(c.centre(0, 0, k).z);
+  const FluidContext ctx = fluid_context(0, rho_air, mu_air, 0.0);
+  s->initialise(ctx, c);
+  for (int n = 0; n < 5; ++n) s->advance(ctx, c, 1.0);
+  const double expected = reference(2.0);
+  EXPECT_NEAR(figure(*s, c, "pressure_drop"), expected, 0.02 * std::fabs(expected));
+  EXPECT_GT(std::fabs(figure(*s, c, "pressure_drop") - reference(1.0)), 0.2 * std::fabs(expected));
+  RecordProperty("normal_stress_drop_error", std::to_string(figure(*s, c, "pressure_drop") / expected - 1));
+}
+
 }  // namespace
