@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ class ParticleStore {
 
   const ParticleType& type_of(std::size_t i) const { return types[type[i]]; }
   std::size_t bytes() const;  // heap bytes held by the per-particle arrays
+  // Binary state of every per-particle array (checkpoints; same build only).
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
  private:
   std::size_t owned_ = 0;

@@ -4,6 +4,7 @@
 //   ovoid_plugin       const PluginInfo: kind, name, parameters, factory.
 // Write OVOID_PLUGIN(...) once at the end of the plugin's source file.
 #pragma once
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <utility>
@@ -54,6 +55,11 @@ class Plugin {
   virtual ~Plugin() = default;
   // Figures the plugin adds to summary.json under its own name.
   virtual void report(Figures&) const {}
+  // Internal state that a restart needs to continue bit-for-bit (e.g. a fluid
+  // solver's face velocities, a law's counters). Binary, written and read by
+  // the same build; a stateless plugin keeps the defaults.
+  virtual void save_state(std::ostream&) const {}
+  virtual void load_state(std::istream&) {}
 };
 
 struct PluginInfo {

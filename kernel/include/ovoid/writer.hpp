@@ -3,6 +3,7 @@
 // PluginContext::output_dir.
 #pragma once
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 
 #include "ovoid/cells.hpp"
@@ -11,6 +12,15 @@
 
 namespace ovoid {
 
+// The kernel's whole state (particles, contact history, cells, fluid, time,
+// random numbers), written by the checkpoint writer; `ovoid run --restart`
+// reads it back.
+class StateSource {
+ public:
+  virtual ~StateSource() = default;
+  virtual void save(std::ostream& out) const = 0;
+};
+
 struct Frame {
   std::uint64_t step = 0;
   double time = 0;                        // s
@@ -18,6 +28,7 @@ struct Frame {
   const CellStore* cells = nullptr;       // null when the scene has no fluid
   const Figures* monitors = nullptr;      // kinetic_energy, contacts, pressure_drop, ...
   bool final = false;                     // the last frame of the run
+  const StateSource* state = nullptr;     // for checkpoints
 };
 
 class Writer : public Plugin {

@@ -43,6 +43,34 @@ void write_atomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
+// A folder means its newest complete checkpoint (temporary files are ignored).
+std::string checkpoint_file(const std::string& path) {
+  boost::system::error_code ec;
+  if (!fs::is_directory(path, ec)) {
+    if (!fs::is_regular_file(path, ec)) throw InputError("--restart " + path + ": no such checkpoint file or folder");
+    return path;
+  }
+  std::string best;
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind("checkpoint-", 0) == 0 && it->path().extension() == ".ovoid" && name > fs::path(best).filename().string())
+      best = it->path().string();
+  }
+  if (best.empty()) throw InputError("--restart " + path + ": the folder holds no checkpoint-*.ovoid file");
+  return best;
+}
+
+void restore_checkpoint(Simulation& sim, const std::string& path) {
+  const std::string file = checkpoint_file(path);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("--restart " + file + ": cannot be read");
+  try {
+    sim.restore(in);
+  } catch (const InputError& e) {
+    throw InputError("--restart " + file + ": " + e.what());
+  }
+}
+
 std::string human_seconds(double s) {
   std::ostringstream o;
   if (s < 60) o << std::fixed << std::setprecision(1) << s << " s";
@@ -82,13 +110,15 @@ int cmd_run(const Args& args) {
   std::string out;
   int threads = 1;
   bool quiet = false, force = false;
+  std::string restart;
   po::options_description desc(
       "ovoid run FILE [--set section.key=value ...] [--out DIR] [--threads N] [--quiet] [--force]");
   add_common(desc, c);
   desc.add_options()("out,o", po::value(&out), "output folder (default: out/<run name>)")
       ("threads,t", po::value(&threads)->default_value(1), "OpenMP threads")
       ("quiet,q", po::bool_switch(&quiet), "no progress display")
-      ("force", po::bool_switch(&force), "write into an existing non-empty output folder");
+      ("force", po::bool_switch(&force), "write into an existing non-empty output folder")
+      ("restart", po::value(&restart), "continue from a checkpoint file, or a folder's newest checkpoint");
   po::positional_options_description pos;
   pos.add("file", 1);
   po::variables_map vm;
@@ -120,6 +150,7 @@ int cmd_run(const Args& args) {
     if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
+    if (!restart.empty()) restore_checkpoint(*sim, restart);
   } catch (const InputError& e) {
     std::cerr << "ovoid run: " << e.what() << "\n";
     return 2;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ovoid/shape.hpp"
+#include "sim/binary_io.hpp"
 
 namespace ovoid {
 
@@ -76,6 +77,38 @@ std::size_t ParticleStore::bytes() const {
   return cap(id) + cap(type) + cap(position) + cap(velocity) + cap(orientation) +
          cap(angular_velocity) + cap(force) + cap(torque) + cap(contact_force) + cap(contacts) +
          cap(fluid_force) + cap(drag_coefficient) + cap(gas_velocity) + cap(porosity);
+}
+
+}  // namespace ovoid
+
+namespace ovoid {
+
+void ParticleStore::save(std::ostream& out) const {
+  io::put(out, static_cast<std::uint64_t>(owned_));
+  io::put(out, next_id_);
+  io::put(out, static_cast<std::uint8_t>(fluid_enabled_));
+  io::put(out, id); io::put(out, type); io::put(out, position); io::put(out, velocity);
+  io::put(out, orientation); io::put(out, angular_velocity); io::put(out, force); io::put(out, torque);
+  io::put(out, contact_force); io::put(out, contacts); io::put(out, fluid_force);
+  io::put(out, drag_coefficient); io::put(out, gas_velocity); io::put(out, porosity);
+}
+
+void ParticleStore::load(std::istream& in) {
+  std::uint64_t owned = 0;
+  std::uint8_t fluid = 0;
+  io::get(in, owned);
+  io::get(in, next_id_);
+  io::get(in, fluid);
+  if (static_cast<bool>(fluid) != fluid_enabled_)
+    throw InputError("checkpoint: the scene " + std::string(fluid ? "has no gas but the checkpoint does"
+                                                                  : "has gas but the checkpoint has none"));
+  io::get(in, id); io::get(in, type); io::get(in, position); io::get(in, velocity);
+  io::get(in, orientation); io::get(in, angular_velocity); io::get(in, force); io::get(in, torque);
+  io::get(in, contact_force); io::get(in, contacts); io::get(in, fluid_force);
+  io::get(in, drag_coefficient); io::get(in, gas_velocity); io::get(in, porosity);
+  owned_ = owned;
+  for (auto t : type)
+    if (t >= types.size()) throw InputError("checkpoint: a particle has a type this scene does not define");
 }
 
 }  // namespace ovoid

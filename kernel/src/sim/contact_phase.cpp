@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "ovoid/contact_geometry.hpp"
+#include "sim/binary_io.hpp"
 
 namespace ovoid {
 
@@ -229,6 +230,18 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, doub
   }
   stats.pair_contacts = pair_batch_.i.size();
   stats.wall_contacts = wall_batch_.i.size();
+}
+
+}  // namespace ovoid
+
+namespace ovoid {
+
+void ContactPhase::save(std::ostream& out) const {
+  io::put(out, wall_history); io::put(out, wall_active); io::put(out, travel_);
+}
+
+void ContactPhase::load(std::istream& in) {
+  io::get(in, wall_history); io::get(in, wall_active); io::get(in, travel_);
 }
 
 }  // namespace ovoid

@@ -5,6 +5,7 @@
 // scatters forces and torques onto the particles.
 #pragma once
 #include <cstdint>
+#include <iosfwd>
 #include <vector>
 
 #include "ovoid/contact.hpp"
@@ -26,6 +27,8 @@ class ContactPhase {
   void configure(ContactModel* model, std::size_t walls);
   void run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt, ContactStats& stats);
   std::size_t bytes() const;
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
   // Wall history in particle order (for checkpoints): size() * walls * width.
   std::vector<double> wall_history;
   std::vector<std::uint8_t> wall_active;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/binary_io.hpp"
+
 namespace ovoid {
 
 void Coupling::configure(int samples_per_axis, double porosity_floor, double smoothing_width) {
@@ -171,5 +173,12 @@ void Coupling::apply_fluid_forces(ParticleStore& p) const {
     p.fluid_force[i] = p.drag_coefficient[i] * (p.gas_velocity[i] - p.velocity[i]) + pressure_force_[i];
   }
 }
+
+}  // namespace ovoid
+
+namespace ovoid {
+
+void Coupling::save(std::ostream& out) const { io::put(out, pressure_force_); }
+void Coupling::load(std::istream& in) { io::get(in, pressure_force_); }
 
 }  // namespace ovoid

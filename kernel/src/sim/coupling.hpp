@@ -7,6 +7,7 @@
 // gas loses is exactly what the particles gain.
 #pragma once
 #include <cstdint>
+#include <iosfwd>
 #include <vector>
 
 #include "ovoid/cells.hpp"
@@ -32,6 +33,8 @@ class Coupling {
   // Every step: add -V grad p to the particle force and refresh fluid_force.
   void apply_fluid_forces(ParticleStore& p) const;
   std::size_t bytes() const;
+  void save(std::ostream& out) const;  // state that outlives a step (pressure force)
+  void load(std::istream& in);
 
  private:
   void build_weights(const ParticleStore& p, const CellStore& cells);

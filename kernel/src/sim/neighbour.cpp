@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/binary_io.hpp"
+
 namespace ovoid {
 
 void NeighbourList::configure(double skin_, int history_width) {
@@ -133,6 +135,22 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   }
   reference_ = p.position;
   ++builds;
+}
+
+}  // namespace ovoid
+
+namespace ovoid {
+
+void NeighbourList::save(std::ostream& out) const {
+  io::put(out, first); io::put(out, partner); io::put(out, shift); io::put(out, history);
+  io::put(out, lambda); io::put(out, active); io::put(out, gap); io::put(out, travel_at_gap);
+  io::put(out, reference_); io::put(out, builds);
+}
+
+void NeighbourList::load(std::istream& in) {
+  io::get(in, first); io::get(in, partner); io::get(in, shift); io::get(in, history);
+  io::get(in, lambda); io::get(in, active); io::get(in, gap); io::get(in, travel_at_gap);
+  io::get(in, reference_); io::get(in, builds);
 }
 
 }  // namespace ovoid

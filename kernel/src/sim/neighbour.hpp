@@ -5,6 +5,7 @@
 // across rebuilds (as LAMMPS' fix neigh/history does).
 #pragma once
 #include <cstdint>
+#include <iosfwd>
 #include <unordered_map>
 #include <vector>
 
@@ -34,6 +35,8 @@ class NeighbourList {
   std::uint64_t builds = 0;
 
   std::size_t pairs() const { return partner.size(); }
+  void save(std::ostream& out) const;  // the whole list: a restart continues bit-for-bit
+  void load(std::istream& in);
   std::size_t bytes() const;
 
  private:

@@ -117,7 +117,7 @@ std::string Simulation::plugin_of(const std::string& kind) const {
   return "-";
 }
 
-void Simulation::initial_forces() {
+void Simulation::setup_phases() {
   phases.clear();
   auto add = [&](const std::string& n, const std::string& b, const std::string& w) {
     phases.push_back({n, b, w, 0});
@@ -131,13 +131,19 @@ void Simulation::initial_forces() {
     ph_couple_ = add("couple", "kernel: porosity, drag law " + plugin_of("drag"), every(coupling_interval));
     ph_fluid_ = add("fluid", "fluid plugin " + plugin_of("fluid"), every(coupling_interval));
     ph_fluid_forces_ = add("fluid_forces", "kernel: drag (implicit) + pressure gradient", "every step");
-    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
-    fluid->initialise(fctx, *cells);
   }
   if (!writers.empty()) {
     std::string names;
     for (const auto& w : writers) names += (names.empty() ? "" : ", ") + w.name + " (" + every(w.interval) + ")";
     ph_output_ = add("output", names, "per writer");
+  }
+}
+
+void Simulation::initial_forces() {
+  setup_phases();
+  if (has_fluid_phase_) {
+    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
+    fluid->initialise(fctx, *cells);
   }
   insert_due();
   particles.clear_forces();
@@ -183,7 +189,7 @@ void Simulation::write_frame(bool final) {
   if (writers.empty()) return;
   timed(ph_output_, [&] {
     compute_monitors();
-    Frame f{step, time, &particles, cells ? &*cells : nullptr, &monitors, final};
+    Frame f{step, time, &particles, cells ? &*cells : nullptr, &monitors, final, this};
     for (auto& w : writers)
       if (w.writer && (final || step % w.interval == 0)) w.writer->write(f);
   });
@@ -193,8 +199,10 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
   const auto t0 = Clock::now();
   std::string status = "completed";
   try {
-    initial_forces();
-    write_frame(false);
+    if (!restored_) {
+      initial_forces();
+      write_frame(false);
+    }
     auto done = [&] {
       return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
     };
@@ -222,7 +230,7 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     compute_monitors();
     for (auto& w : writers)
       if (w.writer) {
-        try { w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true}, e.what()); }
+        try { w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true, this}, e.what()); }
         catch (...) {}
       }
     throw;
@@ -230,7 +238,7 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
   write_frame(true);
   compute_monitors();
   for (auto& w : writers)
-    if (w.writer) w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true}, status);
+    if (w.writer) w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true, this}, status);
   wall_seconds = seconds_since(t0);
   progress(1.0);
   return status;

@@ -58,19 +58,24 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set, for the summary
 };
 
-class Simulation {
+class Simulation : public StateSource {
  public:
   // Validates the whole run file (both passes) and builds the scene; throws
   // InputError for bad input. Nothing is written to disk here.
   static std::unique_ptr<Simulation> build(const RawRunFile& file, PluginRegistry& registry,
                                            const RunOptions& options);
-  ~Simulation();
+  ~Simulation() override;
 
   // The phase plan and what the scene leaves out (for `ovoid check`).
   std::string plan() const;
   // Runs to the end time (or settling). Calls progress(fraction, this) now and then.
   // Returns "completed", "settled" or throws RunError after calling writers' finish.
   std::string run(const std::function<void(double)>& progress);
+  // Checkpoints: the whole state, binary (StateSource::save), and restoring it
+  // into a scene built from the same run file. After restore(), run()
+  // continues from the checkpoint's step.
+  void save(std::ostream& out) const override;
+  void restore(std::istream& in);
 
   // --- state (read by the summary, tests and writers) ---
   ParticleStore particles;
@@ -112,7 +117,8 @@ class Simulation {
   std::size_t memory_bytes() const;
   // One step (public for tests and the study command).
   void advance();
-  void initial_forces();
+  void initial_forces();  // phases, insertion at t = 0, forces of the first state
+  void setup_phases();
   std::string plugin_of(const std::string& kind) const;
 
  private:
@@ -126,6 +132,7 @@ class Simulation {
   std::size_t ph_integrate_ = 0, ph_neighbour_ = 0, ph_contact_ = 0, ph_couple_ = 0, ph_fluid_ = 0,
               ph_fluid_forces_ = 0, ph_output_ = 0;
   bool has_fluid_phase_ = false;
+  bool restored_ = false;
   friend struct SceneBuilder;
 };
 

@@ -1,0 +1,143 @@
+// Checkpoints: the kernel's whole state in one binary stream. Restoring it
+// into a scene built from the same run file continues the run bit-for-bit
+// (same build, same thread count): particle arrays, the neighbour list in its
+// exact order with contact history and warm starts, wall history, cells,
+// plugin internals, time, step, random state and which insertions are done.
+#include <sstream>
+
+#include "sim/binary_io.hpp"
+#include "sim/simulation.hpp"
+
+namespace ovoid {
+
+namespace {
+const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
+const std::uint32_t kFormat = 1;
+
+void put_types(std::ostream& out, const ParticleStore& p) {
+  io::put(out, static_cast<std::uint64_t>(p.types.size()));
+  for (const auto& t : p.types) {
+    io::put(out, t.name);
+    io::put(out, t.a); io::put(out, t.b); io::put(out, t.c); io::put(out, t.density);
+  }
+}
+
+void check_types(std::istream& in, const ParticleStore& p) {
+  std::uint64_t n = 0;
+  io::get(in, n);
+  if (n != p.types.size())
+    throw InputError("checkpoint has " + std::to_string(n) + " particle types but the run file defines " +
+                     std::to_string(p.types.size()) + ": restart with the run file that wrote it");
+  for (const auto& t : p.types) {
+    std::string name;
+    double a, b, c, rho;
+    io::get(in, name); io::get(in, a); io::get(in, b); io::get(in, c); io::get(in, rho);
+    if (name != t.name || a != t.a || b != t.b || c != t.c || rho != t.density)
+      throw InputError("checkpoint particle type '" + name + "' differs from the run file's [type." + t.name +
+                       "]: restart with the run file that wrote it");
+  }
+}
+
+void put_cells(std::ostream& out, const CellStore& c) {
+  io::put(out, c.porosity); io::put(out, c.drag_beta); io::put(out, c.drag_solid_momentum);
+  io::put(out, c.solid_fraction_raw); io::put(out, c.gas_velocity); io::put(out, c.pressure);
+  io::put(out, c.pressure_gradient);
+}
+
+void get_cells(std::istream& in, CellStore& c) {
+  const std::size_t n = c.size();
+  io::get(in, c.porosity); io::get(in, c.drag_beta); io::get(in, c.drag_solid_momentum);
+  io::get(in, c.solid_fraction_raw); io::get(in, c.gas_velocity); io::get(in, c.pressure);
+  io::get(in, c.pressure_gradient);
+  if (c.porosity.size() != n) throw InputError("checkpoint cell grid differs from the run file's");
+}
+
+void put_plugin(std::ostream& out, const Plugin* p) {
+  std::ostringstream s;
+  if (p) p->save_state(s);
+  io::put(out, s.str());
+}
+
+void get_plugin(std::istream& in, Plugin* p) {
+  std::string blob;
+  io::get(in, blob);
+  if (!p) return;
+  std::istringstream s(blob);
+  p->load_state(s);
+}
+}  // namespace
+
+void Simulation::save(std::ostream& out) const {
+  out.write(kMagic, sizeof kMagic);
+  io::put(out, kFormat);
+  put_types(out, particles);
+  io::put(out, step); io::put(out, time); io::put(out, dt);
+  std::ostringstream r;
+  r << rng;
+  io::put(out, r.str());
+  std::vector<std::uint8_t> done;
+  for (const auto& ins : insertions) done.push_back(ins.done);
+  io::put(out, done);
+  particles.save(out);
+  neighbours.save(out);
+  contact_phase_.save(out);
+  io::put(out, contact_stats);
+  io::put(out, coupling_stats);
+  io::put(out, static_cast<std::uint8_t>(cells.has_value()));
+  if (cells) {
+    put_cells(out, *cells);
+    coupling_.save(out);
+  }
+  put_plugin(out, contact.get());
+  put_plugin(out, fluid.get());
+  put_plugin(out, drag.get());
+}
+
+void Simulation::restore(std::istream& in) {
+  char magic[8] = {};
+  in.read(magic, sizeof magic);
+  if (!in || !std::equal(magic, magic + 8, kMagic)) throw InputError("not an ovoid checkpoint (bad header)");
+  std::uint32_t format = 0;
+  io::get(in, format);
+  if (format != kFormat)
+    throw InputError("checkpoint format " + std::to_string(format) + " is not this ovoid's (" +
+                     std::to_string(kFormat) + ")");
+  check_types(in, particles);
+  if (fluid && cells) {  // let the solver size its internals, then overwrite them
+    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
+    fluid->initialise(fctx, *cells);
+  }
+  double saved_dt = 0;
+  io::get(in, step); io::get(in, time); io::get(in, saved_dt);
+  if (saved_dt != dt)
+    throw InputError("checkpoint was written with dt = " + std::to_string(saved_dt) + " s but the run file gives " +
+                     std::to_string(dt) + " s: a bit-for-bit continuation needs the same dt");
+  std::string r;
+  io::get(in, r);
+  std::istringstream rs(r);
+  rs >> rng;
+  std::vector<std::uint8_t> done;
+  io::get(in, done);
+  if (done.size() != insertions.size()) throw InputError("checkpoint insertions differ from the run file's");
+  for (std::size_t k = 0; k < done.size(); ++k) insertions[k].done = done[k];
+  particles.load(in);
+  neighbours.load(in);
+  contact_phase_.load(in);
+  io::get(in, contact_stats);
+  io::get(in, coupling_stats);
+  std::uint8_t has_cells = 0;
+  io::get(in, has_cells);
+  if (static_cast<bool>(has_cells) != cells.has_value())
+    throw InputError("checkpoint and run file disagree on whether the scene has gas");
+  if (cells) {
+    get_cells(in, *cells);
+    coupling_.load(in);
+  }
+  get_plugin(in, contact.get());
+  get_plugin(in, fluid.get());
+  get_plugin(in, drag.get());
+  setup_phases();
+  restored_ = true;
+}
+
+}  // namespace ovoid

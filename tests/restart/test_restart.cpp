@@ -1,0 +1,117 @@
+// Checkpoint and restart: a run continued from a checkpoint ends in exactly
+// the same state as one run straight through (byte-for-byte checkpoint files,
+// same thread count), and a run killed at any instant leaves a checkpoint a
+// restart can use.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <boost/filesystem.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "ovoid_testing.hpp"
+
+using namespace ovoid::testing;
+namespace fs = boost::filesystem;
+
+namespace {
+// 80 prolate ellipsoids poured with random orientations and velocities: many
+// contacts, wall contacts and neighbour rebuilds before step 600.
+std::string scene(const std::string& dir, const std::string& steps, const std::string& interval) {
+  return write_file(dir + "/pour.ini", R"([run]
+dt = 2e-5
+steps = )" + steps + R"(
+seed = 5
+[domain]
+lo = 0,0,0
+hi = 0.03,0.03,0.06
+walls = x-,x+,y-,y+,z-
+[type.grain]
+semi_axes = 0.003,0.0015,0.0015
+density = 1000
+youngs_modulus = 1e7
+rolling_friction_dv = 0.01
+[insert.pour]
+type = grain
+count = 80
+region_lo = 0,0,0
+region_hi = 0.03,0.03,0.06
+velocity_spread = 0.2
+[contact]
+model = hertz-mindlin
+[output.checkpoint]
+interval = )" + interval + "\n");
+}
+
+// Newest complete checkpoint in a folder ("" if none).
+std::string newest_checkpoint(const std::string& out) {
+  std::string best;
+  boost::system::error_code ec;
+  for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string p = it->path().string();
+    if (it->path().extension() == ".ovoid" && p > best) best = p;
+  }
+  return best;
+}
+
+std::string checkpoint_at(const std::string& out, int step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/checkpoint-%09d.ovoid", step);
+  return out + name;
+}
+}  // namespace
+
+TEST(Restart, ContinuedRunMatchesUninterruptedBitForBit) {
+  const std::string dir = temp_dir("restart");
+  const auto straight = run_ovoid({"run", scene(dir, "1200", "600"), "--out", dir + "/straight", "--quiet"});
+  ASSERT_EQ(straight.status, 0) << straight.err;
+  const auto first = run_ovoid({"run", scene(dir, "600", "600"), "--out", dir + "/first", "--quiet"});
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto second = run_ovoid({"run", scene(dir, "1200", "600"), "--out", dir + "/second", "--quiet",
+                                 "--restart", dir + "/first"});
+  ASSERT_EQ(second.status, 0) << second.err;
+  const std::string a = read_file(checkpoint_at(dir + "/straight", 1200));
+  const std::string b = read_file(checkpoint_at(dir + "/second", 1200));
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "the restarted run diverged from the uninterrupted one";
+  // and the state did evolve after the restart point (the test is not vacuous)
+  EXPECT_NE(read_file(checkpoint_at(dir + "/first", 600)), a);
+}
+
+TEST(Restart, KilledRunLeavesALoadableCheckpoint) {
+  const std::string dir = temp_dir("killed");
+  const std::string file = scene(dir, "400000", "50");
+  const std::string out = dir + "/run";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string bin = ovoid_binary();
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(127);
+    execl(bin.c_str(), bin.c_str(), "run", file.c_str(), "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until a few checkpoints exist, then kill without warning.
+  for (int k = 0; k < 600; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (newest_checkpoint(out) >= checkpoint_at(out, 2000)) break;
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string last = newest_checkpoint(out);
+  ASSERT_FALSE(last.empty()) << "no checkpoint was written before the kill";
+  // A torn write leaves only a .tmp, which a restart must ignore.
+  write_file(out + "/checkpoint-999999999.ovoid.tmp", "torn");
+  const auto resumed = run_ovoid({"run", file, "--out", dir + "/resumed", "--quiet", "--restart", out,
+                                  "--set", "run.steps=1"});
+  // step 1 is already passed at any restored step: the run completes at once
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+  // A truncated checkpoint is refused with a clear message, not a crash.
+  const std::string good = read_file(last);
+  const std::string torn = write_file(dir + "/checkpoint-000000001.ovoid", good.substr(0, good.size() / 2));
+  const auto refused = run_ovoid({"run", file, "--out", dir + "/refused", "--quiet", "--restart", torn});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("truncated"), std::string::npos) << refused.err;
+}
