@@ -63,7 +63,7 @@ std::string table_text(const StudyResult& r) {
   std::ostringstream s;
   for (const auto& row : cells) {
     for (std::size_t j = 0; j < row.size(); ++j)
-      s << (j ? "  " : "") << row[j] << std::string(width[j] - row[j].size(), ' ');
+      s << (j ? "  " : "") << row[j] << (j + 1 < row.size() ? std::string(width[j] - row[j].size(), ' ') : "");
     s << "\n";
   }
   s << "reference: " << p.reference_note << "\n"
@@ -90,7 +90,7 @@ std::string csv_text(const StudyResult& r) {
     const StudyRow& row = r.rows[i];
     s << i << "," << row.value_text << "," << fmt("%.9g", row.wall_seconds);
     for (std::size_t k = 0; k < p.quantities.size(); ++k)
-      s << "," << fmt("%.12g", row.q[k]) << "," << opt("%.9g", row.error[k], "");
+      s << "," << fmt("%.17g", row.q[k]) << "," << opt("%.9g", row.error[k], "");
     s << "," << opt("%.9g", row.max_error, "") << "," << opt("%.6g", row.order, "") << "\n";
   }
   return s.str();
