@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include "hertz_impact_scene.hpp"
 #include "ovoid/errors.hpp"
+#include "ovoid_testing.hpp"
+#include "runfile/runfile.hpp"
 #include "study/loglog_svg.hpp"
 #include "study/study.hpp"
 
@@ -105,4 +108,18 @@ TEST(StudyUnits, LogLogPlotPlacesPointsByDecade) {
   EXPECT_NE(svg.find(">1e-3<"), std::string::npos);
   EXPECT_NE(svg.find(">1e-5<"), std::string::npos);
   EXPECT_NE(svg.find("x &lt;label&gt;"), std::string::npos);
+}
+
+
+TEST(StudyUnits, ExampleSceneOfTheDocsIsTheTestedScene) {
+  // tests/study/hertz-impact.ini (the scene of docs/study.md) against the generator of the tests.
+  const study_test::HertzImpact s;
+  const auto f = ovoid::read_run_file(ovoid::testing::source_dir() + "/tests/study/hertz-impact.ini", {});
+  EXPECT_NEAR(std::stod(f.get("study", "reference")), s.delta_max(), 1e-12 * s.delta_max());
+  EXPECT_NEAR(std::stod(f.get("run", "end_time")), s.end_time(), 1e-12 * s.end_time());
+  EXPECT_NEAR(std::stod(f.get("run", "dt")), s.dt(40), 1e-12 * s.dt(40));
+  const std::string z = f.get("particle.ball", "position").substr(f.get("particle.ball", "position").rfind(',') + 1);
+  EXPECT_NEAR(std::stod(z), s.r + s.v0 * s.t_half(), 1e-15);
+  EXPECT_EQ(f.get("type.glass", "youngs_modulus"), "1e8");
+  EXPECT_EQ(f.get("type.glass", "density"), "2500");
 }

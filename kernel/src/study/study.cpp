@@ -70,8 +70,8 @@ void parse_reference(const RawRunFile& file, const StudyOptions& o, StudyPlan& p
                      join(p.quantities, ", ") + "); give one per quantity");
   const std::string source = trim(s.text("reference_source"));
   std::string mode = o.reference.empty() ? (numbers ? "analytic" : "finest") : o.reference;
-  const std::string why = o.reference.empty() ? " (default: the run file gives " +
-                                                    std::string(numbers ? "numbers" : "no numbers") + ")" : "";
+  const std::string why = o.reference.empty() ? std::string(" (the default, as the run file gives ") +
+                                                    (numbers ? "reference values)" : "no reference values)") : "";
   if (mode == "analytic") {
     if (!numbers)
       throw InputError("--reference analytic: " + file.where("study", "reference") + " is 'finest' or not given; "

@@ -62,9 +62,10 @@ std::string table_text(const StudyResult& r) {
     for (std::size_t j = 0; j < row.size(); ++j) width[j] = std::max(width[j], row[j].size());
   std::ostringstream s;
   for (const auto& row : cells) {
+    std::string line;
     for (std::size_t j = 0; j < row.size(); ++j)
-      s << (j ? "  " : "") << row[j] << (j + 1 < row.size() ? std::string(width[j] - row[j].size(), ' ') : "");
-    s << "\n";
+      line += (j ? "  " : "") + row[j] + std::string(width[j] - row[j].size(), ' ');
+    s << line.substr(0, line.find_last_not_of(' ') + 1) << "\n";
   }
   s << "reference: " << p.reference_note << "\n"
     << "error: |q - q_ref| / |q_ref| per quantity";
