@@ -7,7 +7,7 @@ target_link_libraries(ovoid_fluid_fvm_core PUBLIC ovoid_kernel Eigen3::Eigen)
 set_target_properties(ovoid_fluid_fvm_core PROPERTIES CXX_VISIBILITY_PRESET hidden)
 ovoid_add_plugin(fvm SOURCES fvm.cpp LIBRARIES ovoid_fluid_fvm_core)
 if(OVOID_TESTS)
-  ovoid_add_test(test_fluid_fvm SOURCES test_fvm_beds.cpp test_fvm_flow.cpp
+  ovoid_add_test(test_fluid_fvm SOURCES test_fvm_beds.cpp test_fvm_flow.cpp test_fvm_restart.cpp
     LABELS unit PLUGINS fvm LIBRARIES ovoid_fluid_fvm_core)
   # Cost of one fluid step on the seed's grid (prints; not a test).
   add_executable(bench_fluid_fvm bench_fvm.cpp)

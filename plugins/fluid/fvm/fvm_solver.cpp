@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "../common/fluid_common.hpp"
+#include "../common/state_io.hpp"
 #include "cell_coupling.hpp"
 #include "ovoid/errors.hpp"
 
@@ -254,6 +255,46 @@ void FvmSolver::report(Figures& out) const {
   out.set("mean_outer_iterations", steps_ ? static_cast<double>(total_iterations_) / steps_ : 0.0, "-");
   out.set("worst_mass_balance_error", worst_mass_balance_error_, "-");
   out.set("pressure_solver_direct", pressure_correction_.direct() ? 1 : 0, "-");
+}
+
+// Everything the next step reads besides the kernel's cells: face velocities
+// and old porosities, pressure, porosity history, monitors and counters.
+void FvmSolver::save_state(std::ostream& out) const {
+  for (const FaceField& F : faces_) {
+    state::put(out, F.u);
+    state::put(out, F.eps_old);
+  }
+  state::put(out, pressure_);
+  state::put(out, eps_old_);
+  state::put(out, history_unset_);
+  for (double x : {superficial_velocity_, inlet_pressure_, outlet_flow_, mass_balance_error_, outer_residual_,
+                   gas_density_, gravity_z_, worst_mass_balance_error_})
+    state::put(out, x);
+  for (long long n : {static_cast<long long>(iterations_), static_cast<long long>(linear_iterations_), steps_,
+                      total_iterations_})
+    state::put(out, n);
+  if (turbulence_) turbulence_->save_state(out);
+}
+
+void FvmSolver::load_state(std::istream& in) {
+  for (FaceField& F : faces_) {
+    state::get(in, F.u);
+    state::get(in, F.eps_old);
+  }
+  state::get(in, pressure_);
+  state::get(in, eps_old_);
+  state::get(in, history_unset_);
+  for (double* x : {&superficial_velocity_, &inlet_pressure_, &outlet_flow_, &mass_balance_error_,
+                    &outer_residual_, &gas_density_, &gravity_z_, &worst_mass_balance_error_})
+    state::get(in, *x);
+  long long it = 0, linear = 0;
+  state::get(in, it);
+  state::get(in, linear);
+  iterations_ = static_cast<int>(it);
+  linear_iterations_ = static_cast<int>(linear);
+  state::get(in, steps_);
+  state::get(in, total_iterations_);
+  if (turbulence_) turbulence_->load_state(in);
 }
 
 }  // namespace ovoid::fluid

@@ -30,6 +30,8 @@ class FvmSolver : public FluidSolver {
   void advance(const FluidContext& ctx, CellStore& cells, double dt) override;
   void monitors(const CellStore& cells, Figures& out) const override;
   void report(Figures& out) const override;
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
   // For tests and writers: the staggered fields.
   const MacGrid& mac() const { return grid_; }

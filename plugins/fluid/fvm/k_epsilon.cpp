@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "../common/state_io.hpp"
 #include "ovoid/errors.hpp"
 
 namespace ovoid::fluid {
@@ -239,6 +240,14 @@ void KEpsilon::advance(const MacGrid& g, const std::array<FaceField, 3>& faces, 
 
 double KEpsilon::max_turbulent_viscosity() const {
   return mu_t_.empty() ? 0.0 : *std::max_element(mu_t_.begin(), mu_t_.end());
+}
+
+void KEpsilon::save_state(std::ostream& out) const {
+  for (const auto* v : {&k_, &e_, &mu_t_, &mu_wall_}) state::put(out, *v);
+}
+
+void KEpsilon::load_state(std::istream& in) {
+  for (auto* v : {&k_, &e_, &mu_t_, &mu_wall_}) state::get(in, *v);
 }
 
 }  // namespace ovoid::fluid

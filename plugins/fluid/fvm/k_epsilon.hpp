@@ -16,6 +16,7 @@
 // turbulent length scale C_mu^(3/4) k^(3/2) / e is capped at the domain width.
 #pragma once
 #include <array>
+#include <iosfwd>
 #include <vector>
 
 #include "mac_grid.hpp"
@@ -40,6 +41,8 @@ class KEpsilon {
   const std::vector<double>& kinetic_energy() const { return k_; }          // m^2/s^2
   const std::vector<double>& dissipation() const { return e_; }             // m^2/s^3
   double max_turbulent_viscosity() const;
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
 
  private:
   struct Inlet { double k = 0, e = 0; };

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "../common/fluid_common.hpp"
+#include "../common/state_io.hpp"
 #include "ovoid/errors.hpp"
 
 namespace ovoid::fluid {
@@ -108,6 +109,21 @@ void PlugFlow::monitors(const CellStore&, Figures& out) const {
   out.set("outlet_superficial_velocity", face_flux_.empty() ? 0 : face_flux_.back(), "m/s");
   out.set("mass_balance_error", mass_balance_error_, "-");
   out.set("solver_iterations", 0, "-");  // closed-form per step: no iterative solve
+}
+
+void PlugFlow::save_state(std::ostream& out) const {
+  for (const auto* v : {&face_flux_, &layer_flux_old_, &porosity_old_}) state::put(out, *v);
+  for (double x : {inlet_pressure_, superficial_velocity_, gas_density_, gravity_z_, height_, mass_balance_error_})
+    state::put(out, x);
+  state::put(out, history_unset_);
+}
+
+void PlugFlow::load_state(std::istream& in) {
+  for (auto* v : {&face_flux_, &layer_flux_old_, &porosity_old_}) state::get(in, *v);
+  for (double* x : {&inlet_pressure_, &superficial_velocity_, &gas_density_, &gravity_z_, &height_,
+                    &mass_balance_error_})
+    state::get(in, *x);
+  state::get(in, history_unset_);
 }
 
 }  // namespace ovoid::fluid

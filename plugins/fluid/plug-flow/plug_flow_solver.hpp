@@ -25,6 +25,8 @@ class PlugFlow : public FluidSolver {
   void initialise(const FluidContext& ctx, CellStore& cells) override;
   void advance(const FluidContext& ctx, CellStore& cells, double dt) override;
   void monitors(const CellStore& cells, Figures& out) const override;
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
   const TimeSchedule& inlet() const { return inlet_; }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "../common/fluid_test_support.hpp"
 #include "ovoid_testing.hpp"
@@ -169,6 +170,42 @@ TEST(FluidPlugFlow, PorosityFilledAfterInitialiseIsNotAPorosityChange) {
   EXPECT_NEAR(drop(*s, c, "outlet_superficial_velocity"), U, 1e-12);
   const double expected = ergun_gradient(U, eps, d_v, phi) * H;
   EXPECT_NEAR(drop(*s, c), expected, 5e-3 * expected);
+}
+
+// Checkpoint state: a restored solver continues exactly like the running one
+// (reference: the uninterrupted run; exact equality) through a moving front.
+TEST(FluidPlugFlow, RestoredStateContinuesBitForBit) {
+  const double dt = 1e-3;
+  auto front = [](CellStore& c, double zf) {
+    for (int k = 0; k < c.nz; ++k)
+      c.porosity[c.index(0, 0, k)] = std::clamp((zf - k * c.spacing.z) / c.spacing.z, 0.0, 1.0) * 0.4 +
+                                     (1 - std::clamp((zf - k * c.spacing.z) / c.spacing.z, 0.0, 1.0)) * 0.7;
+  };
+  auto a = make_solver<PlugFlow>({{"superficial_velocity", "0:0.2, 1:0.6"}});
+  CellStore ca = make_cells(a->grid(), {0, 0, 0}, {0.1, 0.1, H});
+  front(ca, 0.03);
+  a->initialise(fluid_context(), ca);
+  for (int n = 0; n < 5; ++n) {
+    front(ca, 0.03 + 0.05 * (n + 1) * dt);
+    a->advance(fluid_context(n * dt), ca, dt);
+  }
+  std::stringstream saved;
+  a->save_state(saved);
+  auto b = make_solver<PlugFlow>({{"superficial_velocity", "0:0.2, 1:0.6"}});
+  CellStore cb = make_cells(b->grid(), {0, 0, 0}, {0.1, 0.1, H});
+  b->initialise(fluid_context(5 * dt), cb);
+  cb = ca;
+  b->load_state(saved);
+  for (int n = 5; n < 10; ++n) {
+    front(ca, 0.03 + 0.05 * (n + 1) * dt);
+    front(cb, 0.03 + 0.05 * (n + 1) * dt);
+    a->advance(fluid_context(n * dt), ca, dt);
+    b->advance(fluid_context(n * dt), cb, dt);
+  }
+  for (std::size_t k = 0; k < ca.size(); ++k) {
+    EXPECT_EQ(ca.pressure[k], cb.pressure[k]);
+    EXPECT_EQ(ca.gas_velocity[k].z, cb.gas_velocity[k].z);
+  }
 }
 
 TEST(FluidPlugFlow, RejectsBadParameters) {
