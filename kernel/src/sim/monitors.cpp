@@ -17,13 +17,13 @@ double bed_height(const ParticleStore& p, double floor) {
   return 2 * sum / static_cast<double>(p.size());
 }
 
-// Bed porosity in a box away from the walls (2 d_v) and the top surface
-// (2 d_v below bed_height): solid volume from 7^3-point sampling of each
-// particle inside the box. Returns -1 when the box is empty.
+// Bed porosity in a box one d_v (largest type) away from the walls and the
+// floor and one d_v below bed_height: solid volume from 7^3-point sampling of
+// each particle inside the box. Returns -1 when the bed is too shallow for it.
 double bed_porosity(const ParticleStore& p, const Box& box, double height, double& box_volume) {
   double dmax = 0;
   for (const auto& t : p.types) dmax = std::max(dmax, t.d_v);
-  const double m = 2 * dmax;
+  const double m = dmax;
   Vec3 lo = box.lo, hi = box.hi;
   for (int k = 0; k < 2; ++k) {
     if (box.periodic[k]) continue;
