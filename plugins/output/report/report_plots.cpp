@@ -1,0 +1,85 @@
+#include "report_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "output_common/svg_plot.hpp"
+#include "output_common/svg_text.hpp"
+
+namespace ovoid::output {
+
+namespace {
+const char* const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"};
+
+struct PlotSpec {
+  const char* key;                // id "plot-KEY"
+  const char* title;
+  const char* x;                  // monitor on x, or nullptr for time
+  std::vector<const char*> y;     // monitors on y (the first one must be present)
+  bool log_if_wide = false;       // log y when the values span more than 3 decades
+  bool markers = false;
+  bool weight_reference = false;  // draw the bed weight per area
+};
+
+const std::vector<PlotSpec>& specs() {
+  static const std::vector<PlotSpec> all = {
+      {"kinetic_energy", "Kinetic energy", nullptr, {"kinetic_energy"}, true},
+      {"contacts", "Contacts", nullptr, {"contacts", "wall_contacts"}},
+      {"coordination_number", "Coordination number", nullptr, {"coordination_number"}},
+      {"bed_height", "Bed height", nullptr, {"bed_height"}},
+      {"porosity", "Bed porosity", nullptr, {"porosity"}},
+      {"rms_speed", "RMS particle speed", nullptr, {"rms_speed"}, true},
+      {"pressure_drop", "Pressure drop", nullptr, {"pressure_drop"}, false, false, true},
+      {"superficial_velocity", "Superficial gas velocity", nullptr, {"superficial_velocity"}},
+      {"pressure_drop_vs_velocity", "Pressure drop against superficial velocity", "superficial_velocity",
+       {"pressure_drop"}, false, true, true},
+  };
+  return all;
+}
+
+std::string label(const MonitorHistory& h, const std::string& name, const std::string& text) {
+  const std::string unit = h.unit(name);
+  return text + " [" + (unit.empty() ? "-" : unit) + "]";
+}
+std::string spaced(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+bool spans_decades(const std::vector<double>& v) {
+  double lo = INFINITY, hi = 0;
+  for (double x : v) {
+    if (!std::isfinite(x)) continue;
+    if (x <= 0) return false;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return hi > 0 && hi > 1e3 * lo;
+}
+}  // namespace
+
+std::vector<std::string> report_plots(const MonitorHistory& h, double bed_weight_per_area) {
+  std::vector<std::string> out;
+  const std::vector<double> time = h.times();
+  for (const PlotSpec& spec : specs()) {
+    if (!h.has(spec.y.front()) || (spec.x && !h.has(spec.x))) continue;
+    LinePlot plot;
+    plot.id = std::string("plot-") + spec.key;
+    plot.title = spec.title;
+    plot.x_label = spec.x ? label(h, spec.x, spaced(spec.x)) : "time [s]";
+    plot.y_label = label(h, spec.y.front(), spec.y.size() > 1 ? spec.title : spaced(spec.y.front()));
+    const std::vector<double> x = spec.x ? h.column(spec.x) : time;
+    for (std::size_t k = 0; k < spec.y.size(); ++k) {
+      if (!h.has(spec.y[k])) continue;
+      plot.series.push_back({spaced(spec.y[k]), palette[k % 4], x, h.column(spec.y[k]), spec.markers});
+    }
+    plot.log_y = spec.log_if_wide && spans_decades(plot.series.front().y);
+    if (spec.weight_reference && bed_weight_per_area > 0)
+      plot.references.push_back(
+          {bed_weight_per_area, "buoyant bed weight / area = " + short_number(bed_weight_per_area, 4) + " Pa"});
+    out.push_back(svg_line_plot(plot));
+  }
+  return out;
+}
+
+}  // namespace ovoid::output
