@@ -224,4 +224,31 @@ TEST(FluidFvm, NormalViscousStressOfGasAcceleratingThroughPorosity) {
   RecordProperty("normal_stress_drop_error", std::to_string(figure(*s, c, "pressure_drop") / expected - 1));
 }
 
+// Reference: fully developed laminar flow in a square duct of side a (Shah &
+// London 1978): centreline u_max / U = 2.0963, -dp/dz = 28.454 mu U / a^2
+// (Fanning f Re = 14.227). Validates the viscous terms and no-slip walls in
+// y as well as x on the 3-D grid. Re = 13; row k = 34 of 40 is 8.5 a from
+// the inlet. Tolerances 2 % (centreline) and 3 % (pressure gradient) for
+// 14 x 14 cells across.
+TEST(FluidFvm, LaminarSquareDuctMatchesShahLondon) {
+  const double U = 0.01, a = 0.02, L = 0.2;
+  auto s = make_solver<FvmSolver>({{"cells", "14,14,40"}, {"superficial_velocity", "0.01"},
+                                   {"viscosity_model", "laminar"}, {"iterations", "2000"},
+                                   {"momentum_sweeps", "4"}});
+  CellStore c = make_cells(s->grid(), {0, 0, 0}, {a, a, L});
+  s->initialise(fluid_context(), c);
+  for (int n = 0; n < 40; ++n) s->advance(fluid_context(n * 0.5), c, 0.5);
+  double w_max = 0;
+  for (int j = 0; j < 14; ++j)
+    for (int i = 0; i < 14; ++i) w_max = std::max(w_max, s->faces(2).u[s->mac().face(2, {i, j, 34})]);
+  // The grid has no node on the axis: the four faces nearest to it sit at
+  // (a/28, a/28) off centre, where the exact profile (series solution) is 0.9914 of its peak.
+  EXPECT_NEAR(w_max, 0.9914 * 2.0963 * U, 0.02 * 2.0963 * U);
+  const double dpdz = (c.pressure[c.index(7, 7, 33)] - c.pressure[c.index(7, 7, 35)]) / (2 * c.spacing.z);
+  const double viscous = 28.454 * mu_air * U / (a * a);
+  EXPECT_NEAR(dpdz - rho_air * g, viscous, 0.03 * viscous);
+  RecordProperty("duct_centre_error", std::to_string(w_max / (0.9914 * 2.0963 * U) - 1));
+  RecordProperty("duct_gradient_error", std::to_string((dpdz - rho_air * g) / viscous - 1));
+}
+
 }  // namespace
