@@ -40,6 +40,8 @@ void expect_ergun_bed(const std::string& cells, double U, const std::string& mod
   const double expected = ergun_gradient(U, eps, d_v, phi) * box_hi.z;
   EXPECT_NEAR(figure(*s, c, "pressure_drop"), expected, 5e-3 * expected)
       << cells << ", U = " << U << ", " << model;
+  ::testing::Test::RecordProperty("error_" + cells + "_U" + std::to_string(U),
+                                  std::to_string(figure(*s, c, "pressure_drop") / expected - 1));
   EXPECT_LT(figure(*s, c, "mass_balance_error"), 1e-5);
   const std::size_t mid = c.index(c.nx / 2, c.ny / 2, c.nz / 2);
   EXPECT_NEAR(c.gas_velocity[mid].z, U / eps, 5e-3 * U / eps);
