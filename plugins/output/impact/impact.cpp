@@ -3,4 +3,4 @@
 
 OVOID_PLUGIN(ovoid::output::ImpactWriter, "output", "impact", "1.0.0",
              "Collision figures: contact time, max overlap and force, rebound velocity and spin "
-             "of one particle")
+             "and displacement of one particle")

@@ -56,6 +56,8 @@ void ImpactWriter::track_particle(const Frame& f) {
                    " is not a particle of this scene; accepted: 0 to " +
                    std::to_string(f.particles->size()) + " - 1 (local indices, in the order of "
                    "the [particle.*] sections)");
+  if (!seen_particle_) first_position_ = f.particles->position[particle_];
+  position_ = f.particles->position[particle_];
   velocity_ = f.particles->velocity[particle_];
   angular_velocity_ = f.particles->angular_velocity[particle_];
   seen_particle_ = true;
@@ -85,6 +87,10 @@ void ImpactWriter::report(Figures& out) const {
   out.set("rebound_wy", w.y, "rad/s");
   out.set("rebound_wz", w.z, "rad/s");
   out.set("rebound_speed", norm(v), "m/s");
+  const Vec3 moved = position_ - first_position_;  // e.g. a rolling sphere's stopping distance
+  out.set("displacement_x", moved.x, "m");
+  out.set("displacement_y", moved.y, "m");
+  out.set("displacement_z", moved.z, "m");
   const double vn = dot(v, normal_);
   const double vt = norm(v - vn * normal_);
   out.set("rebound_normal_speed", vn, "m/s");

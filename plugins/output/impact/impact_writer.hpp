@@ -1,6 +1,6 @@
 // impact: figures of one collision for verification scenes (Chung & Ooi 2011
 // style): contact duration, largest overlap and contact force, and the rebound
-// velocity and spin of one chosen particle. Nothing is written to disk; the
+// velocity and spin of one chosen particle and how far it moved. Nothing is written to disk; the
 // figures go to summary.json under output.<label>.*. The contact is resolved
 // only as finely as the section's interval (use interval = 1).
 #pragma once
@@ -37,6 +37,7 @@ class ImpactWriter final : public Writer {
   double max_contact_force_ = 0;        // N
   bool seen_particle_ = false;
   Vec3 velocity_, angular_velocity_;    // of the watched particle, last frame
+  Vec3 first_position_, position_;      // of the watched particle: first and last frame, m
 };
 
 }  // namespace ovoid::output

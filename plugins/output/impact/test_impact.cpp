@@ -34,6 +34,7 @@ struct Scene {
   // force on particle 1 (N) and particle 1's velocity (m/s) and spin (rad/s).
   Frame frame(std::uint64_t step, double time, int pairs, int walls, double overlap, Vec3 force,
               Vec3 v = {}, Vec3 w = {}) {
+    particles.position[1] += 1e-6 * v;  // moved by v over 1 us
     monitors = Figures();
     monitors.set("contacts", pairs);
     monitors.set("wall_contacts", walls);
@@ -81,6 +82,10 @@ TEST(OutputImpact, ContactTimeIsTheFirstContactSpan) {
   EXPECT_EQ(figure(r, "rebound_vz"), 0.4);
   EXPECT_EQ(figure(r, "rebound_wy"), -50);
   EXPECT_NEAR(figure(r, "rebound_speed"), 0.5, 1e-15);
+  // Only the last frame moved particle 1: by 1 us x (0.3, 0, 0.4) m/s.
+  EXPECT_NEAR(figure(r, "displacement_x"), 0.3e-6, 1e-18);
+  EXPECT_EQ(figure(r, "displacement_y"), 0);
+  EXPECT_NEAR(figure(r, "displacement_z"), 0.4e-6, 1e-18);
   EXPECT_NEAR(figure(r, "rebound_normal_speed"), 0.4, 1e-15);
   EXPECT_NEAR(figure(r, "rebound_tangential_speed"), 0.3, 1e-15);
   // atan(0.3 / 0.4) from the default normal +z, in degrees.
