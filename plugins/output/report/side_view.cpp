@@ -19,18 +19,26 @@ std::string px(double v) { return svg_fixed(v, 1); }
 
 struct Extent {
   double x0, x1, z0, z1;  // m
+  bool cropped = false;   // z1 below the box's top
 };
+// The box in x and from its floor up; above the particles only 10% of the
+// bed's height is kept, so a settled bed in a tall box fills the view.
 Extent extent_of(const ParticleStore& p, const SideViewOptions& o) {
-  if (o.hi.x > o.lo.x && o.hi.z > o.lo.z) return {o.lo.x, o.hi.x, o.lo.z, o.hi.z};
-  Extent e{1e300, -1e300, 1e300, -1e300};
+  double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
   for (std::size_t i = 0; i < p.owned(); ++i) {
     const double r = p.type_of(i).bounding_radius;
-    e.x0 = std::min(e.x0, p.position[i].x - r); e.x1 = std::max(e.x1, p.position[i].x + r);
-    e.z0 = std::min(e.z0, p.position[i].z - r); e.z1 = std::max(e.z1, p.position[i].z + r);
+    x0 = std::min(x0, p.position[i].x - r); x1 = std::max(x1, p.position[i].x + r);
+    z0 = std::min(z0, p.position[i].z - r); z1 = std::max(z1, p.position[i].z + r);
   }
-  if (!(e.x1 > e.x0)) { e.x0 = 0; e.x1 = 1e-3; }
-  if (!(e.z1 > e.z0)) { e.z0 = 0; e.z1 = 1e-3; }
-  return e;
+  if (o.hi.x > o.lo.x && o.hi.z > o.lo.z) {
+    Extent e{o.lo.x, o.hi.x, o.lo.z, o.hi.z};
+    const double top = z1 + 0.1 * (z1 - o.lo.z);
+    if (z1 > o.lo.z && top < o.hi.z) { e.z1 = top; e.cropped = true; }
+    return e;
+  }
+  if (!(x1 > x0)) { x0 = 0; x1 = 1e-3; }
+  if (!(z1 > z0)) { z0 = 0; z1 = 1e-3; }
+  return {x0, x1, z0, z1};
 }
 
 // Indices drawn: all, or max_particles evenly spread over the index range;
@@ -134,7 +142,7 @@ std::string side_view_svg(const ParticleStore& p, const SideViewOptions& o) {
                   "fill=\"white\"/>\n";
   s += "<text x=\"" + px(width / 2) + "\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" font-weight=\"bold\">"
        "Side view (x-z, seen from -y): " + std::to_string(idx.size()) + " of " + std::to_string(p.owned()) +
-       " particles</text>\n";
+       " particles" + (e.cropped ? "; top of the box cut off" : "") + "</text>\n";
   s += "<svg id=\"side-view-particles\" x=\"" + px(left) + "\" y=\"" + px(top) + "\" width=\"" + px(w) +
        "\" height=\"" + px(h) + "\" viewBox=\"" + svg_fixed(e.x0 * mm, 4) + " " + svg_fixed(-e.z1 * mm, 4) + " " +
        svg_fixed(wmm, 4) + " " + svg_fixed(hmm, 4) + "\" preserveAspectRatio=\"none\">\n";

@@ -24,7 +24,8 @@ ProjectedEllipse project_on_xz(const ParticleType& type, Quat orientation);
 
 struct SideViewOptions {
   std::size_t max_particles = 20000;  // at most this many drawn (evenly picked by index)
-  Vec3 lo, hi;                        // the box drawn; empty (hi <= lo in x or z): the particles' extent
+  Vec3 lo, hi;  // the box drawn, up to 10% of the bed height above the highest particle;
+                // empty (hi <= lo in x or z): the particles' extent
 };
 
 // The <svg id="side-view"> element. The ellipses sit in a nested

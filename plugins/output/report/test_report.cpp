@@ -59,11 +59,12 @@ TEST(OutputReport, PageIsWellFormedSelfContainedWithOnePointPerFrame) {
   }
   EXPECT_EQ(w->rewrites(), frames) << "refresh = 0 rewrites at every frame";
   const std::string running = ovoid::testing::read_file(dir + "/report.html");
-  EXPECT_NE(running.find("http-equiv=\"refresh\""), std::string::npos) << "a running page reloads itself";
+  EXPECT_NE(running.find("status status-running"), std::string::npos);
+  EXPECT_EQ(running.find("http-equiv"), std::string::npos) << "refresh = 0: the browser is not asked to reload";
   w->finish(frame_at(100 * (frames - 1), 1e-3 * double(frames - 1), &p, &m), "completed");
 
   const std::string html = ovoid::testing::read_file(dir + "/report.html");
-  EXPECT_EQ(html.find("http-equiv=\"refresh\""), std::string::npos) << "the final page stays";
+  EXPECT_EQ(html.find("http-equiv"), std::string::npos) << "the final page stays";
   EXPECT_EQ(count_of(html, "<svg"), count_of(html, "</svg>"));
   for (const char* external : {"<script", "<link", "src=", "href=", "@import", "<img"})
     EXPECT_EQ(html.find(external), std::string::npos) << external;
@@ -120,7 +121,8 @@ TEST(OutputReport, SideViewEllipsesAreTheProjectedShapes) {
   const ptree doc = parse_page(ovoid::testing::read_file(dir + "/report.html"));
   const ptree* layer = find_id(doc.get_child("html.body"), "side-view-particles");
   ASSERT_NE(layer, nullptr);
-  EXPECT_EQ(attr(*layer, "viewBox"), "0.0000 -80.0000 40.0000 80.0000") << "1 mm per unit, y = -z";
+  // highest particle top: z = 24 mm + 3 mm; the view ends 10% of that above it
+  EXPECT_EQ(attr(*layer, "viewBox"), "0.0000 -29.7000 40.0000 29.7000") << "1 mm per unit, y = -z";
   const auto ellipses = find_tag(*layer, "ellipse");
   ASSERT_EQ(ellipses.size(), 5u);
   struct Expected { double rx, ry; std::string rotate; };
@@ -223,16 +225,16 @@ TEST(OutputReport, HistoryFillsLateMonitorsWithGaps) {
   b.set("ke", 3, "J");
   b.set("dp", 10, "Pa");
   h.add(0, &a);
-  h.add(1, &a);
-  h.add(2, &b);
+  h.add(1, &b);
+  h.add(2, &a);
   const auto dp = h.column("dp");
   ASSERT_EQ(dp.size(), 3u);
-  EXPECT_TRUE(std::isnan(dp[0]) && std::isnan(dp[1]));
-  EXPECT_EQ(dp[2], 10);
+  EXPECT_TRUE(std::isnan(dp[0]) && std::isnan(dp[2]));
+  EXPECT_EQ(dp[1], 10);
   h.add(3, &b);  // 4 rows: merged to 2 of 2 frames each
   EXPECT_EQ(h.stride(), 2u);
-  EXPECT_EQ(h.column("dp"), (std::vector<double>{10, 10})) << "the gap does not count";
-  EXPECT_EQ(h.column("ke"), (std::vector<double>{1, 3}));
+  EXPECT_EQ(h.column("dp"), (std::vector<double>{10, 10})) << "a gap does not count in a merged pair";
+  EXPECT_EQ(h.column("ke"), (std::vector<double>{2, 2}));
   EXPECT_EQ(h.times(), (std::vector<double>{0.5, 2.5}));
   EXPECT_EQ(h.unit("dp"), "Pa");
   EXPECT_THROW(MonitorHistory(5), std::invalid_argument);
@@ -245,6 +247,8 @@ TEST(OutputReport, FailedRunShowsTheMessageAndDefaultRefreshThrottles) {
   Figures m = bed_monitors(0, 1);
   for (std::uint64_t k = 0; k < 5; ++k) w->write(frame_at(k, 0.001 * double(k), &p, &m));
   EXPECT_EQ(w->rewrites(), 1u) << "default refresh: 10 s of wall time between rewrites";
+  EXPECT_NE(ovoid::testing::read_file(dir + "/c5_report.html").find("<meta http-equiv=\"refresh\" content=\"10\"/>"),
+            std::string::npos) << "a running page reloads itself";
   w->finish(frame_at(7, 0.007, &p, &m), "non-finite velocity of particle 3 at step 7 <phase contact>");
   const std::string html = ovoid::testing::read_file(dir + "/c5_report.html");
   const ptree doc = parse_page(html);

@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <random>
 #include <unordered_set>
 
@@ -47,8 +49,10 @@ Image read_png(const std::string& path) {
   return out;
 }
 
-// Headless Chromium: a 1200 x 2000 screenshot of the page, its path.
-std::string screenshot(const std::string& html, const std::string& dir) {
+// Headless Chromium: a 1200 x 2000 screenshot of the page. It is kept as
+// NAME.png in the working directory (ctest: the test's build folder) to be
+// looked at; returns its path.
+std::string screenshot(const std::string& html, const std::string& dir, const std::string& name) {
   const std::string profile = ovoid::testing::temp_dir("ovoid-chromium");
   const std::string shot = dir + "/shot.png";
   const std::string cmd = "timeout 90 '" + chromium +
@@ -58,8 +62,11 @@ std::string screenshot(const std::string& html, const std::string& dir) {
                           "' --window-size=1200,2000 'file://" + html + "' >'" + dir + "/chromium.log' 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd << "\n" << ovoid::testing::read_file(dir + "/chromium.log");
-  std::cout << "screenshot: " << shot << std::endl;
-  return shot;
+  const std::string kept = std::filesystem::absolute(name + ".png").string();
+  if (!exists(shot)) return shot;
+  std::filesystem::copy_file(shot, kept, std::filesystem::copy_options::overwrite_existing);
+  std::cout << "screenshot: " << kept << std::endl;
+  return kept;
 }
 
 std::size_t near_colour(const Image& im, int r, int g, int b, int tol) {
@@ -98,7 +105,7 @@ seed = 3
 
 [domain]
 lo = 0, 0, 0
-hi = 0.03, 0.011, 0.09
+hi = 0.04, 0.011, 0.1
 walls = x-, x+, y-, y+, z-, z+
 
 [gas]
@@ -111,9 +118,9 @@ density = 950
 
 [insert.bed]
 type = plastic
-count = 120
+count = 100
 region_lo = 0, 0, 0
-region_hi = 0.03, 0.011, 0.05
+region_hi = 0.04, 0.011, 0.1
 
 [contact]
 model = hertz-mindlin
@@ -158,7 +165,7 @@ TEST(OutputReportBrowser, ChromiumRendersPlotsAndParticles) {
     w->write(frame_at(10 * k, 1e-4 * double(k), &p, &m));
   }
   w->finish(frame_at(2990, 0.0299, &p, &m), "completed");
-  expect_rendered(screenshot(w->path(), dir));
+  expect_rendered(screenshot(w->path(), dir, "report_synthetic_bed"));
 }
 
 // bin/ovoid runs a small bed with a rising inlet and the report section; the
@@ -177,7 +184,7 @@ TEST(OutputReportBrowser, RealRunWritesAFinalReport) {
   const ptree* dp_u = find_id(body, "plot-pressure_drop_vs_velocity");
   ASSERT_NE(dp_u, nullptr);
   EXPECT_EQ(polyline_points(*dp_u), 1200u / 20 + 1) << "frames at steps 0, 20, ..., 1200";
-  EXPECT_EQ(count_of(html, "<ellipse"), 120u);
+  EXPECT_EQ(count_of(html, "<ellipse"), 100u);
   if (!exists(chromium)) GTEST_SKIP() << chromium << " is absent (Debian package chromium)";
-  expect_rendered(screenshot(out + "/report.html", dir));
+  expect_rendered(screenshot(out + "/report.html", dir, "report_real_run"));
 }
