@@ -26,7 +26,9 @@ constexpr int kPairs = 256, kRepeats = 5, kSweeps = 200;
 
 struct Pair {
   Ellipsoid A, B;
-  double guess = 0.5;
+  PreparedEllipsoid PA, PB;  // the same bodies, prepared once (as a caller would per step)
+  double guess = 0.5;       // lambda one 1e-3 rad turn earlier
+  double step_guess = 0.5;  // lambda one 1e-5 rad turn earlier (about one DEM step)
 };
 
 Ellipsoid spheroid(double aspect, std::mt19937_64& rng) {
@@ -51,6 +53,10 @@ std::vector<Pair> make_pairs(double aspect, double lo, double hi, bool in_reach,
     Ellipsoid earlier = p.B;
     earlier.orientation = normalized(axis_angle(dir, 1e-3) * p.B.orientation);
     p.guess = ellipsoid_ellipsoid(p.A, earlier).lambda;
+    earlier.orientation = normalized(axis_angle(dir, 1e-5) * p.B.orientation);
+    p.step_guess = ellipsoid_ellipsoid(p.A, earlier).lambda;
+    p.PA = prepare(p.A);
+    p.PB = prepare(p.B);
   }
   return pairs;
 }
@@ -66,7 +72,8 @@ double cpu_ns() {
   return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
 }
 
-Figures time_pairs(const std::vector<Pair>& pairs, bool warm) {
+// warm: 0 cold start (lambda = 0.5), 1 after a 1e-3 rad turn, 2 after 1e-5 rad.
+Figures time_pairs(const std::vector<Pair>& pairs, int warm, bool prepared = false) {
   std::vector<double> runs;
   Figures f;
   volatile double sink = 0;
@@ -77,7 +84,9 @@ Figures time_pairs(const std::vector<Pair>& pairs, bool warm) {
     const double t0 = cpu_ns();
     for (int s = 0; s < kSweeps; ++s) {
       for (const Pair& p : pairs) {
-        const ContactGeometry g = ellipsoid_ellipsoid(p.A, p.B, warm ? p.guess : 0.5);
+        const double guess = warm == 0 ? 0.5 : (warm == 1 ? p.guess : p.step_guess);
+        const ContactGeometry g =
+            prepared ? ellipsoid_ellipsoid(p.PA, p.PB, guess) : ellipsoid_ellipsoid(p.A, p.B, guess);
         sum += g.overlap + g.r_star;
         iterations += g.iterations;
         touching += g.touching;
@@ -116,18 +125,22 @@ int main() {
   std::mt19937_64 rng(2024);
   std::printf("contact geometry cost, ns per pair (median of %d repeats x %d pairs)\n", kRepeats,
               kPairs);
-  std::printf("%7s %10s %7s %10s %7s %10s %10s %7s\n", "aspect", "touch_cold", "iters",
-              "touch_warm", "iters", "rej_sphere", "rej_reach", "iters");
+  std::printf("%7s %10s %7s %10s %7s %10s %10s %7s | prepared: %10s %7s %10s %7s %10s\n", "aspect",
+              "touch_cold", "iters", "touch_warm", "iters", "rej_sphere", "rej_reach", "iters",
+              "touch_warm", "iters", "touch_step", "iters", "rej_reach");
   for (double aspect : {1.0, 0.3, 3.0, 0.1, 10.0}) {
     const auto touching = make_pairs(aspect, 0.0, 0.05, true, rng);
     const auto far = make_pairs(aspect, 1.0, 1.3, false, rng);
     const auto near = make_pairs(aspect, -0.2, -0.01, true, rng);
-    const Figures cold = time_pairs(touching, false), warm = time_pairs(touching, true);
-    const Figures rf = time_pairs(far, false), rn = time_pairs(near, false);
-    if (cold.touching != kPairs || rf.touching != 0 || rn.touching != 0)
+    const Figures cold = time_pairs(touching, 0), warm = time_pairs(touching, 1);
+    const Figures rf = time_pairs(far, 0), rn = time_pairs(near, 0);
+    const Figures pw = time_pairs(touching, 1, true), ps = time_pairs(touching, 2, true);
+    const Figures pn = time_pairs(near, 0, true);
+    if (cold.touching != kPairs || rf.touching != 0 || rn.touching != 0 || ps.touching != kPairs)
       std::printf("unexpected classification: %d %d %d\n", cold.touching, rf.touching, rn.touching);
-    std::printf("%7.1f %10.1f %7.2f %10.1f %7.2f %10.1f %10.1f %7.2f\n", aspect, cold.ns,
-                cold.iterations, warm.ns, warm.iterations, rf.ns, rn.ns, rn.iterations);
+    std::printf("%7.1f %10.1f %7.2f %10.1f %7.2f %10.1f %10.1f %7.2f | prepared: %10.1f %7.2f %10.1f %7.2f %10.1f\n",
+                aspect, cold.ns, cold.iterations, warm.ns, warm.iterations, rf.ns, rn.ns,
+                rn.iterations, pw.ns, pw.iterations, ps.ns, ps.iterations, pn.ns);
     if (aspect == 1.0) std::printf("%7s sphere_sphere closed form: %.1f ns\n", "", time_spheres(touching));
   }
   return 0;

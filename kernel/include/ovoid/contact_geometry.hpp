@@ -65,6 +65,27 @@ ContactGeometry sphere_sphere(Vec3 ca, double ra, Vec3 cb, double rb);
 // Never NaN for positive semi-axes and unit quaternions.
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B,
                                     double lambda_guess = -1);
+// An ellipsoid with the world-frame matrices every pair it takes part in
+// reuses. Build it once per step per particle (prepare) and pass it to the
+// overload below; the result is the same as from the Ellipsoid overload
+// (which prepares both bodies itself), to the last bit.
+struct PreparedEllipsoid {
+  Vec3 centre;  // m
+  // A^-1 = R diag(a^2, b^2, c^2) R^T (support function h(n) = sqrt(n.A^-1 n)),
+  // symmetric, stored xx, xy, xz, yy, yz, zz; m^2.
+  double inv_shape[6] = {0, 0, 0, 0, 0, 0};
+  // adj(A^-1) = (abc)^2 A = R diag(b^2 c^2, a^2 c^2, a^2 b^2) R^T, same layout; m^4.
+  double adj_inv_shape[6] = {0, 0, 0, 0, 0, 0};
+  double volume2 = 0;   // (abc)^2 = det A^-1, m^6
+  double largest = 0;   // largest semi-axis (bounding sphere), m
+  Vec3 shortest_axis;   // world direction of the smallest semi-axis (z' on a tie)
+};
+PreparedEllipsoid prepare(const Ellipsoid& e);
+// Same as ellipsoid_ellipsoid(A, B, lambda_guess) for prepared bodies; B is
+// taken at B.centre + b_shift (a periodic image without a copy).
+ContactGeometry ellipsoid_ellipsoid(const PreparedEllipsoid& A, const PreparedEllipsoid& B,
+                                    double lambda_guess = -1, Vec3 b_shift = {});
+
 // Ellipsoid against the plane {x : dot(x - plane_point, n) = 0}, n the unit
 // normal pointing out of the solid side, into the domain. Closed form: C_i the
 // support point along -n, C_j its projection on the plane, point = midpoint,

@@ -1,204 +1,257 @@
-// Ellipsoid-ellipsoid contact: cheap rejection (bounding spheres, separating
-// axes), then the Perram-Wertheim maximum by safeguarded Newton on F'(lambda),
-// then deepest points, overlap and Hertz R* along the resulting normal.
+// Ellipsoid-ellipsoid contact: bounding spheres, then the Perram-Wertheim
+// maximum as the maximum of a scalar rational function of lambda, then
+// deepest points, overlap and Hertz R* along the resulting normal.
+//
+// With X = A^-1, Y = B^-1 (world frame, from PreparedEllipsoid), mu = 1 - lambda
+// and G = mu X + lambda Y:
+//   det G    = mu^3 d0 + mu^2 lambda d1 + mu lambda^2 d2 + lambda^3 d3,
+//   adj(G) r = mu^2 u0 + mu lambda u1 + lambda^2 u2,
+// d0 = det X, d1 = <adj X, Y>, d2 = <X, adj Y>, d3 = det Y, u0 = adj(X) r,
+// u1 = M r with M the mixed adjugate of X and Y (the polarised cofactors),
+// u2 = adj(Y) r. So F = lambda mu r.adj(G) r / det G = P / Delta with P and
+// Delta polynomials of degree 4 and 3, set up once per pair: each Newton step
+// then costs a few dozen flops and one division, and s = G^-1 r (the normal)
+// is adj(G) r up to a positive factor.
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/sym3.hpp"
 #include "ovoid/contact_geometry.hpp"
 
 namespace ovoid::geometry {
 
 namespace {
 
-using detail::Sym3;
-
-// Newton stops when its step in lambda is below this; the step is then
-// taken by a first-order update of s (no new evaluation), leaving an error of
-// order step^2 ~ 1e-12 in lambda and the normal.
-constexpr double kFinalStep = 1e-6;
 constexpr int kMaxIterations = 60;  // bisection alone reaches 1e-18 in 60
+// The search ends with a third-order (Chebyshev) step h + k, k = -H'' h^2 /
+// (2 H'), once the Newton step h is at most kFinalStep and the estimated
+// error 4 (k/h)^2 |h| of the step is below kFinalError: lambda is then exact
+// to ~1e-13, and the warm start of a pair that moved little usually ends the
+// search after the first evaluation. (The bound on h guards the error term
+// in the third derivative of H, which the estimate does not see.)
+constexpr double kFinalStep = 1e-5;
+constexpr double kFinalError = 1e-13;
+// Bisection stops when the bracket is this narrow.
+constexpr double kBracket = 1e-15;
 // Centres closer than this fraction of the reach count as coincident.
 constexpr double kCoincident = 1e-12;
 
 bool usable_guess(double guess) { return guess > 1e-6 && guess < 1 - 1e-6; }  // false for NaN
 
-double largest_semi_axis(const Ellipsoid& e) { return std::max({e.a, e.b, e.c}); }
+// Symmetric 3x3 matrices are 6 doubles [xx, xy, xz, yy, yz, zz], read in
+// place from the PreparedEllipsoid (no copies: fewer register spills).
+enum : int { XX = 0, XY = 1, XZ = 2, YY = 3, YZ = 4, ZZ = 5 };
 
-// Column k of a row-major rotation matrix: body axis k in the world frame.
-Vec3 axis(const double R[9], int k) { return {R[k], R[3 + k], R[6 + k]}; }
-
-// Squared support function of an ellipsoid (semi-axes e) along a world
-// vector u, given u's components along its body axes: sum e_k^2 u_k^2.
-double support2(const Ellipsoid& e, double u0, double u1, double u2) {
-  return e.a * e.a * u0 * u0 + e.b * e.b * u1 * u1 + e.c * e.c * u2 * u2;
+Vec3 mul(const double* m, Vec3 v) {
+  return {m[XX] * v.x + m[XY] * v.y + m[XZ] * v.z, m[XY] * v.x + m[YY] * v.y + m[YZ] * v.z,
+          m[XZ] * v.x + m[YZ] * v.y + m[ZZ] * v.z};
 }
 
-// |x| > sqrt(h2) without the square root.
-bool exceeds(double x, double h2) { return x > 0 && x * x > h2; }
-
-// Supports of A and B along the centre line r (unnormalised: h(r) = |r| h(u)).
-struct CentreLine {
-  double ha = 0, hb = 0;
-};
-
-CentreLine centre_line(const Ellipsoid& A, const double RA[9], const Ellipsoid& B,
-                       const double RB[9], Vec3 r) {
-  return {std::sqrt(support2(A, dot(axis(RA, 0), r), dot(axis(RA, 1), r), dot(axis(RA, 2), r))),
-          std::sqrt(support2(B, dot(axis(RB, 0), r), dot(axis(RB, 1), r), dot(axis(RB, 2), r)))};
+// Frobenius product tr(P Q) of symmetric matrices.
+double inner(const double* p, const double* q) {
+  return p[XX] * q[XX] + p[YY] * q[YY] + p[ZZ] * q[ZZ] + 2.0 * (p[XY] * q[XY] + p[XZ] * q[XZ] + p[YZ] * q[YZ]);
 }
 
-// Separating-axis test on the centre line and on the six axes of the two
-// oriented bounding boxes (the body axes). Along each axis the ellipsoids'
-// exact extents are used, which is tighter than the boxes' half-widths.
-// The nine edge-cross axes of the box test are left out: for smooth bodies
-// they rarely separate what the face axes do not, and they cost as much.
-bool separated(const Ellipsoid& A, const double RA[9], const Ellipsoid& B, const double RB[9],
-               Vec3 r, double r2, const CentreLine& line) {
-  if (line.ha + line.hb < r2) return true;  // h_A(u) + h_B(u) < |r|
-  const double ea[3] = {A.a, A.b, A.c}, eb[3] = {B.a, B.b, B.c};
-  Vec3 ca[3], cb[3];
-  for (int k = 0; k < 3; ++k) { ca[k] = axis(RA, k); cb[k] = axis(RB, k); }
-  double C[3][3];  // C[i][j] = A axis i . B axis j
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) C[i][j] = dot(ca[i], cb[j]);
-  for (int i = 0; i < 3; ++i) {  // axes of A
-    if (exceeds(std::fabs(dot(ca[i], r)) - ea[i], support2(B, C[i][0], C[i][1], C[i][2]))) return true;
-  }
-  for (int j = 0; j < 3; ++j) {  // axes of B
-    if (exceeds(std::fabs(dot(cb[j], r)) - eb[j], support2(A, C[0][j], C[1][j], C[2][j]))) return true;
-  }
-  return false;
+// R diag(d) R^T for a row-major rotation matrix R (columns = body axes).
+void rotate_diagonal(const double R[9], double d0, double d1, double d2, double out[6]) {
+  auto e = [&](int i, int j) {
+    return R[3 * i] * R[3 * j] * d0 + R[3 * i + 1] * R[3 * j + 1] * d1 + R[3 * i + 2] * R[3 * j + 2] * d2;
+  };
+  out[XX] = e(0, 0); out[XY] = e(0, 1); out[XZ] = e(0, 2);
+  out[YY] = e(1, 1); out[YZ] = e(1, 2); out[ZZ] = e(2, 2);
 }
 
-// State of the contact function F at one lambda, with everything the
-// geometry needs afterwards.
-struct Evaluation {
-  double lambda = 0.5;
-  Vec3 s;          // G^-1 r, G = (1 - lambda) A^-1 + lambda B^-1; the normal is along s
-  Vec3 ua, ub;     // A^-1 s, B^-1 s
-  double F = 0;    // lambda (1 - lambda) r.s
-  double d1 = 0;   // F'  = (1-l)^2 s.A^-1 s - l^2 s.B^-1 s
-  double d2 = -1;  // F'' (<= 0: F is concave)
-  Vec3 t;          // -ds/dlambda
-};
-
-Evaluation evaluate(const Sym3& ainv, const Sym3& binv, Vec3 r, double lambda) {
-  Evaluation e;
-  e.lambda = lambda;
-  const double m = 1.0 - lambda;
-  const Sym3 ginv = detail::inverse(detail::blend(ainv, binv, lambda));
-  e.s = detail::mul(ginv, r);
-  e.ua = detail::mul(ainv, e.s);
-  e.ub = detail::mul(binv, e.s);
-  const double p = dot(e.s, e.ua), q = dot(e.s, e.ub);
-  e.F = lambda * m * dot(r, e.s);
-  e.d1 = m * m * p - lambda * lambda * q;
-  // ds/dlambda = -t with t = G^-1 (B^-1 - A^-1) s.
-  e.t = detail::mul(ginv, e.ub - e.ua);
-  e.d2 = -2.0 * (m * p + lambda * q) - 2.0 * (m * m * dot(e.ua, e.t) - lambda * lambda * dot(e.ub, e.t));
-  return e;
-}
-
-// Maximises F on [0, 1]. F'(0) = r.A r > 0 and F'(1) = -r.B r < 0, so the
-// root of F' is bracketed from the start; a Newton step that leaves the
-// bracket (or a non-negative F'') is replaced by bisection.
-Evaluation maximise(const Sym3& ainv, const Sym3& binv, Vec3 r, double start, int& iterations,
-                    bool& converged) {
-  double lo = 0, hi = 1;
-  double lambda = start;
-  Evaluation e;
-  converged = false;
-  for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
-    e = evaluate(ainv, binv, r, lambda);
-    (e.d1 > 0 ? lo : hi) = lambda;
-    const bool newton = e.d2 < 0;
-    const double step = newton ? -e.d1 / e.d2 : 0.0;
-    if (newton && std::fabs(step) <= kFinalStep) {
-      // Take the last step to first order: s(l + h) = s - h t, F(l + h) =
-      // F + h F' + h^2 F''/2; for spheres t is parallel to s, so n stays exact.
-      e.lambda += step;
-      e.s -= step * e.t;
-      e.F += step * e.d1 + 0.5 * step * step * e.d2;
-      converged = true;
-      break;
-    }
-    if (hi - lo <= kFinalStep * kFinalStep) { converged = true; break; }
-    const double next = lambda + step;
-    lambda = newton && next > lo && next < hi ? next : 0.5 * (lo + hi);
-  }
-  iterations = std::min(iterations, kMaxIterations);
-  return e;
-}
-
-// Body axis with the smallest semi-axis, in the world frame (z' on a tie, so
-// an axis-aligned sphere gets +z like sphere_sphere).
-Vec3 shortest_axis(const Ellipsoid& e, const double R[9]) {
-  if (e.c <= e.a && e.c <= e.b) return axis(R, 2);
-  return e.b <= e.a ? axis(R, 1) : axis(R, 0);
-}
-
-// Deepest points, overlap, contact point and (if touching) R* along the unit
-// normal n. The support point of A along n is r_A + A^-1 n / h_A with
-// h_A = sqrt(n.A^-1 n), and there |S_A (x - r_A)| = 1 / h_A (S_A the shape
-// matrix); likewise for B along -n.
-void finish(ContactGeometry& g, const Ellipsoid& A, const double RA[9], const Sym3& ainv,
-            const Ellipsoid& B, const double RB[9], const Sym3& binv, Vec3 n) {
-  const Vec3 wa = detail::mul(ainv, n), wb = detail::mul(binv, n);
-  const double ha = std::sqrt(dot(n, wa)), hb = std::sqrt(dot(n, wb));
-  const double ka = 1.0 / ha, kb = 1.0 / hb;  // = |S (x - centre)| at the support points
+// Deepest points, overlap, contact point and (if touching) R* along the
+// normal n = w / |w| (w need not be unit). The support point of A along n is
+// r_A + X n / h_A, h_A = sqrt(n.X n), that of B along -n is r_B - Y n / h_B;
+// there |S (x - centre)| = 1 / h. The curvature tensors are h_A S_A and
+// h_B S_B restricted to the tangent plane, S_A = X^-1 = adj(X) / det X and
+// S_B = adj(Y) / det Y, so with
+// Z = h_A adj(X) + h_B (det X / det Y) adj(Y) = det X (h_A S_A + h_B S_B),
+// R* = 1 / sqrt(det(K_A + K_B)) = det X / sqrt(n^T adj(Z) n), n^T adj(Z) n
+// being the determinant of Z restricted to the plane normal to n.
+void finish(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb,
+            Vec3 r, Vec3 w) {
+  const Vec3 xw = mul(A.inv_shape, w), yw = mul(B.inv_shape, w);
+  const double len = std::sqrt(dot(w, w));
+  const double pa = std::sqrt(dot(w, xw)), pb = std::sqrt(dot(w, yw));  // |w| h_A, |w| h_B
+  const double inv = 1.0 / (len * pa * pb);
+  const double inv_len = pa * pb * inv;
+  const Vec3 n = inv_len * w;
   g.normal = n;
-  g.deepest_a = A.centre + ka * wa;
-  g.deepest_b = B.centre - kb * wb;
-  g.overlap = ha + hb - dot(B.centre - A.centre, n);  // = (C_i - C_j).n
+  g.overlap = (pa + pb - dot(r, w)) * inv_len;  // = h_A + h_B - r.n = (C_i - C_j).n
   g.touching = g.overlap > 0;
+  g.deepest_a = A.centre + (len * pb * inv) * xw;
+  g.deepest_b = cb - (len * pa * inv) * yw;
   g.point = 0.5 * (g.deepest_a + g.deepest_b);
   if (!g.touching) return;
-  Vec3 t1, t2;
-  detail::tangent_basis(n, t1, t2);
-  g.r_star = detail::hertz_radius(
-      detail::curvature_tensor(detail::shape_matrix(A, RA), t1, t2, ha),
-      detail::curvature_tensor(detail::shape_matrix(B, RB), t1, t2, hb));
+  const double ha = pa * inv_len, kb = pb * inv_len * (A.volume2 / B.volume2);
+  const double* ax = A.adj_inv_shape;
+  const double* ay = B.adj_inv_shape;
+  double z[6];
+  for (int k = 0; k < 6; ++k) z[k] = ha * ax[k] + kb * ay[k];
+  const double c00 = z[YY] * z[ZZ] - z[YZ] * z[YZ];
+  const double c11 = z[XX] * z[ZZ] - z[XZ] * z[XZ];
+  const double c22 = z[XX] * z[YY] - z[XY] * z[XY];
+  const double c01 = z[XZ] * z[YZ] - z[XY] * z[ZZ];
+  const double c02 = z[XY] * z[YZ] - z[XZ] * z[YY];
+  const double c12 = z[XY] * z[XZ] - z[XX] * z[YZ];
+  const double det_t = n.x * n.x * c00 + n.y * n.y * c11 + n.z * n.z * c22 +
+                       2.0 * (n.x * n.y * c01 + n.x * n.z * c02 + n.y * n.z * c12);
+  g.r_star = A.volume2 / std::sqrt(det_t);
+}
+
+// F(lambda) = P / Delta with mu = 1 - lambda,
+//   P = mu lambda (mu^2 n0 + mu lambda n1 + lambda^2 n2)  = sum p_i lambda^i, i = 1..4,
+//   Delta = mu^3 d0 + mu^2 lambda d1 + mu lambda^2 d2 + lambda^3 d3 = sum b_j lambda^j (> 0).
+// F' = H / Delta^2 with H = P' Delta - P Delta' = sum_k h_k lambda^k (k = 0..6,
+// h_k = sum over i + j = k + 1 of (i - j) p_i b_j); the search finds the root
+// of H, whose sign is that of F'. All coefficients are set up once per pair
+// (power basis: rounding in H near its root stays ~1e-14 in lambda).
+struct Rational {
+  double p[5], b[4], h[7];
+
+  Rational(double n0, double n1, double n2, double d0, double d1, double d2, double d3) {
+    const double a0 = n0, a1 = n1 - 2.0 * n0, a2 = n0 - n1 + n2;  // mu^2 n0 + mu lambda n1 + lambda^2 n2
+    p[0] = 0; p[1] = a0; p[2] = a1 - a0; p[3] = a2 - a1; p[4] = -a2;
+    b[0] = d0; b[1] = d1 - 3.0 * d0; b[2] = 3.0 * d0 - 2.0 * d1 + d2; b[3] = (d1 - d0) + (d3 - d2);
+    h[0] = p[1] * b[0];
+    h[1] = 2.0 * p[2] * b[0];
+    h[2] = 3.0 * p[3] * b[0] + p[2] * b[1] - p[1] * b[2];
+    h[3] = 4.0 * p[4] * b[0] + 2.0 * (p[3] * b[1] - p[1] * b[3]);
+    h[4] = 3.0 * p[4] * b[1] + p[3] * b[2] - p[2] * b[3];
+    h[5] = 2.0 * p[4] * b[2];
+    h[6] = p[4] * b[3];
+  }
+
+  double value(double l) const {
+    const double P = l * (p[1] + l * (p[2] + l * (p[3] + l * p[4])));
+    const double D = b[0] + l * (b[1] + l * (b[2] + l * b[3]));
+    return P / D;
+  }
+
+  // H, H', H'' at l (Horner with derivatives).
+  void derivatives(double l, double& h0, double& h1, double& h2) const {
+    double v = h[6], d = 0, dd = 0;
+    for (int k = 5; k >= 0; --k) {
+      dd = dd * l + d;
+      d = d * l + v;
+      v = v * l + h[k];
+    }
+    h0 = v; h1 = d; h2 = 2.0 * dd;
+  }
+};
+
+// Maximises F on [0, 1]. F'(0) = r.A r > 0 and F'(1) = -r.B r < 0, so the
+// root of H is bracketed from the start; Newton steps on H (with the
+// Chebyshev correction where it is small) that leave the bracket, or meet
+// H' >= 0, are replaced by bisection.
+double maximise(const Rational& f, double start, int& iterations, bool& converged) {
+  double lo = 0, hi = 1, l = start;
+  converged = false;
+  for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
+    double h0, h1, h2;
+    f.derivatives(l, h0, h1, h2);
+    (h0 > 0 ? lo : hi) = l;
+    double next = 0.5 * (lo + hi);
+    if (h1 < 0) {
+      const double inv = 1.0 / h1;
+      const double h = -h0 * inv;
+      const double c = -0.5 * h2 * inv * h;  // k / h
+      const double k = c * h;
+      if (std::fabs(h) <= kFinalStep && 4.0 * c * c * std::fabs(h) <= kFinalError) {
+        l = std::clamp(l + h + k, lo, hi);
+        converged = true;
+        break;
+      }
+      const double trial = l + (std::fabs(c) < 0.25 ? h + k : h);
+      if (trial > lo && trial < hi) next = trial;
+    }
+    if (hi - lo <= kBracket) { converged = true; break; }
+    l = next;
+  }
+  iterations = std::min(iterations, kMaxIterations);
+  return l;
+}
+
+ContactGeometry pair(const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb, double lambda_guess) {
+  ContactGeometry g;
+  g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;  // kept if rejected
+  g.iterations = 0;
+  const Vec3 r = cb - A.centre;
+  const double r2 = norm2(r);
+  const double reach = A.largest + B.largest;
+  // Lower bound of F from the bounding spheres (F only grows when the bodies shrink).
+  g.contact_function = r2 / (reach * reach);
+  if (r2 >= reach * reach) return g;
+  if (r2 <= kCoincident * kCoincident * reach * reach) {
+    // F = 0 for every lambda: no direction to follow; take A's thinnest axis.
+    g.contact_function = 0;
+    finish(g, A, B, cb, r, A.shortest_axis);
+    return g;
+  }
+  const double* x = A.inv_shape;
+  const double* y = B.inv_shape;
+  // Mixed adjugate: adj(mu X + lambda Y) = mu^2 adj X + mu lambda M + lambda^2 adj Y.
+  const double M[6] = {x[YY] * y[ZZ] + x[ZZ] * y[YY] - 2.0 * x[YZ] * y[YZ],
+                       x[XZ] * y[YZ] + x[YZ] * y[XZ] - x[XY] * y[ZZ] - x[ZZ] * y[XY],
+                       x[XY] * y[YZ] + x[YZ] * y[XY] - x[XZ] * y[YY] - x[YY] * y[XZ],
+                       x[XX] * y[ZZ] + x[ZZ] * y[XX] - 2.0 * x[XZ] * y[XZ],
+                       x[XY] * y[XZ] + x[XZ] * y[XY] - x[XX] * y[YZ] - x[YZ] * y[XX],
+                       x[XX] * y[YY] + x[YY] * y[XX] - 2.0 * x[XY] * y[XY]};
+  const Vec3 u0 = mul(A.adj_inv_shape, r), u1 = mul(M, r), u2 = mul(B.adj_inv_shape, r);
+  const Rational F(dot(r, u0), dot(r, u1), dot(r, u2), A.volume2, inner(A.adj_inv_shape, y),
+                   inner(x, B.adj_inv_shape), B.volume2);
+  double start = lambda_guess;
+  if (!usable_guess(start)) {
+    // lambda = h_A / (h_A + h_B) along the centre line: exact for spheres
+    // (r_A / (r_A + r_B)), close for ellipsoids.
+    const double ha = std::sqrt(dot(r, mul(x, r))), hb = std::sqrt(dot(r, mul(y, r)));
+    start = ha / (ha + hb);
+  }
+  const double l = maximise(F, start, g.iterations, g.converged);
+  const double m = 1.0 - l;
+  g.lambda = l;
+  g.contact_function = F.value(l);
+  // s = G^-1 r ~ adj(G) r; n is along S_A (x_c - r_A) = (1 - lambda) s at the
+  // touching point x_c of the scaled ellipsoids; s . r > 0, so it points from
+  // A towards B.
+  finish(g, A, B, cb, r, (m * m) * u0 + (m * l) * u1 + (l * l) * u2);
+  return g;
 }
 
 }  // namespace
 
+PreparedEllipsoid prepare(const Ellipsoid& e) {
+  PreparedEllipsoid p;
+  p.centre = e.centre;
+  double R[9];
+  rotation_matrix(e.orientation, R);
+  const double a2 = e.a * e.a, b2 = e.b * e.b, c2 = e.c * e.c;
+  rotate_diagonal(R, a2, b2, c2, p.inv_shape);
+  rotate_diagonal(R, b2 * c2, a2 * c2, a2 * b2, p.adj_inv_shape);
+  p.volume2 = a2 * b2 * c2;
+  p.largest = std::max({e.a, e.b, e.c});
+  const int k = e.c <= e.a && e.c <= e.b ? 2 : (e.b <= e.a ? 1 : 0);
+  p.shortest_axis = {R[k], R[3 + k], R[6 + k]};
+  return p;
+}
+
+ContactGeometry ellipsoid_ellipsoid(const PreparedEllipsoid& A, const PreparedEllipsoid& B,
+                                    double lambda_guess, Vec3 b_shift) {
+  return pair(A, B, B.centre + b_shift, lambda_guess);
+}
+
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B, double lambda_guess) {
-  ContactGeometry g;
-  g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;  // kept if rejected
-  g.iterations = 0;
   const Vec3 r = B.centre - A.centre;
-  const double r2 = norm2(r);
-  const double reach = largest_semi_axis(A) + largest_semi_axis(B);
-  // Lower bound of F from the bounding spheres (F only grows when the bodies shrink).
-  g.contact_function = r2 / (reach * reach);
-  if (r2 >= reach * reach) return g;
-  double RA[9], RB[9];
-  rotation_matrix(A.orientation, RA);
-  rotation_matrix(B.orientation, RB);
-  if (r2 <= kCoincident * kCoincident * reach * reach) {
-    // F = 0 for every lambda: no direction to follow; take A's thinnest axis.
-    g.contact_function = 0;
-    finish(g, A, RA, detail::inverse_shape_matrix(A, RA), B, RB, detail::inverse_shape_matrix(B, RB),
-           shortest_axis(A, RA));
+  const double reach = std::max({A.a, A.b, A.c}) + std::max({B.a, B.b, B.c});
+  if (norm2(r) >= reach * reach) {
+    ContactGeometry g;
+    g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;
+    g.iterations = 0;
+    g.contact_function = norm2(r) / (reach * reach);
     return g;
   }
-  const CentreLine line = centre_line(A, RA, B, RB, r);
-  if (separated(A, RA, B, RB, r, r2, line)) {
-    g.contact_function = std::max(g.contact_function, 1.0);  // separated: F > 1
-    return g;
-  }
-  // Without a warm start, lambda = h_A / (h_A + h_B) along the centre line:
-  // exact for spheres (r_A / (r_A + r_B)), close for ellipsoids.
-  const double start = usable_guess(lambda_guess) ? lambda_guess : line.ha / (line.ha + line.hb);
-  const Sym3 ainv = detail::inverse_shape_matrix(A, RA), binv = detail::inverse_shape_matrix(B, RB);
-  const Evaluation e = maximise(ainv, binv, r, start, g.iterations, g.converged);
-  g.lambda = e.lambda;
-  g.contact_function = e.F;
-  // n is along S_A (x_c - r_A) = (1 - lambda) s at the touching point x_c of
-  // the scaled ellipsoids; s . r > 0 so it points from A towards B.
-  finish(g, A, RA, ainv, B, RB, binv, (1.0 / norm(e.s)) * e.s);
-  return g;
+  return pair(prepare(A), prepare(B), B.centre, lambda_guess);
 }
 
 }  // namespace ovoid::geometry
