@@ -21,20 +21,19 @@ void load_faces(const CellStore& cells, double density, Vec3 gravity,
   for (int d = 0; d < 3; ++d) {
     FaceField& F = faces[d];
     for (std::size_t f = 0; f < F.u.size(); ++f) {
-      double eps = 0, beta_per_eps2 = 0, s_per_eps = 0;
+      double eps = 0, beta_per_eps = 0, s = 0;
       int count = 0;
       for (std::ptrdiff_t c : {F.low_cell[f], F.up_cell[f]}) {
         if (c < 0) continue;
         const auto i = static_cast<std::size_t>(c);
-        const double e = cells.porosity[i];
-        eps += e;
-        beta_per_eps2 += cells.drag_beta[i] / (e * e);
-        s_per_eps += cells.drag_solid_momentum[i][d] / e;
+        eps += cells.porosity[i];
+        beta_per_eps += cells.drag_beta[i] / cells.porosity[i];
+        s += cells.drag_solid_momentum[i][d];
         ++count;
       }
       F.eps[f] = eps / count;
-      F.beta[f] = F.eps[f] * F.eps[f] * beta_per_eps2 / count;
-      F.source[f] = F.eps[f] * s_per_eps / count + density * F.eps[f] * gravity[d];
+      F.beta[f] = F.eps[f] * beta_per_eps / count;
+      F.source[f] = s / count + density * F.eps[f] * gravity[d];
     }
   }
 }
@@ -76,23 +75,39 @@ double outlet_flow(const MacGrid& g, const FaceField& w) {
 
 namespace {
 // Pressure gradient on the face of direction d at ijk (Pa/m); NaN where the
-// face carries no pressure difference (walls, inlet), so callers fall back.
+// face carries no pressure difference (walls), so callers fall back.
 double face_gradient(const MacGrid& g, int d, const Ijk& ijk, const std::vector<double>& p) {
   if (g.is_outlet(d, ijk)) return (0.0 - p[g.cell(below(ijk, d))]) / (0.5 * g.h[d]);
   if (g.fixed(d, ijk)) return std::nan("");
   return (p[g.cell(ijk)] - p[g.cell(below(ijk, d))]) / g.h[d];
 }
-double cell_gradient(const MacGrid& g, int d, const Ijk& c, const std::vector<double>& p) {
-  const double lo = face_gradient(g, d, c, p), hi = face_gradient(g, d, above(c, d), p);
+double cell_gradient(double lo, double hi) {
   if (std::isnan(lo) && std::isnan(hi)) return 0.0;  // one cell between walls: no gradient
   if (std::isnan(lo)) return hi;
   if (std::isnan(hi)) return lo;
   return 0.5 * (lo + hi);
 }
+// Momentum balance dp/dz = (-beta u + S_z) / eps + rho g_z of drag and gravity
+// alone, at a z-face and in the lower half of an inlet cell.
+double drag_balance(const FaceField& w, std::size_t f) {
+  return (-w.beta[f] * w.u[f] + w.source[f]) / w.eps[f];  // source holds rho eps g
+}
+double drag_balance(const CellStore& cells, std::size_t P, double u_in, double density, double gz) {
+  return (-cells.drag_beta[P] * u_in + cells.drag_solid_momentum[P].z) / cells.porosity[P] + density * gz;
+}
+// The lower half of an inlet cell has no momentum control volume. Its
+// gradient is the face above's, with that face's drag balance swapped for the
+// half-cell's own: the gas there pushes the particles as hard as they hold it
+// back, while viscous and inertial parts are carried over.
+double inlet_gradient(const MacGrid& g, const FaceField& w, const CellStore& cells, const Ijk& c,
+                      double g_above, double density, double gz) {
+  const std::size_t f_in = g.face(2, c), f_above = g.face(2, above(c, 2));
+  return g_above + drag_balance(cells, g.cell(c), w.u[f_in], density, gz) - drag_balance(w, f_above);
+}
 }  // namespace
 
 CellOutput write_cells(const MacGrid& g, const std::array<FaceField, 3>& faces,
-                       const std::vector<double>& p, CellStore& cells) {
+                       const std::vector<double>& p, double density, double gravity_z, CellStore& cells) {
   CellOutput out;
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
@@ -101,7 +116,11 @@ CellOutput write_cells(const MacGrid& g, const std::array<FaceField, 3>& faces,
         const std::size_t P = g.cell(c);
         Vec3 u, grad;
         for (int d = 0; d < 3; ++d) {
-          grad[d] = cell_gradient(g, d, c, p);  // 0 across the unresolved slot depth
+          const double hi = face_gradient(g, d, above(c, d), p);
+          const double lo = d == 2 && k == 0 ? inlet_gradient(g, faces[2], cells, c, hi, density, gravity_z)
+                                             : face_gradient(g, d, c, p);
+          grad[d] = cell_gradient(lo, hi);  // 0 across the slot depth
+          if (d == 2 && k == 0) out.inlet_pressure += p[P] - 0.5 * g.h[2] * lo;
           if (!g.solved(d)) continue;
           const double q = faces[d].eps[g.face(d, c)] * faces[d].u[g.face(d, c)] +
                            faces[d].eps[g.face(d, above(c, d))] * faces[d].u[g.face(d, above(c, d))];
@@ -110,7 +129,6 @@ CellOutput write_cells(const MacGrid& g, const std::array<FaceField, 3>& faces,
         cells.gas_velocity[P] = u;
         cells.pressure[P] = p[P];
         cells.pressure_gradient[P] = grad;
-        if (k == 0) out.inlet_pressure += p[P] - 0.5 * g.h[2] * grad.z;
       }
   out.inlet_pressure /= static_cast<double>(g.n[0]) * g.n[1];
   return out;

@@ -13,10 +13,11 @@
 namespace ovoid::fluid {
 
 // Face porosity (mean of the two cells sharing the face; the inner one at the
-// outlet), drag beta_f = eps_f^2 mean(beta/eps^2) and source
-// S_f = eps_f mean(S/eps) + rho eps_f g. These weights make the face momentum
-// balance equal the sum of the two half-cell balances for flow through a
-// porosity step, so a layered bed's pressure drop is exact.
+// outlet), drag beta_f = eps_f mean(beta/eps), source S_f = mean(S) + rho eps_f g.
+// With the cell velocity u_P = (mean superficial flux of its faces) / eps_P,
+// which the kernel hands to the particles, the drag the gas feels on its face
+// control volumes then sums to exactly the drag the particles feel in the
+// cells (sum of (beta_P u_P - S_P) dV): no momentum is lost between phases.
 void load_faces(const CellStore& cells, double density, Vec3 gravity,
                 std::array<FaceField, 3>& faces);
 // Inlet faces carry the interstitial velocity U / eps_face (superficial U).
@@ -34,8 +35,10 @@ struct CellOutput {
 };
 // Cell-centre interstitial velocity (mean superficial flux of the two faces
 // over the cell porosity), pressure and its gradient (mean of the two face
-// gradients; at a wall or the inlet the inner face's).
+// gradients; at a wall the inner face's; at the inlet the lower half-cell's
+// own momentum balance, which also sets the inlet pressure).
 CellOutput write_cells(const MacGrid& g, const std::array<FaceField, 3>& faces,
-                       const std::vector<double>& pressure, CellStore& cells);
+                       const std::vector<double>& pressure, double density, double gravity_z,
+                       CellStore& cells);
 
 }  // namespace ovoid::fluid

@@ -118,7 +118,7 @@ void FvmSolver::initialise(const FluidContext& ctx, CellStore& cells) {
       for (int i = 0; i < grid_.n[0]; ++i)
         pressure_[grid_.cell(i, j, k)] = ctx.gas_density * ctx.gravity.z * (cells.centre(i, j, k).z - cells.hi.z);
   if (turbulence_) turbulence_->initialise(grid_, cells, ctx, superficial_velocity_);
-  inlet_pressure_ = write_cells(grid_, faces_, pressure_, cells).inlet_pressure;
+  inlet_pressure_ = write_cells(grid_, faces_, pressure_, ctx.gas_density, ctx.gravity.z, cells).inlet_pressure;
   gas_density_ = ctx.gas_density;
   gravity_z_ = ctx.gravity.z;
 }
@@ -226,7 +226,10 @@ void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   iterations_ = iterate(ctx, superficial_velocity_, dt);
   mass_balance_error_ = continuity_imbalance(grid_, faces_, eps_now_, eps_old_, dt, imbalance_) /
                         reference_flow(superficial_velocity_, dt);
-  inlet_pressure_ = write_cells(grid_, faces_, pressure_, cells).inlet_pressure;
+  inlet_pressure_ = write_cells(grid_, faces_, pressure_, ctx.gas_density, ctx.gravity.z, cells).inlet_pressure;
+  if (!std::isfinite(mass_balance_error_) || !std::isfinite(inlet_pressure_))
+    throw RunError("fvm: the gas pressure became non-finite at t = " + std::to_string(ctx.time) +
+                   " s; reduce the coupling interval (fluid dt = " + std::to_string(dt) + " s)");
   if (turbulence_) turbulence_->advance(grid_, faces_, cells, ctx, eps_old_, dt, superficial_velocity_);
   outlet_flow_ = outlet_flow(grid_, faces_[2]);
   eps_old_ = eps_now_;

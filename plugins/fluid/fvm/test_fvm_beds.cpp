@@ -126,4 +126,35 @@ TEST(FluidFvm, LayeredBedHasPiecewiseLinearPressure) {
   EXPECT_NEAR(figure(*s, c, "pressure_drop"), total, 5e-3 * total);
 }
 
+// Reference: Newton's third law between gas and particles, i.e. the global
+// momentum balance of a steady fixed bed without gravity: the force the gas
+// puts on the particles, summed as the kernel does (sum over cells of
+// (beta u - S - (1 - eps) dp/dz) dV from the solver's cell fields), equals the
+// pressure drop times the inlet area, less the gas's net momentum outflow
+// and wall shear (both below 0.1 % here). Porosity varies cell by cell in
+// 0.35-0.65 as in a packed bed with cells of the particle size. Tolerance
+// 0.5 %; the face drag beta_f = eps_f mean(beta/eps) makes it hold.
+TEST(FluidFvm, DragOnGasEqualsDragOnParticles) {
+  const double U = 0.6;
+  auto s = make_solver<FvmSolver>({{"cells", "10,1,30"}, {"superficial_velocity", "0.6"},
+                                   {"viscosity_model", "laminar"}});
+  CellStore c = make_cells(s->grid(), box_lo, box_hi);
+  unsigned seed = 12345;
+  for (std::size_t P = 0; P < c.size(); ++P) {
+    seed = seed * 1103515245u + 12345u;  // a fixed pseudo-random bed
+    c.porosity[P] = 0.35 + 0.3 * ((seed >> 8) % 1000) / 999.0;
+    c.drag_beta[P] = ergun_beta(U, c.porosity[P], d_v, phi);
+  }
+  const FluidContext ctx = fluid_context(0, rho_air, mu_air, 0.0);
+  s->initialise(ctx, c);
+  for (int n = 0; n < 30; ++n) s->advance(ctx, c, 1e-3);
+  double particle_force = 0;
+  for (std::size_t P = 0; P < c.size(); ++P)
+    particle_force += (c.drag_beta[P] * c.gas_velocity[P].z - (1 - c.porosity[P]) * c.pressure_gradient[P].z) *
+                      c.cell_volume;
+  const double inlet_force = figure(*s, c, "pressure_drop") * box_hi.x * box_hi.y;
+  EXPECT_NEAR(particle_force, inlet_force, 5e-3 * inlet_force);
+  ::testing::Test::RecordProperty("action_reaction_error", std::to_string(particle_force / inlet_force - 1));
+}
+
 }  // namespace
