@@ -60,7 +60,7 @@ std::string summary(const ReportPage& p) {
   if (f.cells) s += row("gas cells", std::to_string(f.cells->nx) + " x " + std::to_string(f.cells->ny) +
                         " x " + std::to_string(f.cells->nz));
   s += row("frames collected", std::to_string(p.history->frames()), true);
-  s += row("wall time since the first frame [s]", number(p.wall_seconds), true);
+  s += row("wall time since the writer started [s]", number(p.wall_seconds), true);
   if (p.wall_seconds > 0) s += row("simulated s per wall s", number(f.time / p.wall_seconds), true);
   s += "</table>\n";
   if (std::string(status_class(p)) == "failed")
