@@ -34,6 +34,10 @@ constexpr double kFinalError = 1e-13;
 constexpr double kBracket = 1e-15;
 // Centres closer than this fraction of the reach count as coincident.
 constexpr double kCoincident = 1e-12;
+// F at the starting lambda is a lower bound of max F. At or above this the
+// pair is clearly apart (scaled by sqrt(1.01) about their centres the bodies
+// still do not touch) and is returned without the search, with that bound.
+constexpr double kClearlyApart = 1.01;
 
 bool usable_guess(double guess) { return guess > 1e-6 && guess < 1 - 1e-6; }  // false for NaN
 
@@ -51,15 +55,6 @@ double inner(const double* p, const double* q) {
   return p[XX] * q[XX] + p[YY] * q[YY] + p[ZZ] * q[ZZ] + 2.0 * (p[XY] * q[XY] + p[XZ] * q[XZ] + p[YZ] * q[YZ]);
 }
 
-// R diag(d) R^T for a row-major rotation matrix R (columns = body axes).
-void rotate_diagonal(const double R[9], double d0, double d1, double d2, double out[6]) {
-  auto e = [&](int i, int j) {
-    return R[3 * i] * R[3 * j] * d0 + R[3 * i + 1] * R[3 * j + 1] * d1 + R[3 * i + 2] * R[3 * j + 2] * d2;
-  };
-  out[XX] = e(0, 0); out[XY] = e(0, 1); out[XZ] = e(0, 2);
-  out[YY] = e(1, 1); out[YZ] = e(1, 2); out[ZZ] = e(2, 2);
-}
-
 // Deepest points, overlap, contact point and (if touching) R* along the
 // normal n = w / |w| (w need not be unit). The support point of A along n is
 // r_A + X n / h_A, h_A = sqrt(n.X n), that of B along -n is r_B - Y n / h_B;
@@ -72,19 +67,18 @@ void rotate_diagonal(const double R[9], double d0, double d1, double d2, double 
 void finish(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb,
             Vec3 r, Vec3 w) {
   const Vec3 xw = mul(A.inv_shape, w), yw = mul(B.inv_shape, w);
-  const double len = std::sqrt(dot(w, w));
+  // Three independent reciprocals (shorter dependency chain than one shared).
+  const double inv_len = 1.0 / std::sqrt(dot(w, w));
   const double pa = std::sqrt(dot(w, xw)), pb = std::sqrt(dot(w, yw));  // |w| h_A, |w| h_B
-  const double inv = 1.0 / (len * pa * pb);
-  const double inv_len = pa * pb * inv;
   const Vec3 n = inv_len * w;
   g.normal = n;
   g.overlap = (pa + pb - dot(r, w)) * inv_len;  // = h_A + h_B - r.n = (C_i - C_j).n
   g.touching = g.overlap > 0;
-  g.deepest_a = A.centre + (len * pb * inv) * xw;
-  g.deepest_b = cb - (len * pa * inv) * yw;
+  g.deepest_a = A.centre + (1.0 / pa) * xw;
+  g.deepest_b = cb - (1.0 / pb) * yw;
   g.point = 0.5 * (g.deepest_a + g.deepest_b);
   if (!g.touching) return;
-  const double ha = pa * inv_len, kb = pb * inv_len * (A.volume2 / B.volume2);
+  const double ha = pa * inv_len, kb = pb * inv_len * (A.volume2 / B.volume2);  // h_A, h_B det X / det Y
   const double* ax = A.adj_inv_shape;
   const double* ay = B.adj_inv_shape;
   double z[6];
@@ -129,15 +123,12 @@ struct Rational {
     return P / D;
   }
 
-  // H, H', H'' at l (Horner with derivatives).
+  // H, H', H'' at l (in powers of l, split to shorten the dependency chains).
   void derivatives(double l, double& h0, double& h1, double& h2) const {
-    double v = h[6], d = 0, dd = 0;
-    for (int k = 5; k >= 0; --k) {
-      dd = dd * l + d;
-      d = d * l + v;
-      v = v * l + h[k];
-    }
-    h0 = v; h1 = d; h2 = 2.0 * dd;
+    const double l2 = l * l, l4 = l2 * l2;
+    h0 = (h[0] + l * h[1]) + l2 * (h[2] + l * h[3]) + l4 * ((h[4] + l * h[5]) + l2 * h[6]);
+    h1 = (h[1] + 2.0 * l * h[2]) + l2 * (3.0 * h[3] + 4.0 * l * h[4]) + l4 * (5.0 * h[5] + 6.0 * l * h[6]);
+    h2 = 2.0 * ((h[2] + 3.0 * l * h[3]) + l2 * (6.0 * h[4] + 10.0 * l * h[5]) + 15.0 * l4 * h[6]);
   }
 };
 
@@ -208,6 +199,12 @@ ContactGeometry pair(const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec
     const double ha = std::sqrt(dot(r, mul(x, r))), hb = std::sqrt(dot(r, mul(y, r)));
     start = ha / (ha + hb);
   }
+  const double f0 = F.value(start);
+  if (f0 >= kClearlyApart) {
+    g.lambda = start;
+    g.contact_function = f0;
+    return g;
+  }
   const double l = maximise(F, start, g.iterations, g.converged);
   const double m = 1.0 - l;
   g.lambda = l;
@@ -227,8 +224,16 @@ PreparedEllipsoid prepare(const Ellipsoid& e) {
   double R[9];
   rotation_matrix(e.orientation, R);
   const double a2 = e.a * e.a, b2 = e.b * e.b, c2 = e.c * e.c;
-  rotate_diagonal(R, a2, b2, c2, p.inv_shape);
-  rotate_diagonal(R, b2 * c2, a2 * c2, a2 * b2, p.adj_inv_shape);
+  // R diag(d) R^T for d = semi-axes^2 and their cofactors, sharing R_ik R_jk.
+  const int row[6] = {0, 0, 0, 1, 1, 2}, col[6] = {0, 1, 2, 1, 2, 2};
+  const double cof[3] = {b2 * c2, a2 * c2, a2 * b2};
+  for (int e = 0; e < 6; ++e) {
+    const double* ri = R + 3 * row[e];
+    const double* rj = R + 3 * col[e];
+    const double q0 = ri[0] * rj[0], q1 = ri[1] * rj[1], q2 = ri[2] * rj[2];
+    p.inv_shape[e] = q0 * a2 + q1 * b2 + q2 * c2;
+    p.adj_inv_shape[e] = q0 * cof[0] + q1 * cof[1] + q2 * cof[2];
+  }
   p.volume2 = a2 * b2 * c2;
   p.largest = std::max({e.a, e.b, e.c});
   const int k = e.c <= e.a && e.c <= e.b ? 2 : (e.b <= e.a ? 1 : 0);
