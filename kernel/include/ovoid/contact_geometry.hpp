@@ -6,13 +6,15 @@
 // seed; contact function of Perram & Wertheim 1985):
 //   F(lambda) = lambda (1 - lambda) r^T [ (1-lambda) A^-1 + lambda B^-1 ]^-1 r,
 // r = r_B - r_A, A and B the shape matrices (x inside A iff
-// (x - r_A)^T A (x - r_A) <= 1). F is concave; its maximum over [0, 1] is
-// found by Newton on F'(lambda) = 0 safeguarded by bisection (always
-// converges; at most 60 iterations). The ellipsoids overlap iff max F < 1;
-// sqrt(max F) is the factor by which both would have to be scaled about their
-// centres to just touch. Before the search: bounding spheres (largest
-// semi-axes), then separating axes (centre line and the six body axes, with
-// the ellipsoids' exact extents).
+// (x - r_A)^T A (x - r_A) <= 1). F is concave; the ellipsoids overlap iff
+// max F < 1; sqrt(max F) is the factor by which both would have to be scaled
+// about their centres to just touch, and F at any lambda is a lower bound of
+// max F. F is a ratio of two polynomials in lambda whose coefficients follow
+// once per pair from A^-1, B^-1 and their adjugates; its maximum over [0, 1]
+// is found by Newton on F' = 0 (third-order final step) safeguarded by
+// bisection (always converges; at most 60 iterations). Before the search:
+// bounding spheres (largest semi-axes); a pair with F >= 1.01 at the starting
+// lambda is returned as clearly apart with that lower bound.
 // From lambda*: the scaled ellipsoids touch at x_c, where the normal is
 // n ~ A (x_c - r_A) ~ s = G^-1 r; the "deepest" points C_i, C_j are the
 // support points of A along +n and of B along -n; overlap
@@ -23,7 +25,8 @@
 // R* = 1 / (2 sqrt(A'B')) (Hertz), A', B' the eigenvalues of (K_A + K_B)/2,
 // K the curvature tensors of both surfaces at C_i, C_j in the common tangent
 // plane: A'+B' = (k1+k2+k1'+k2')/2 and B'-A' from the angle between the
-// principal directions, computed without angles as R* = 1/sqrt(det(K_A+K_B)).
+// principal directions, computed without angles as R* = 1/sqrt(det(K_A+K_B)),
+// the determinant of h_A A + h_B B restricted to the tangent plane.
 // Equal spheres: R/2; sphere on a plane: R.
 #pragma once
 #include "ovoid/vec3.hpp"
@@ -37,8 +40,9 @@ struct Ellipsoid {
 };
 
 // When touching is false only touching, lambda, contact_function, iterations
-// and converged are defined (a pair that reached the lambda search also gets
-// normal, overlap <= 0 and the deepest points; r_star stays 0).
+// and converged are defined (a pair that reached the lambda search, i.e.
+// iterations > 0, also gets normal, overlap <= 0, the deepest points and the
+// contact point; r_star stays 0).
 struct ContactGeometry {
   bool touching = false;
   Vec3 normal;          // unit, from body A towards body B (for a plane: into the plane)
@@ -46,9 +50,13 @@ struct ContactGeometry {
   Vec3 point;           // contact point C_ij, m
   Vec3 deepest_a, deepest_b;  // C_i, C_j, m
   double r_star = 0;    // effective radius R* = 1 / (2 sqrt(A' B')), m (Hertz)
-  double lambda = 0.5;  // Perram-Wertheim maximiser (warm start for the next step)
+  // Perram-Wertheim maximiser (warm start for the next step); for a pair found
+  // clearly apart before the search, the starting lambda.
+  double lambda = 0.5;
   // max F; < 1 means overlap. For a pair rejected before the search, a lower
-  // bound (>= 1 when the separating-axis test rejected it).
+  // bound: from the bounding spheres, or F at the starting lambda (>= 1.01)
+  // for a clearly separated pair. Always <= max F, so (sqrt(F) - 1) times the
+  // smallest semi-axes is a proven gap.
   double contact_function = 0;
   int iterations = 0;     // evaluations of F in the lambda search (0: not searched)
   bool converged = true;  // false: the iteration cap was hit (geometry still finite)
@@ -58,7 +66,8 @@ struct ContactGeometry {
 // ra / (ra + rb). Coincident centres: normal +z. All fields always filled.
 ContactGeometry sphere_sphere(Vec3 ca, double ra, Vec3 cb, double rb);
 // General ellipsoids. lambda_guess warm-starts the 1-D search: pass the
-// previous step's lambda of this pair; a value outside (0, 1) (the default,
+// previous step's lambda of this pair (after a small step the search usually
+// ends after one evaluation); a value outside (0, 1) (the default,
 // also NaN or a zeroed history) starts from h_A/(h_A + h_B), the supports
 // along the centre line (exact for spheres). Coincident centres (closer than
 // 1e-12 of the summed largest semi-axes): normal along A's shortest axis.
@@ -66,9 +75,10 @@ ContactGeometry sphere_sphere(Vec3 ca, double ra, Vec3 cb, double rb);
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B,
                                     double lambda_guess = -1);
 // An ellipsoid with the world-frame matrices every pair it takes part in
-// reuses. Build it once per step per particle (prepare) and pass it to the
-// overload below; the result is the same as from the Ellipsoid overload
-// (which prepares both bodies itself), to the last bit.
+// reuses. Build it once per step per particle (prepare, ~20 ns) and pass it
+// to the overload below, which saves that work in every pair; the result is
+// the same as from the Ellipsoid overload (which prepares both bodies itself
+// after the bounding-sphere test), to the last bit.
 struct PreparedEllipsoid {
   Vec3 centre;  // m
   // A^-1 = R diag(a^2, b^2, c^2) R^T (support function h(n) = sqrt(n.A^-1 n)),

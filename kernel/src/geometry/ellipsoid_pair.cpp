@@ -164,8 +164,10 @@ double maximise(const Rational& f, double start, int& iterations, bool& converge
   return l;
 }
 
-ContactGeometry pair(const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb, double lambda_guess) {
-  ContactGeometry g;
+// Fills g (default-constructed; one named result object in every caller, so
+// it is built in place).
+void pair(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb,
+          double lambda_guess) {
   g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;  // kept if rejected
   g.iterations = 0;
   const Vec3 r = cb - A.centre;
@@ -173,12 +175,12 @@ ContactGeometry pair(const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec
   const double reach = A.largest + B.largest;
   // Lower bound of F from the bounding spheres (F only grows when the bodies shrink).
   g.contact_function = r2 / (reach * reach);
-  if (r2 >= reach * reach) return g;
+  if (r2 >= reach * reach) return;
   if (r2 <= kCoincident * kCoincident * reach * reach) {
     // F = 0 for every lambda: no direction to follow; take A's thinnest axis.
     g.contact_function = 0;
     finish(g, A, B, cb, r, A.shortest_axis);
-    return g;
+    return;
   }
   const double* x = A.inv_shape;
   const double* y = B.inv_shape;
@@ -203,7 +205,7 @@ ContactGeometry pair(const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec
   if (f0 >= kClearlyApart) {
     g.lambda = start;
     g.contact_function = f0;
-    return g;
+    return;
   }
   const double l = maximise(F, start, g.iterations, g.converged);
   const double m = 1.0 - l;
@@ -213,7 +215,6 @@ ContactGeometry pair(const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec
   // touching point x_c of the scaled ellipsoids; s . r > 0, so it points from
   // A towards B.
   finish(g, A, B, cb, r, (m * m) * u0 + (m * l) * u1 + (l * l) * u2);
-  return g;
 }
 
 }  // namespace
@@ -243,20 +244,23 @@ PreparedEllipsoid prepare(const Ellipsoid& e) {
 
 ContactGeometry ellipsoid_ellipsoid(const PreparedEllipsoid& A, const PreparedEllipsoid& B,
                                     double lambda_guess, Vec3 b_shift) {
-  return pair(A, B, B.centre + b_shift, lambda_guess);
+  ContactGeometry g;
+  pair(g, A, B, B.centre + b_shift, lambda_guess);
+  return g;
 }
 
 ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B, double lambda_guess) {
+  ContactGeometry g;
   const Vec3 r = B.centre - A.centre;
   const double reach = std::max({A.a, A.b, A.c}) + std::max({B.a, B.b, B.c});
-  if (norm2(r) >= reach * reach) {
-    ContactGeometry g;
+  if (norm2(r) >= reach * reach) {  // as in pair(), without preparing the bodies
     g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;
     g.iterations = 0;
     g.contact_function = norm2(r) / (reach * reach);
     return g;
   }
-  return pair(prepare(A), prepare(B), B.centre, lambda_guess);
+  pair(g, prepare(A), prepare(B), B.centre, lambda_guess);
+  return g;
 }
 
 }  // namespace ovoid::geometry
