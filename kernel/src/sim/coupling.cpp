@@ -68,7 +68,7 @@ void Coupling::build_weights(const ParticleStore& p, const CellStore& cells) {
   first_[n] = static_cast<std::uint32_t>(cell_.size());
 }
 
-void Coupling::smooth(CellStore& cells, std::vector<double>& solid) const {
+void Coupling::smooth(CellStore& cells, std::vector<double>& solid) const {  // solid: any cell field
   // Explicit diffusion of the solid fraction with zero-flux boundaries: the
   // total solid volume is conserved exactly; width ~ sqrt(2 D t).
   const double h2 = std::min({cells.spacing.x * cells.spacing.x,
@@ -98,6 +98,25 @@ void Coupling::smooth(CellStore& cells, std::vector<double>& solid) const {
   }
 }
 
+void Coupling::smooth(CellStore& cells, std::vector<Vec3>& field) const {
+  std::vector<double> c(field.size());
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < field.size(); ++i) c[i] = field[i][k];
+    smooth(cells, c);
+    for (std::size_t i = 0; i < field.size(); ++i) field[i][k] = c[i];
+  }
+}
+
+// The gas as the particles see it: with smoothing, the same (symmetric)
+// diffusion operator D that spread the particle fields, so that the drag the
+// gas gives equals the drag the particles get: (D b).u = b.(D u).
+const std::vector<Vec3>& Coupling::seen_by_particles(CellStore& cells, const std::vector<Vec3>& field) {
+  if (smoothing_width_ <= 0) return field;
+  smoothed_ = field;
+  smooth(cells, smoothed_);
+  return smoothed_;
+}
+
 void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag,
                                   const GasProperties& gas, CouplingStats& stats) {
   build_weights(p, cells);
@@ -120,12 +139,13 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
   }
   // Porosity and slip at each particle, then the drag law.
   slip_.resize(n);
+  const std::vector<Vec3>& gas_u = seen_by_particles(cells, cells.gas_velocity);
   for (std::size_t i = 0; i < n; ++i) {
     double eps = 0;
     Vec3 u;
     for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
       eps += weight_[k] * cells.porosity[cell_[k]];
-      u += weight_[k] * cells.gas_velocity[cell_[k]];
+      u += weight_[k] * gas_u[cell_[k]];
     }
     p.porosity[i] = eps;
     p.gas_velocity[i] = u;
@@ -150,16 +170,22 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
       cells.drag_solid_momentum[cell_[k]] += wk * p.velocity[i];
     }
   }
+  if (smoothing_width_ > 0) {  // the drag is spread like the solid volume
+    smooth(cells, cells.drag_beta);
+    smooth(cells, cells.drag_solid_momentum);
+  }
 }
 
-void Coupling::cells_to_particles(ParticleStore& p, const CellStore& cells) {
+void Coupling::cells_to_particles(ParticleStore& p, CellStore& cells) {
   const std::size_t n = p.owned();
   pressure_force_.assign(n, Vec3{});
+  std::vector<Vec3> grad_p = seen_by_particles(cells, cells.pressure_gradient);
+  const std::vector<Vec3>& gas_u = seen_by_particles(cells, cells.gas_velocity);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 u, grad;
     for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
-      u += weight_[k] * cells.gas_velocity[cell_[k]];
-      grad += weight_[k] * cells.pressure_gradient[cell_[k]];
+      u += weight_[k] * gas_u[cell_[k]];
+      grad += weight_[k] * grad_p[cell_[k]];
     }
     p.gas_velocity[i] = u;
     pressure_force_[i] = -p.types[p.type[i]].volume * grad;

@@ -29,7 +29,7 @@ class Coupling {
   void particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
                           CouplingStats& stats);
   // After the fluid step: gas velocity and pressure-gradient force at particles.
-  void cells_to_particles(ParticleStore& p, const CellStore& cells);
+  void cells_to_particles(ParticleStore& p, CellStore& cells);
   // Every step: add -V grad p to the particle force and refresh fluid_force.
   void apply_fluid_forces(ParticleStore& p) const;
   std::size_t bytes() const;
@@ -38,7 +38,9 @@ class Coupling {
 
  private:
   void build_weights(const ParticleStore& p, const CellStore& cells);
-  void smooth(CellStore& cells, std::vector<double>& solid) const;
+  void smooth(CellStore& cells, std::vector<double>& field) const;
+  void smooth(CellStore& cells, std::vector<Vec3>& field) const;
+  const std::vector<Vec3>& seen_by_particles(CellStore& cells, const std::vector<Vec3>& field);
   int samples_ = 3;
   double floor_ = 0.1;
   double smoothing_width_ = 0;
@@ -47,6 +49,7 @@ class Coupling {
   std::vector<double> weight_;
   std::vector<Vec3> pressure_force_;             // -V grad p per particle, N
   std::vector<Vec3> slip_;
+  std::vector<Vec3> smoothed_;
 };
 
 }  // namespace ovoid

@@ -59,6 +59,14 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   int nc[3];
   Vec3 len = box.length();
   for (int k = 0; k < 3; ++k) nc[k] = std::max(1, static_cast<int>(std::floor(len[k] / cell)));
+  // A dilute scene in a big box (a freeboard, a falling particle) must not
+  // pay for empty bins: keep at most ~4 bins per particle by coarsening.
+  const double bins_allowed = 4.0 * static_cast<double>(n) + 64;
+  for (double bins = static_cast<double>(nc[0]) * nc[1] * nc[2]; bins > bins_allowed;
+       bins = static_cast<double>(nc[0]) * nc[1] * nc[2]) {
+    const int k = static_cast<int>(std::max_element(nc, nc + 3) - nc);
+    nc[k] = std::max(1, nc[k] / 2);
+  }
   // Particles may sit slightly outside a non-periodic box: clamp their cell.
   auto cell_of = [&](Vec3 x, int k) {
     const int c = static_cast<int>(std::floor((x[k] - box.lo[k]) / len[k] * nc[k]));

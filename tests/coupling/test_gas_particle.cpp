@@ -1,0 +1,163 @@
+// The coupled gas-particle system against references that do not use the
+// coupling code: terminal velocity from the drag law alone, the Ergun
+// equation for a fixed bed, and the bed weight for a fluidized bed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ovoid_testing.hpp"
+#include "scene_helpers.hpp"
+
+using namespace ovoid;
+
+namespace {
+std::string settling(const std::string& semi_axes, const std::string& orientation, const std::string& drag,
+                     const std::string& fluid) {
+  return R"([run]
+dt = 2.5e-5
+end_time = 5
+impact_speed = 0.5
+[domain]
+lo = 0,0,0
+hi = 0.1,0.1,40
+walls = none
+[type.p]
+semi_axes = )" + semi_axes + R"(
+density = 1000
+[particle.one]
+type = p
+position = 0.05,0.05,39.5
+orientation = )" + orientation + R"(
+[contact]
+model = hertz-mindlin
+[fluid]
+coupling_interval = 1
+)" + fluid + R"(
+[drag]
+model = )" + drag + "\n";
+}
+
+const char* kPlug = "model = plug-flow\ncells_z = 4\nsuperficial_velocity = 0\n";
+
+double settle_and_compare(const std::string& text, const std::string& drag) {
+  auto sim = ovoid::testing::build_scene(text);
+  ovoid::testing::run_until(*sim, 5.0);  // about 8 response times v_t / g
+  auto law = ovoid::testing::make_plugin<DragLaw>("drag", drag);
+  const double expected = ovoid::testing::terminal_speed(*sim, *law, sim->particles.porosity[0]);
+  const double measured = -sim->particles.velocity[0].z;
+  return measured / expected - 1;
+}
+}  // namespace
+
+// Reference: K(v) v = (m - rho_f V) g from the drag law alone; tolerance 1 %.
+TEST(Settling, SphereReachesTheDragLawsTerminalVelocity) {
+  EXPECT_NEAR(settle_and_compare(settling("0.001,0.001,0.001", "1,0,0,0", "di-felice", kPlug), "di-felice"), 0, 0.01);
+}
+
+TEST(Settling, EllipsoidBroadsideAndEdgeOnEachReachTheirOwn) {
+  // oblate disc a < b = c; axis a vertical: broadside to the flow
+  const std::string disc = "0.0005,0.0015,0.0015";
+  const double broadside = settle_and_compare(settling(disc, "1,0,0,0", "holzer-sommerfeld", kPlug), "holzer-sommerfeld");
+  // axis a horizontal (rotated 90 degrees about y): edge-on
+  const std::string edge_q = "0.70710678118654752,0,0.70710678118654752,0";
+  const double edge = settle_and_compare(settling(disc, edge_q, "holzer-sommerfeld", kPlug), "holzer-sommerfeld");
+  EXPECT_NEAR(broadside, 0, 0.01);
+  EXPECT_NEAR(edge, 0, 0.01);
+}
+
+TEST(Settling, SameWithTheFiniteVolumeGas) {
+  const std::string fvm = "model = fvm\ncells = 1,1,8\nsuperficial_velocity = 0\nviscosity_model = laminar\n";
+  EXPECT_NEAR(settle_and_compare(settling("0.001,0.001,0.001", "1,0,0,0", "di-felice", fvm), "di-felice"), 0, 0.01);
+}
+
+namespace {
+// 300 glass spheres (d 3 mm) poured into a 15 x 15 mm column, then gas at U.
+std::string bed(const std::string& fluid, const std::string& drag, const std::string& velocity) {
+  return R"([run]
+dt = 4e-5
+end_time = 1.2
+seed = 3
+[domain]
+lo = 0,0,0
+hi = 0.015,0.015,0.08
+[type.glass]
+semi_axes = 0.0015,0.0015,0.0015
+density = 2500
+restitution = 0.3
+[insert.pour]
+type = glass
+count = 300
+region_lo = 0,0,0
+region_hi = 0.015,0.015,0.075
+[contact]
+model = hertz-mindlin
+[fluid]
+coupling_interval = 5
+)" + fluid + "superficial_velocity = " + velocity + R"(
+[drag]
+model = )" + drag + "\n";
+}
+
+// Ergun (1952) for one layer: dp/dz = 150 mu U (1-e)^2 / (e^3 d^2) + 1.75 rho U^2 (1-e) / (e^3 d).
+double ergun_gradient(double eps, double U, double d, const GasProperties& g) {
+  return 150 * g.viscosity * U * (1 - eps) * (1 - eps) / (eps * eps * eps * d * d) +
+         1.75 * g.density * U * U * (1 - eps) / (eps * eps * eps * d);
+}
+
+double pressure_drop(const Simulation& sim) { return sim.monitors.find("pressure_drop")->value; }
+}  // namespace
+
+// Reference: the Ergun equation evaluated independently on the porosity of
+// the gas cells, over the inside of the bed (from the first cell above the
+// inlet to two cells below the bed surface, where porosity varies gently):
+// dp = sum over faces dz (G(eps_k) + G(eps_k+1)) / 2. Tolerance 2 %.
+TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
+  const char* fluids[] = {"model = plug-flow\ncells_z = 16\n",
+                          "model = fvm\ncells = 1,1,16\nviscosity_model = laminar\n"};
+  for (const char* fluid : fluids) {
+    // one poured bed per fluid model, two velocities held in turn
+    auto sim = ovoid::testing::build_scene(bed(fluid, "ergun", "0.5:0, 0.55:0.3, 0.8:0.3, 0.85:0.7"));
+    // measured while U is held (a ramp adds the gas acceleration term)
+    for (const auto& [t, U] : {std::pair{0.75, 0.3}, std::pair{1.1, 0.7}}) {
+      ovoid::testing::run_until(*sim, t);
+      sim->compute_monitors();
+      const CellStore& c = *sim->cells;
+      int top = 0;  // first cell above the bed
+      while (top < c.nz && c.porosity[top] < 0.9) ++top;
+      ASSERT_GE(top, 5) << "the bed is too shallow for the test";
+      const int k1 = 1, k2 = top - 2;
+      double expected = 0;
+      for (int k = k1; k < k2; ++k)
+        expected += 0.5 * c.spacing.z *
+                    (ergun_gradient(c.porosity[k], U, 0.003, sim->gas) + ergun_gradient(c.porosity[k + 1], U, 0.003, sim->gas));
+      const double measured = c.pressure[k1] - c.pressure[k2];
+      EXPECT_NEAR(measured / expected, 1, 0.02) << fluid << " U = " << U;
+      EXPECT_LT(sim->monitors.find("rms_speed")->value, 0.01) << "the bed must stay fixed";
+    }
+  }
+}
+
+// Reference: a fluidized bed carries its weight less buoyancy,
+// dP = N m g (1 - rho_f / rho_p) / A; tolerance 3 % on the time average.
+TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
+  auto sim = ovoid::testing::build_scene(bed("model = plug-flow\ncells_z = 16\n", "di-felice", "0.5:0, 0.6:3.0"));
+  ovoid::testing::run_until(*sim, 0.5);
+  sim->compute_monitors();
+  const double packed_height = sim->monitors.find("bed_height")->value;
+  ovoid::testing::run_until(*sim, 0.8);
+  double sum = 0;
+  int n = 0;
+  while (sim->time < 1.0) {
+    sim->advance();
+    if (sim->step % 25 == 0) {
+      sim->compute_monitors();
+      sum += pressure_drop(*sim);
+      ++n;
+    }
+  }
+  const ParticleType& t = sim->particles.types[0];
+  const double weight = 300 * t.mass * 9.81 * (1 - sim->gas.density / t.density) / (0.015 * 0.015);
+  EXPECT_NEAR(sum / n / weight, 1, 0.03);
+  sim->compute_monitors();
+  EXPECT_GT(sim->monitors.find("bed_height")->value, 1.05 * packed_height) << "the bed must have expanded";
+}
