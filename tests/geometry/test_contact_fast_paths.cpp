@@ -95,6 +95,38 @@ TEST(FastPaths, WarmStartAfterOneStepMatchesColdStart) {
   EXPECT_GT(single, pairs * 9 / 10);
 }
 
+// Beyond the shapes of the other tests: triaxial bodies with each semi-axis
+// log-uniform in [0.1, 10] (aspect ratios up to 100), sizes 1e-9 m to 10 m,
+// centres 0-100 % of the reach apart, warm starts anywhere in (0, 1). The
+// touching pairs' lambda and normal must not depend on the start (1e-10:
+// the search is well conditioned), every result finite and converged.
+TEST(FastPaths, ExtremeShapesIndependentOfStart) {
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int touching = 0, failures = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double s = std::pow(10.0, -9.0 + 10.0 * unit(rng));
+    auto axis = [&] { return s * std::pow(10.0, 2.0 * unit(rng) - 1.0); };
+    Ellipsoid A{{}, brute::random_rotation(rng), axis(), axis(), axis()};
+    Ellipsoid B{{}, brute::random_rotation(rng), axis(), axis(), axis()};
+    const double reach = std::max({A.a, A.b, A.c}) + std::max({B.a, B.b, B.c});
+    B.centre = unit(rng) * reach * random_direction(rng);
+    const ContactGeometry cold = ellipsoid_ellipsoid(A, B), warm = ellipsoid_ellipsoid(A, B, unit(rng));
+    const bool ok = cold.converged && warm.converged && std::isfinite(cold.contact_function) &&
+                    std::isfinite(warm.contact_function) && cold.touching == warm.touching &&
+                    (!cold.touching || (std::fabs(warm.lambda - cold.lambda) <= 1e-10 &&
+                                        norm(warm.normal - cold.normal) <= 1e-10 && cold.r_star > 0 &&
+                                        std::isfinite(cold.r_star)));
+    touching += cold.touching;
+    if (!ok) {
+      ++failures;
+      ADD_FAILURE() << "pair " << k << " size " << s;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(touching, 3000);
+}
+
 // Separated pairs, gaps 1e-4 c to c (some returned before the search,
 // with F at the starting lambda). Reference, by brute force (no call to the
 // code under test): scaling both bodies by mu about their centres is the

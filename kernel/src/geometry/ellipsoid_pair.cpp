@@ -95,40 +95,39 @@ void finish(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllips
 }
 
 // F(lambda) = P / Delta with mu = 1 - lambda,
-//   P = mu lambda (mu^2 n0 + mu lambda n1 + lambda^2 n2)  = sum p_i lambda^i, i = 1..4,
-//   Delta = mu^3 d0 + mu^2 lambda d1 + mu lambda^2 d2 + lambda^3 d3 = sum b_j lambda^j (> 0).
-// F' = H / Delta^2 with H = P' Delta - P Delta' = sum_k h_k lambda^k (k = 0..6,
-// h_k = sum over i + j = k + 1 of (i - j) p_i b_j); the search finds the root
-// of H, whose sign is that of F'. All coefficients are set up once per pair
-// (power basis: rounding in H near its root stays ~1e-14 in lambda).
+//   P = mu lambda N,  N = mu^2 n0 + mu lambda n1 + lambda^2 n2,
+//   Delta = mu^3 d0 + mu^2 lambda d1 + mu lambda^2 d2 + lambda^3 d3 (> 0).
+// F' = H / Delta^2 with H = P' Delta - P Delta'; the search finds the root of
+// H, whose sign is that of F'. Evaluated in this (Bernstein-like) form in mu
+// and lambda: every term of N and Delta is non-negative on [0, 1], so there is
+// no cancellation; the same polynomials in powers of lambda lose up to ~1e-6
+// in lambda for aspect ratios of 100.
 struct Rational {
-  double p[5], b[4], h[7];
-
-  Rational(double n0, double n1, double n2, double d0, double d1, double d2, double d3) {
-    const double a0 = n0, a1 = n1 - 2.0 * n0, a2 = n0 - n1 + n2;  // mu^2 n0 + mu lambda n1 + lambda^2 n2
-    p[0] = 0; p[1] = a0; p[2] = a1 - a0; p[3] = a2 - a1; p[4] = -a2;
-    b[0] = d0; b[1] = d1 - 3.0 * d0; b[2] = 3.0 * d0 - 2.0 * d1 + d2; b[3] = (d1 - d0) + (d3 - d2);
-    h[0] = p[1] * b[0];
-    h[1] = 2.0 * p[2] * b[0];
-    h[2] = 3.0 * p[3] * b[0] + p[2] * b[1] - p[1] * b[2];
-    h[3] = 4.0 * p[4] * b[0] + 2.0 * (p[3] * b[1] - p[1] * b[3]);
-    h[4] = 3.0 * p[4] * b[1] + p[3] * b[2] - p[2] * b[3];
-    h[5] = 2.0 * p[4] * b[2];
-    h[6] = p[4] * b[3];
-  }
+  double n0, n1, n2, d0, d1, d2, d3;
 
   double value(double l) const {
-    const double P = l * (p[1] + l * (p[2] + l * (p[3] + l * p[4])));
-    const double D = b[0] + l * (b[1] + l * (b[2] + l * b[3]));
-    return P / D;
+    const double m = 1.0 - l;
+    const double N = m * (m * n0 + l * n1) + l * l * n2;
+    const double D = m * (m * (m * d0 + l * d1) + l * l * d2) + l * l * l * d3;
+    return m * l * N / D;
   }
 
-  // H, H', H'' at l (in powers of l, split to shorten the dependency chains).
+  // H, H', H'' at l.
   void derivatives(double l, double& h0, double& h1, double& h2) const {
-    const double l2 = l * l, l4 = l2 * l2;
-    h0 = (h[0] + l * h[1]) + l2 * (h[2] + l * h[3]) + l4 * ((h[4] + l * h[5]) + l2 * h[6]);
-    h1 = (h[1] + 2.0 * l * h[2]) + l2 * (3.0 * h[3] + 4.0 * l * h[4]) + l4 * (5.0 * h[5] + 6.0 * l * h[6]);
-    h2 = 2.0 * ((h[2] + 3.0 * l * h[3]) + l2 * (6.0 * h[4] + 10.0 * l * h[5]) + 15.0 * l4 * h[6]);
+    const double m = 1.0 - l, ml = m * l, dml = m - l, m2 = m * m, l2 = l * l;
+    const double N = m2 * n0 + ml * n1 + l2 * n2;
+    const double N1 = 2.0 * (l * n2 - m * n0) + dml * n1;
+    const double N2 = 2.0 * (n0 - n1 + n2);
+    const double P = ml * N, P1 = dml * N + ml * N1;
+    const double P2 = 2.0 * (dml * N1 - N) + ml * N2;
+    const double P3 = 3.0 * (dml * N2 - 2.0 * N1);
+    const double D = m * (m2 * d0 + ml * d1) + l * (ml * d2 + l2 * d3);
+    const double D1 = 3.0 * (l2 * d3 - m2 * d0) + (m2 - 2.0 * ml) * d1 + (2.0 * ml - l2) * d2;
+    const double D2 = 6.0 * (m * d0 + l * d3) + (2.0 * l - 4.0 * m) * d1 + (2.0 * m - 4.0 * l) * d2;
+    const double D3 = 6.0 * ((d1 - d0) + (d3 - d2));
+    h0 = P1 * D - P * D1;
+    h1 = P2 * D - P * D2;
+    h2 = (P3 * D - P * D3) + (P2 * D1 - P1 * D2);
   }
 };
 
@@ -192,8 +191,8 @@ void pair(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllipsoi
                        x[XY] * y[XZ] + x[XZ] * y[XY] - x[XX] * y[YZ] - x[YZ] * y[XX],
                        x[XX] * y[YY] + x[YY] * y[XX] - 2.0 * x[XY] * y[XY]};
   const Vec3 u0 = mul(A.adj_inv_shape, r), u1 = mul(M, r), u2 = mul(B.adj_inv_shape, r);
-  const Rational F(dot(r, u0), dot(r, u1), dot(r, u2), A.volume2, inner(A.adj_inv_shape, y),
-                   inner(x, B.adj_inv_shape), B.volume2);
+  const Rational F{dot(r, u0), dot(r, u1), dot(r, u2), A.volume2, inner(A.adj_inv_shape, y),
+                   inner(x, B.adj_inv_shape), B.volume2};
   double start = lambda_guess;
   if (!usable_guess(start)) {
     // lambda = h_A / (h_A + h_B) along the centre line: exact for spheres
