@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
                 "%.2f contacts per particle, %zu neighbour pairs\n",
                 argv[1], sim->particles.size(), sim->time, static_cast<unsigned long long>(sim->step), settle_wall,
                 sim->monitors.find("coordination_number")->value, sim->neighbours.pairs());
+    for (auto& ph : sim->phases) ph.seconds = 0;  // phase times below cover the timed steps only
     std::vector<double> rates;
     for (int r = 0; r < repeats; ++r) {
       const auto s0 = std::chrono::steady_clock::now();

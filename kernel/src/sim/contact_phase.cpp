@@ -82,6 +82,18 @@ void remember_gap(NeighbourList& nl, std::uint32_t k, const geometry::ContactGeo
 }
 }  // namespace
 
+// geometry::sphere_sphere inline, for the hot path of sphere scenes
+// (d = x_j - x_i; coincident centres take +z as that function does).
+inline void sphere_pair(Vec3 xi, double ri, Vec3 d, double rj, geometry::ContactGeometry& g) {
+  const double dist = norm(d);
+  g.overlap = ri + rj - dist;
+  g.touching = g.overlap > 0;
+  if (!g.touching) return;
+  g.normal = dist > 0 ? d / dist : Vec3{0, 0, 1};
+  g.point = xi + (ri - 0.5 * g.overlap) * g.normal;
+  g.r_star = ri * rj / (ri + rj);
+}
+
 void ContactPhase::update_travel(const ParticleStore& p, double dt) {
   const std::size_t n = p.size();
   if (travel_.size() != n) travel_.assign(n, 0.0);  // a size change comes with a list rebuild
@@ -103,7 +115,7 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
       geometry::ContactGeometry g;
       if (norm2(d) < reach * reach) {
         if (ti.is_sphere && tj.is_sphere) {
-          g = geometry::sphere_sphere(p.position[i], ti.a, xj, tj.a);
+          sphere_pair(p.position[i], ti.a, d, tj.a, g);
         } else if (nl.gap[k] > travel_[i] + travel_[j] - nl.travel_at_gap[k]) {
           // Still apart: they cannot have closed the last proven gap yet.
           g.touching = false;

@@ -7,17 +7,23 @@ namespace ovoid {
 namespace {
 // Exact rotation about body axis k by angle theta = dt L_k / I_k: the
 // quaternion turns by theta, and the body-frame L turns by -theta.
-void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
-  const double theta = dt * L[k] / inertia[k];
-  const double x = 0.5 * theta, x2 = x * x;
-  double c, s;
-  if (std::fabs(x) < 1e-2) {  // the usual DEM case: Taylor series to round-off, no sincos
+// cos and sin of x; for |x| < 0.01 (the usual DEM step) by Taylor series,
+// exact to round-off and without a sincos call.
+void half_angle(double x, double& c, double& s) {
+  if (std::fabs(x) < 1e-2) {
+    const double x2 = x * x;
     s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
     c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
   } else {
     c = std::cos(x);
     s = std::sin(x);
   }
+}
+
+void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
+  const double theta = dt * L[k] / inertia[k];
+  double c, s;
+  half_angle(0.5 * theta, c, s);
   Quat r{c, 0, 0, 0};
   if (k == 0) r.x = s; else if (k == 1) r.y = s; else r.z = s;
   q = q * r;
@@ -26,6 +32,12 @@ void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
   const double La = L[a], Lb = L[b];
   L[a] = ct * La + st * Lb;
   L[b] = -st * La + ct * Lb;
+}
+// Rotation by angle about a unit axis, with the Taylor series for small angles.
+Quat small_rotation(Vec3 axis, double angle) {
+  double c, s;
+  half_angle(0.5 * angle, c, s);
+  return {c, s * axis.x, s * axis.y, s * axis.z};
 }
 }  // namespace
 
@@ -51,6 +63,10 @@ void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
       v = (v + a * p.gas_velocity[i]) / (1.0 + a);
     }
     p.velocity[i] = v;
+    if (t.is_sphere) {  // isotropic inertia: no frame change needed
+      p.angular_velocity[i] += (h / t.inertia.x) * p.torque[i];
+      continue;
+    }
     // Angular: dL/dt = T in the world frame; omega = R I^-1 R^T L.
     const Quat q = p.orientation[i];
     Vec3 Lb = rotate_inverse(q, p.angular_velocity[i]);
@@ -66,6 +82,14 @@ void Integrator::drift(ParticleStore& p, double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     p.position[i] += dt * p.velocity[i];
+    if (t.is_sphere) {  // a sphere's free rotation is a steady spin about omega
+      const Vec3 w = p.angular_velocity[i];
+      const double rate = norm(w);
+      if (rate == 0) continue;
+      const Quat r = small_rotation(w / rate, rate * dt);
+      p.orientation[i] = normalized(r * p.orientation[i]);
+      continue;
+    }
     Quat q = p.orientation[i];
     Vec3 Lb = rotate_inverse(q, p.angular_velocity[i]);
     if (norm2(Lb) == 0) continue;
