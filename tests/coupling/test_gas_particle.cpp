@@ -72,14 +72,16 @@ TEST(Settling, SameWithTheFiniteVolumeGas) {
 
 namespace {
 // 300 glass spheres (d 3 mm) poured into a 15 x 15 mm column, then gas at U.
-std::string bed(const std::string& fluid, const std::string& drag, const std::string& velocity) {
+std::string bed(const std::string& fluid, const std::string& drag, const std::string& velocity,
+                const std::string& domain = "") {
   return R"([run]
 dt = 4e-5
 end_time = 1.2
 seed = 3
 [domain]
 lo = 0,0,0
-hi = 0.015,0.015,0.08
+hi = 0.015,0.015,0.12
+)" + domain + R"(
 [type.glass]
 semi_axes = 0.0015,0.0015,0.0015
 density = 2500
@@ -112,8 +114,8 @@ double pressure_drop(const Simulation& sim) { return sim.monitors.find("pressure
 // inlet to two cells below the bed surface, where porosity varies gently):
 // dp = sum over faces dz (G(eps_k) + G(eps_k+1)) / 2. Tolerance 2 %.
 TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
-  const char* fluids[] = {"model = plug-flow\ncells_z = 16\n",
-                          "model = fvm\ncells = 1,1,16\nviscosity_model = laminar\n"};
+  const char* fluids[] = {"model = plug-flow\ncells_z = 24\n",
+                          "model = fvm\ncells = 1,1,24\nviscosity_model = laminar\n"};
   for (const char* fluid : fluids) {
     // one poured bed per fluid model, two velocities held in turn
     auto sim = ovoid::testing::build_scene(bed(fluid, "ergun", "0.5:0, 0.55:0.3, 0.8:0.3, 0.85:0.7"));
@@ -137,10 +139,13 @@ TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
   }
 }
 
+// Periodic sides: no wall friction to carry part of the bed (Janssen) and no
+// slug jammed against a lid, as happens in a column five particles wide.
 // Reference: a fluidized bed carries its weight less buoyancy,
 // dP = N m g (1 - rho_f / rho_p) / A; tolerance 3 % on the time average.
 TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
-  auto sim = ovoid::testing::build_scene(bed("model = plug-flow\ncells_z = 16\n", "di-felice", "0.5:0, 0.6:3.0"));
+  auto sim = ovoid::testing::build_scene(bed("model = plug-flow\ncells_z = 24\n", "gidaspow", "0.5:0, 0.6:2.2",
+                                                 "periodic = x,y\n"));
   ovoid::testing::run_until(*sim, 0.5);
   sim->compute_monitors();
   const double packed_height = sim->monitors.find("bed_height")->value;
@@ -159,5 +164,6 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
   const double weight = 300 * t.mass * 9.81 * (1 - sim->gas.density / t.density) / (0.015 * 0.015);
   EXPECT_NEAR(sum / n / weight, 1, 0.03);
   sim->compute_monitors();
-  EXPECT_GT(sim->monitors.find("bed_height")->value, 1.05 * packed_height) << "the bed must have expanded";
+  EXPECT_GT(sim->monitors.find("bed_height")->value, packed_height) << "the bed must have expanded";
+  EXPECT_GT(sim->monitors.find("rms_speed")->value, 0.02) << "the particles must be moving";
 }

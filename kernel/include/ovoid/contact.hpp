@@ -26,6 +26,9 @@ struct ContactBatch {
   const double* overlap = nullptr;      // delta_n > 0, m
   const Vec3* contact_point = nullptr;  // C_ij, world frame, m
   const double* r_star = nullptr;       // effective radius R* at the contact, m
+  // Periodic image shift of j: its centre as seen from i is x_j + shift_j, so
+  // R_c,j = C - (x_j + shift_j). Null when no axis is periodic (zero shift).
+  const Vec3* shift_j = nullptr;
   double* history = nullptr;            // count * history_width; zero when a contact begins
   // outputs, fully overwritten by the model:
   Vec3* force_on_i = nullptr;   // N; j receives -force_on_i

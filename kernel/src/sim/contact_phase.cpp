@@ -16,13 +16,14 @@ struct Touch {
 };
 
 void ContactPhase::Batch::clear() {
-  i.clear(); j.clear(); slot.clear(); normal.clear(); point.clear();
+  i.clear(); j.clear(); slot.clear(); normal.clear(); point.clear(); shift.clear();
   overlap.clear(); r_star.clear(); history.clear();
 }
 
 void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
-                              int width, const double* hist) {
+                              int width, const double* hist, Vec3 shift_b) {
   i.push_back(a); j.push_back(b); slot.push_back(where);
+  shift.push_back(shift_b);
   normal.push_back(t.normal); point.push_back(t.point);
   overlap.push_back(t.overlap); r_star.push_back(t.r_star);
   history.insert(history.end(), hist, hist + width);
@@ -34,6 +35,7 @@ void ContactPhase::Batch::append(const Batch& o) {
   slot.insert(slot.end(), o.slot.begin(), o.slot.end());
   normal.insert(normal.end(), o.normal.begin(), o.normal.end());
   point.insert(point.end(), o.point.begin(), o.point.end());
+  shift.insert(shift.end(), o.shift.begin(), o.shift.end());
   overlap.insert(overlap.end(), o.overlap.begin(), o.overlap.end());
   r_star.insert(r_star.end(), o.r_star.begin(), o.r_star.end());
   history.insert(history.end(), o.history.begin(), o.history.end());
@@ -46,6 +48,7 @@ ContactBatch ContactPhase::Batch::view(bool is_wall) {
   v.count = n; v.is_wall = is_wall;
   v.i = i.data(); v.j = j.data(); v.normal = normal.data(); v.overlap = overlap.data();
   v.contact_point = point.data(); v.r_star = r_star.data(); v.history = history.data();
+  v.shift_j = is_wall ? nullptr : shift.data();
   v.force_on_i = force.data(); v.torque_on_i = torque_i.data(); v.torque_on_j = torque_j.data();
   return v;
 }
@@ -57,7 +60,8 @@ void ContactPhase::configure(ContactModel* model, std::size_t walls) {
 }
 
 std::size_t ContactPhase::bytes() const {
-  return wall_history.capacity() * sizeof(double) + wall_active.capacity();
+  return wall_history.capacity() * sizeof(double) + wall_active.capacity() +
+         travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid);
 }
 
 namespace {
@@ -77,7 +81,8 @@ namespace {
 void remember_gap(NeighbourList& nl, std::uint32_t k, const geometry::ContactGeometry& g, const ParticleType& ti,
                   const ParticleType& tj, double travel) {
   const double mu = std::sqrt(std::max(g.contact_function, 0.0));
-  nl.gap[k] = g.touching || mu <= 1 ? 0.0 : (mu - 1) * (smallest_semi_axis(ti) + smallest_semi_axis(tj));
+  const double gap = g.touching || mu <= 1 ? 0.0 : (mu - 1) * (smallest_semi_axis(ti) + smallest_semi_axis(tj));
+  nl.gap[k] = std::nextafter(static_cast<float>(gap), 0.0f);  // never above the proven gap
   nl.travel_at_gap[k] = travel;
 }
 }  // namespace
@@ -120,7 +125,7 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
           // Still apart: they cannot have closed the last proven gap yet.
           g.touching = false;
         } else {
-          g = geometry::ellipsoid_ellipsoid(body(p, i, {}), body(p, j, sh), nl.lambda[k]);
+          g = geometry::ellipsoid_ellipsoid(prepared_[i], prepared_[j], nl.lambda[k], sh);
           nl.lambda[k] = g.lambda;
           if (!g.converged) ++stats.detection_failures;
           remember_gap(nl, k, g, ti, tj, travel_[i] + travel_[j]);
@@ -135,7 +140,7 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
       const double ratio = g.overlap / std::min(smallest_semi_axis(ti), smallest_semi_axis(tj));
       stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, ratio);
       stats.max_overlap = std::max(stats.max_overlap, g.overlap);
-      b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
+      b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist, sh);
     }
   }
 }
@@ -148,6 +153,11 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
   if (static_cast<int>(per_thread_.size()) < threads) per_thread_.resize(threads);
   std::vector<ContactStats> part(threads);
   const std::size_t n = p.size();
+  // Shape matrices once per particle and step, not once per pair.
+  prepared_.resize(n);
+  #pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
   #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ovoid/contact.hpp"
+#include "ovoid/contact_geometry.hpp"
 #include "sim/box.hpp"
 #include "sim/neighbour.hpp"
 
@@ -36,11 +37,11 @@ class ContactPhase {
  private:
   struct Batch {
     std::vector<std::uint32_t> i, j, slot;
-    std::vector<Vec3> normal, point, force, torque_i, torque_j;
+    std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;
     std::vector<double> overlap, r_star, history;
     void clear();
     void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
-             const double* hist);
+             const double* hist, Vec3 shift_b = {});
     void append(const Batch& other);
     ContactBatch view(bool is_wall);
   };
@@ -56,6 +57,7 @@ class ContactPhase {
   Batch pair_batch_, wall_batch_;
   std::vector<Batch> per_thread_;
   std::vector<double> travel_;  // path of each particle's surface since the start, m
+  std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };
 
 }  // namespace ovoid

@@ -129,7 +129,7 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   history.assign(partner.size() * width, 0.0);
   lambda.assign(partner.size(), -1.0);  // no warm start yet
   active.assign(partner.size(), 0);
-  gap.assign(partner.size(), 0.0);
+  gap.assign(partner.size(), 0.0f);
   travel_at_gap.assign(partner.size(), 0.0);
   if (!old.empty()) {
     for (std::size_t i = 0; i < n; ++i)

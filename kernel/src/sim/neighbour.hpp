@@ -28,7 +28,7 @@ class NeighbourList {
   std::vector<double> history;      // partner.size() * width
   std::vector<double> lambda;       // Perram-Wertheim warm start per pair
   std::vector<std::uint8_t> active; // pair was touching last step
-  std::vector<double> gap;          // proven surface gap at the last check, m (0: check now)
+  std::vector<float> gap;           // proven surface gap at the last check (rounded down), m; 0: check now
   std::vector<double> travel_at_gap;// travel_i + travel_j when gap was proven, m
   int width = 0;
   double skin = 0;

@@ -40,6 +40,7 @@ inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& 
   if (!b.is_wall) {  // a wall is fixed: no velocity, no spin, no centre
     const std::uint32_t j = b.j[k];
     c.arm_j = b.contact_point[k] - p.position[j];
+    if (b.shift_j) c.arm_j -= b.shift_j[k];  // j's periodic image next to i
     g -= p.velocity[j] + cross(p.angular_velocity[j], c.arm_j);
     c.relative_spin -= p.angular_velocity[j];
   }
