@@ -77,6 +77,13 @@ TEST(Restart, ContinuedRunMatchesUninterruptedBitForBit) {
   const std::string b = read_file(checkpoint_at(dir + "/second", 1200));
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "the restarted run diverged from the uninterrupted one";
+  // the same through [run] restart, a path relative to the run file's folder
+  std::string text = read_file(scene(dir, "1200", "600"));
+  text.replace(text.find("seed = 5"), 8, "seed = 5\nrestart = first");
+  const std::string in_file = write_file(dir + "/restart-in-file.ini", text);
+  const auto third = run_ovoid({"run", in_file, "--out", dir + "/third", "--quiet"});
+  ASSERT_EQ(third.status, 0) << third.err;
+  EXPECT_TRUE(read_file(checkpoint_at(dir + "/third", 1200)) == a);
   // and the state did evolve after the restart point (the test is not vacuous)
   EXPECT_NE(read_file(checkpoint_at(dir + "/first", 600)), a);
 }

@@ -12,7 +12,7 @@
 
 namespace ovoid {
 
-enum class ParamType { real, integer, boolean, text, choice, vec3, real_list };
+enum class ParamType { real, integer, boolean, text, choice, vec3, real_list, path };
 
 const char* to_string(ParamType t);
 
@@ -49,6 +49,9 @@ ParamBuilder choice(std::string name, std::string def, std::vector<std::string> 
                     std::string doc);
 ParamBuilder vec3(std::string name, std::string def, std::string unit, std::string doc);
 ParamBuilder real_list(std::string name, std::string def, std::string unit, std::string doc);
+// A file path: a relative path in a run file is resolved against the run
+// file's folder, so a scene works from any current directory.
+ParamBuilder path(std::string name, std::string def, std::string doc);
 
 using ParamSpecs = std::vector<ParamSpec>;
 
@@ -65,7 +68,7 @@ class ParamSet {
   double real(const std::string& name) const;
   std::int64_t integer(const std::string& name) const;
   bool boolean(const std::string& name) const;
-  const std::string& text(const std::string& name) const;  // text and choice
+  const std::string& text(const std::string& name) const;  // text, choice and path
   Vec3 vec3(const std::string& name) const;
   std::vector<double> real_list(const std::string& name) const;
   const std::map<std::string, std::string>& values() const { return values_; }

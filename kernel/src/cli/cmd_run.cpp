@@ -150,6 +150,7 @@ int cmd_run(const Args& args) {
     if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
+    if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
     if (!restart.empty()) restore_checkpoint(*sim, restart);
   } catch (const InputError& e) {
     std::cerr << "ovoid run: " << e.what() << "\n";

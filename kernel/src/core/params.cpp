@@ -18,6 +18,7 @@ const char* to_string(ParamType t) {
     case ParamType::choice: return "choice";
     case ParamType::vec3: return "vec3";
     case ParamType::real_list: return "real list";
+    case ParamType::path: return "path";
   }
   return "?";
 }
@@ -71,6 +72,9 @@ ParamBuilder choice(std::string n, std::string d, std::vector<std::string> c, st
 ParamBuilder vec3(std::string n, std::string d, std::string u, std::string doc) {
   return make(std::move(n), ParamType::vec3, std::move(d), std::move(u), std::move(doc));
 }
+ParamBuilder path(std::string n, std::string d, std::string doc) {
+  return make(std::move(n), ParamType::path, std::move(d), "", std::move(doc));
+}
 ParamBuilder real_list(std::string n, std::string d, std::string u, std::string doc) {
   return make(std::move(n), ParamType::real_list, std::move(d), std::move(u), std::move(doc));
 }
@@ -87,6 +91,7 @@ std::string accepted_values(const ParamSpec& s) {
     case ParamType::choice: return "one of " + join(s.choices, ", ");
     case ParamType::vec3: return "three comma-separated numbers x,y,z" + (r.empty() ? "" : " each in " + r);
     case ParamType::real_list: return "comma-separated numbers" + (r.empty() ? "" : " each in " + r);
+    case ParamType::path: return "a file path (relative to the run file's folder)";
   }
   return "";
 }
@@ -109,6 +114,7 @@ std::string check_value(const ParamSpec& s, const std::string& raw) {
       return parse_bool(v, b) ? "" : accepted_values(s);
     }
     case ParamType::text: return "";
+    case ParamType::path: return v.empty() ? accepted_values(s) : "";
     case ParamType::choice:
       for (const auto& c : s.choices)
         if (c == v) return "";
@@ -130,7 +136,7 @@ std::string check_value(const ParamSpec& s, const std::string& raw) {
 ParamSet::ParamSet(std::string section, ParamSpecs specs, std::map<std::string, std::string> values)
     : section_(std::move(section)), specs_(std::move(specs)), values_(std::move(values)) {
   for (const auto& s : specs_)
-    if (!values_.count(s.name) && (!s.default_value.empty() || s.type == ParamType::text))
+    if (!values_.count(s.name) && (!s.default_value.empty() || s.type == ParamType::text || s.type == ParamType::path))
       values_[s.name] = s.default_value;  // text may default to empty
 }
 

@@ -92,6 +92,13 @@ RawRunFile read_run_file(const std::string& path, const std::vector<std::string>
   return f;
 }
 
+namespace {
+std::string resolve(const RawRunFile& file, const std::string& value) {
+  const boost::filesystem::path p(trim(value));
+  return p.is_absolute() ? p.string() : (boost::filesystem::path(file.directory) / p).lexically_normal().string();
+}
+}  // namespace
+
 ParamSet validate_section(const RawRunFile& file, const std::string& section, const ParamSpecs& specs,
                           const std::string& what) {
   std::map<std::string, std::string> values;
@@ -111,7 +118,7 @@ ParamSet validate_section(const RawRunFile& file, const std::string& section, co
       if (const std::string bad = check_value(*spec, value); !bad.empty())
         throw InputError(file.where(section, key) + " = " + value + ": not accepted; expected " + bad +
                          (spec->doc.empty() ? "" : " — " + spec->doc));
-      values[key] = value;
+      values[key] = spec->type == ParamType::path ? resolve(file, value) : value;
     }
   }
   for (const auto& s : specs)

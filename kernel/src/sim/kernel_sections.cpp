@@ -21,6 +21,8 @@ ParamSpecs run() {
       real("overlap_stop_ratio", "0.5", "-", "stop when an overlap exceeds this fraction of the "
            "smallest semi-axis of the pair (contacts far too soft or dt too large)").range(0.01, 1),
       text("name", "", "name of the run (default: the run file's stem)"),
+      path("restart", "", "continue from this checkpoint file or folder (as ovoid run --restart; "
+           "relative to the run file)"),
   };
 }
 

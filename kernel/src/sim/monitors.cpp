@@ -85,6 +85,7 @@ void Simulation::compute_monitors() {
   double vol = 0;
   const double eps = bed_porosity(particles, box, h, vol);
   if (eps >= 0) monitors.set("porosity", eps, "-");
+  for (const auto& ph : phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
   if (fluid && cells) {
     fluid->monitors(*cells, monitors);
     Vec3 total;

@@ -278,8 +278,9 @@ void choose_time_step(SceneBuilder& b, const ParamSet& run) {
                      std::to_string(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
                      std::to_string(impact) + " m/s); use dt = auto or dt <= " + std::to_string(lim.recommended));
   if (sim.dt > lim.recommended)
-    sim.warnings.push_back("dt " + std::to_string(sim.dt) + " s is above the recommended " +
-                           std::to_string(lim.recommended) + " s (" + lim.reason + "): contacts are resolved coarsely");
+    sim.warnings.push_back("[run] dt = " + std::to_string(sim.dt) + " s is above the recommended " +
+                           std::to_string(lim.recommended) + " s (" + lim.reason + "): contacts are resolved "
+                           "coarsely; use dt = auto or dt <= " + std::to_string(lim.recommended));
 }
 }  // namespace
 
@@ -297,6 +298,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->settle_speed = run.real("settle_speed");
   sim->overlap_stop_ratio = run.real("overlap_stop_ratio");
   sim->rng.seed(static_cast<std::uint64_t>(run.integer("seed")));
+  sim->restart_from = run.text("restart");
   sim->name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
   b.domain();
   const ParamSet gas = b.section("gas", sections::gas(), "the gas");
@@ -314,6 +316,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
     b.ctx.gas_density = sim->gas.density;
     b.ctx.gas_viscosity = sim->gas.viscosity;
   }
+  prepare_guards(*sim);  // terminal velocities for the elutriation guard
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
   choose_time_step(b, run);

@@ -21,6 +21,7 @@
 #include "sim/box.hpp"
 #include "sim/contact_phase.hpp"
 #include "sim/coupling.hpp"
+#include "sim/guards.hpp"
 #include "sim/neighbour.hpp"
 
 namespace ovoid {
@@ -100,9 +101,11 @@ class Simulation : public StateSource {
   NeighbourList neighbours;
   Figures monitors;            // latest monitors
   std::string name;
+  std::string restart_from;    // [run] restart, resolved; "" when none
   double wall_seconds = 0;
   double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;
+  GuardState guards;           // run-time guards (sim/guards.hpp)
 
   // plugins (objects die before the registry that made them)
   std::unique_ptr<ContactModel> contact;
