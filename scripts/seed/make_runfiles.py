@@ -279,6 +279,8 @@ def main():
         files[f"chocolate-case{c}-pack.ini"] = chocolate_file(c, 10000, 0.3, False, " as in Table 2")
         files[f"reduced/chocolate-case{c}-pack-2000.ini"] = chocolate_file(
             c, 2000, 0.06, False, ": REDUCED from 300 mm and 10,000 particles in proportion")
+        files[f"reduced/chocolate-case{c}-2000.ini"] = chocolate_file(
+            c, 2000, 0.06, True, ": REDUCED from 300 mm and 10,000 particles in proportion (2 cells of 30 mm)")
     for name, txt in files.items():
         with open(os.path.join(out, name), "w") as f:
             f.write(txt)

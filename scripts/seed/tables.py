@@ -33,9 +33,7 @@ PHI_PLASTIC = 0.768  # exact surface; Table 2 gives 0.764 (Thomsen's approximati
 
 def load(d):
     s = os.path.join(d, "summary.json")
-    if not os.path.isfile(s):
-        return None, None
-    summary = json.load(open(s))
+    summary = json.load(open(s)) if os.path.isfile(s) else None
     rows = []
     p = os.path.join(d, "series.csv")
     if os.path.isfile(p):
@@ -164,6 +162,7 @@ def main():
     ap.add_argument("--packs", required=True)
     ap.add_argument("--quick", required=True)
     ap.add_argument("--sweep")
+    ap.add_argument("--fluid", help="folder holding chocolate-case<N>-2000/ fluidization runs")
     ap.add_argument("--figures", default="docs/figures")
     a = ap.parse_args()
     os.makedirs(a.figures, exist_ok=True)
@@ -172,7 +171,7 @@ def main():
     packs = {}
     for c in TABLE3:
         s, rows = load(os.path.join(a.packs, f"chocolate-case{c}-pack-2000"))
-        if s:
+        if s and s["status"] in ("settled", "completed"):
             packs[c] = (s, rows)
     print("### Table 3 (paper: 10,000 particles, 300 x 50 mm; ovoid: 2,000 particles, 60 x 50 mm)\n")
     print("| property | " + " | ".join(f"case {c}" for c in TABLE3) + " |")
@@ -267,7 +266,8 @@ def main():
     print("### Quick plastic beds (300 particles, 30 x 33 mm): Figure 2 analogue\n")
     print("| drag | packed porosity | dP/W at 0.8 m/s | plateau dP/W (1.75 m/s hold) | U_mf ovoid | U_mf Ergun 150/1.75 | U_mf Ergun Wu 102.93/2.5 | U_mf Wen-Yu | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for name, col in (("holzer-sommerfeld", "#1f77b4"), ("ergun-wu", "#d62728")):
+    for name, col in (("ergun", "#ff7f0e"), ("ergun-wu", "#d62728"), ("haider-levenspiel", "#9467bd"),
+                      ("ganser", "#8c564b"), ("holzer-sommerfeld", "#1f77b4")):
         s, rows = load(os.path.join(a.quick, "plastic-" + name))
         if not s:
             continue
@@ -289,18 +289,66 @@ def main():
                  "Fig. 2 analogue: 300 plastic ellipsoids, 30 x 33 mm, up ramp (ovoid)", "U (m/s)",
                  "dP / (bed weight / area)", series, 1.8, 1.4, hline=1.0)
 
-    # ------------------------------------------------------------ optional sweep
+    # ------------------------------------------------------------ fluidization runs (reduced counts)
+    fl = []
     if a.sweep:
-        s, rows = load(a.sweep)
-        if s:
-            n = s["particles"]
-            w = n * vpl * (RHO_PLASTIC - RHO_F) * G / (0.036 * 0.033)
-            print(f"### Plastic sweep ({n:.0f} particles): status {s['status']}, t = {s['time']:.2f} s, wall {s['wall_seconds']:.0f} s\n")
-            pts = [(r["superficial_velocity"], r["pressure_drop"] / w) for r in rows if r["time"] >= 2.3]
-            svg_plot(os.path.join(a.figures, "seed-fig2-sweep-dp-u.svg"), f"Plastic sweep, {n:.0f} particles (ovoid)",
-                     "U (m/s)", "dP / (bed weight / area)", [("Hoelzer-Sommerfeld", "#1f77b4", pts, "dot")], 2.6, 1.4,
-                     hline=1.0)
-
+        fl.append(("plastic Hoelzer-Sommerfeld", a.sweep, vpl * (RHO_PLASTIC - RHO_F) * G / (0.036 * 0.033), 2.3,
+                   dvl, RHO_PLASTIC, PHI_PLASTIC, "#1f77b4"))
+    for c, col in ((1, "#d62728"), (5, "#1f77b4"), (3, "#2ca02c")):
+        d = os.path.join(a.fluid, f"chocolate-case{c}-2000") if a.fluid else None
+        if d and os.path.isdir(d):
+            fl.append((f"case {c} {TABLE3[c][0]}", d, vp * (RHO_CHOC - RHO_F) * G / (0.06 * 0.05), 3.0, DV_CHOC,
+                       RHO_CHOC, TABLE3[c][2], col))
+    if fl:
+        print("### Fluidization runs (reduced counts): ramp up then down\n")
+        print("| run | status, t (s) | packed porosity | U_mf ovoid up ramp (dP = W) | peak dP/W (at U) | plateau dP/W (mean, U > 1.3 U_mf, up ramp) | U_mf Ergun (eps, phi) | U_mf Wen-Yu | wall (s) | phases (s) |")
+        print("|---|---|---|---|---|---|---|---|---|---|")
+        plots_dp, plots_c = [], []
+        for name, d, w1, t0, dv, rho, phi, col in fl:
+            s, rows = load(d)
+            if not rows:
+                continue
+            n = rows[-1]["particles"]
+            w = n * w1
+            pk = packed_row(rows, t0 - 0.01)
+            eps = pk["porosity"]
+            umf = umf_from_curve(rows, w, t0)
+            upr = []
+            for r in rows:
+                if r["time"] < t0:
+                    continue
+                if upr and r["superficial_velocity"] < upr[-1]["superficial_velocity"]:
+                    break
+                upr.append(r)
+            peak = max(rows, key=lambda r: r["pressure_drop"])
+            plat = [r["pressure_drop"] / w for r in upr if umf and r["superficial_velocity"] > 1.3 * umf]
+            status = f"{s['status']}, {s['time']:.2f}" if s else f"running, {rows[-1]['time']:.2f}"
+            phases = ", ".join(f"{k} {v:.0f}" for k, v in s["phases"].items()) if s else "-"
+            print(f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | "
+                  f"{peak['pressure_drop'] / w:.2f} ({peak['superficial_velocity']:.2f}) | "
+                  f"{(sum(plat) / len(plat)) if plat else float('nan'):.3f} | {umf_ergun(dv, rho, eps, phi):.2f} | "
+                  f"{umf_wen_yu(dv, rho):.2f} | {s['wall_seconds']:.0f} | {phases} |" if s else
+                  f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | - | - | - | - | - | - |")
+            after = [r for r in rows if r["time"] >= t0]
+            plots_dp.append((name, col, [(r["superficial_velocity"], r["pressure_drop"] / w) for r in after], "dot"))
+            if name.startswith("case"):
+                plots_c.append((name + " up", col, [(r["superficial_velocity"], r["contacts"]) for r in upr], "line"))
+        print()
+        pl = [p for p in plots_dp if p[0].startswith("plastic")]
+        ch = [p for p in plots_dp if p[0].startswith("case")]
+        if pl:
+            svg_plot(os.path.join(a.figures, "seed-fig2-sweep-dp-u.svg"),
+                     "Fig. 2: plastic, 3,600 particles, 36 x 33 mm, U up and down (ovoid)", "U (m/s)",
+                     "dP / (bed weight / area)", pl, 2.6, 1.5, hline=1.0)
+        if ch:
+            svg_plot(os.path.join(a.figures, "seed-fig6-dp-u.svg"),
+                     "Fig. 6: candies, 2,000 particles, 60 x 50 mm, U up and down (ovoid)", "U (m/s)",
+                     "dP / (bed weight / area)", ch, 4.0, 1.5, hline=1.0)
+        if plots_c:
+            cmax = max(max(y for _, y in p[2]) for p in plots_c if p[2])
+            svg_plot(os.path.join(a.figures, "seed-fig7-contacts-u.svg"),
+                     "Fig. 7: particle-particle contacts, 2,000 candies, up ramp (ovoid)", "U (m/s)",
+                     "pair contacts", plots_c, 4.0, math.ceil(cmax / 1000) * 1000)
 
 if __name__ == "__main__":
     main()
