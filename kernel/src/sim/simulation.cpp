@@ -89,26 +89,27 @@ void Simulation::insert_due() {
   }
 }
 
-void Simulation::check_finite() {
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (all_finite(particles.position[i]) && all_finite(particles.velocity[i]) &&
-        all_finite(particles.angular_velocity[i]))
-      continue;
-    ++non_finite;
-    throw RunError("particle " + std::to_string(particles.id[i]) + " has a non-finite position or velocity at step " +
-                   std::to_string(step) + " (t = " + std::to_string(time) + " s), after the integrate phase; "
-                   "the time step " + std::to_string(dt) + " s is too large for its forces: use run.dt = auto "
-                   "or a smaller dt");
-  }
-}
+void Simulation::check_finite() { check_finite_state(*this); }
 
 void Simulation::couple_and_solve() {
   FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
-  timed(ph_couple_, [&] { coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats); });
+  timed(ph_couple_, [&] {
+    try {
+      coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats);
+    } catch (const RunError& e) {
+      throw RunError(fluid_failure_message(*this, "couple", e.what()));
+    }
+  });
   timed(ph_fluid_, [&] {
-    fluid->advance(fctx, *cells, dt * coupling_interval);
+    try {
+      fluid->advance(fctx, *cells, dt * coupling_interval);
+    } catch (const RunError& e) {
+      ++guards.fluid_failures;
+      throw RunError(fluid_failure_message(*this, "fluid", e.what()));
+    }
     coupling_.cells_to_particles(particles, *cells);
   });
+  after_fluid_step(*this);
 }
 
 std::string Simulation::plugin_of(const std::string& kind) const {
@@ -165,6 +166,7 @@ void Simulation::advance() {
   });
   ++step;
   time += dt;
+  check_drift(*this);
   const std::size_t before = particles.size();
   insert_due();
   particles.clear_forces();
@@ -178,11 +180,7 @@ void Simulation::advance() {
   }
   timed(ph_integrate_, [&] { Integrator::kick(particles, h, gravity); });
   check_finite();
-  if (contact_stats.max_overlap_ratio > overlap_stop_ratio)
-    throw RunError("an overlap reached " + std::to_string(contact_stats.max_overlap_ratio) +
-                   " of the smallest semi-axis at step " + std::to_string(step) + " (limit run.overlap_stop_ratio = " +
-                   std::to_string(overlap_stop_ratio) + "): the contacts are too soft for the impact speed or dt "
-                   "is too large; use run.dt = auto, a smaller dt, or a stiffer youngs_modulus");
+  check_overlap(*this);
 }
 
 void Simulation::write_frame(bool final) {

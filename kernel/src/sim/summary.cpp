@@ -34,6 +34,14 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["contact_detection_failures"] = sim.contact_stats.detection_failures;
   j["neighbour_builds"] = sim.neighbours.builds;
   j["non_finite"] = sim.non_finite;
+  j["worst_overlap_ratio"] = sim.guards.worst_overlap_ratio;
+  if (sim.drag) {
+    j["fluid_failures"] = sim.guards.fluid_failures;
+    j["drag_porosity_clamps"] = sim.drag->porosity_clamps() - sim.guards.drag_clamps_at_build;
+    nlohmann::ordered_json vt = nlohmann::ordered_json::object();  // m/s, porosity 1, slowest orientation
+    for (const auto& t : sim.guards.terminal) vt[t.type] = t.slowest;
+    j["terminal_velocity"] = vt;
+  }
   j["memory_bytes_per_particle"] =
       sim.particles.size() ? static_cast<double>(sim.memory_bytes()) / sim.particles.size() : 0.0;
   if (sim.cells) j["cells"] = {sim.cells->nx, sim.cells->ny, sim.cells->nz};

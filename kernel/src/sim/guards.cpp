@@ -1,0 +1,191 @@
+#include "sim/guards.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "ovoid/errors.hpp"
+#include "sim/simulation.hpp"
+
+namespace ovoid {
+
+namespace {
+std::string num(double x) {
+  std::ostringstream o;
+  o.precision(4);
+  o << x;
+  return o.str();
+}
+
+// Rotation taking unit vector a onto unit vector b.
+Quat rotation_onto(Vec3 a, Vec3 b) {
+  const double c = dot(a, b);
+  if (c < -1 + 1e-12) {  // opposite: half a turn about any axis normal to a
+    const Vec3 n = std::fabs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    return axis_angle(normalized(cross(a, n)), M_PI);
+  }
+  const Vec3 x = cross(a, b);
+  return normalized(Quat{1 + c, x.x, x.y, x.z});
+}
+
+void warn(Simulation& sim, const std::string& message) {
+  spdlog::warn("{}", message);
+  sim.warnings.push_back(message);
+}
+}  // namespace
+
+double terminal_velocity(const Simulation& sim, DragLaw& law, std::uint32_t t, int axis) {
+  const ParticleType& type = sim.particles.types[t];
+  const double g = norm(sim.gravity);
+  const double weight = (type.mass - sim.gas.density * type.volume) * g;
+  if (!(g > 0) || !(weight > 0)) return 0;
+  const Vec3 down = sim.gravity * (1 / g);
+  Vec3 body;
+  body[axis] = 1;
+  const Quat q = rotation_onto(body, down);
+  const double porosity = 1;
+  auto drag_force = [&](double v) {
+    const Vec3 slip = -v * down;  // gas at rest, particle falling at v
+    double K = 0;
+    DragBatch b;
+    b.count = 1;
+    b.type = &t;
+    b.orientation = &q;
+    b.slip_velocity = &slip;
+    b.porosity = &porosity;
+    b.drag_coefficient = &K;
+    law.compute(DragContext{&sim.particles, sim.gas}, b);
+    return K * v;
+  };
+  double lo = 0, hi = 1e-3;
+  while (drag_force(hi) < weight && hi < 1e6) hi *= 2;
+  if (!(drag_force(hi) >= weight)) return hi;  // drag law gives (almost) no drag: as fast as can be told
+  for (int k = 0; k < 100 && hi - lo > 1e-12 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (drag_force(mid) < weight ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void prepare_guards(Simulation& sim) {
+  sim.guards = GuardState();
+  if (!sim.drag) return;
+  for (std::uint32_t t = 0; t < sim.particles.types.size(); ++t) {
+    TerminalVelocity v;
+    v.type = sim.particles.types[t].name;
+    v.slowest = 1e300;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double u = terminal_velocity(sim, *sim.drag, t, axis);
+      v.slowest = std::min(v.slowest, u);
+      v.fastest = std::max(v.fastest, u);
+    }
+    sim.guards.terminal.push_back(v);
+  }
+  sim.guards.drag_clamps_at_build = sim.drag->porosity_clamps();  // the probes are not the run's
+}
+
+void check_drift(Simulation& sim) {
+  const ParticleStore& p = sim.particles;
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    const Quat& q = p.orientation[i];
+    if (all_finite(p.position[i]) && std::isfinite(q.w + q.x + q.y + q.z)) continue;
+    check_finite_state(sim);  // names it (the drift) and throws
+  }
+}
+
+void check_finite_state(Simulation& sim) {
+  const ParticleStore& p = sim.particles;
+  const bool fluid = p.has_fluid();
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    const Quat& q = p.orientation[i];
+    const bool moved = all_finite(p.position[i]) && std::isfinite(q.w + q.x + q.y + q.z);
+    const bool contact = all_finite(p.contact_force[i]) && all_finite(p.torque[i]);
+    const bool gas = !fluid || (std::isfinite(p.drag_coefficient[i]) && all_finite(p.gas_velocity[i]) &&
+                                all_finite(p.fluid_force[i]));
+    const bool force = all_finite(p.force[i]);
+    const bool kicked = all_finite(p.velocity[i]) && all_finite(p.angular_velocity[i]);
+    if (moved && contact && gas && force && kicked) continue;
+    ++sim.non_finite;
+    // Positions change only in the drift; the step's forces are computed from
+    // them, then the kick: the first array in that order that is not finite
+    // names the phase.
+    std::string what, phase, fix;
+    const std::string dt = "the time step " + num(sim.dt) + " s";
+    if (!moved) {
+      what = "position or orientation";
+      phase = "integrate (drift)";
+      fix = dt + " is too large for its speed: use run.dt = auto (with run.impact_speed) or a smaller run.dt";
+    } else if (!contact) {
+      what = "contact force or torque";
+      phase = "contact (plugin " + sim.plugin_of("contact") + ")";
+      fix = "check the material ([type.*] youngs_modulus, poisson_ratio, restitution) and use run.dt = auto";
+    } else if (!gas) {
+      what = "drag coefficient, gas velocity or fluid force";
+      phase = "couple/fluid (drag law " + sim.plugin_of("drag") + ", fluid " + sim.plugin_of("fluid") + ")";
+      fix = "check [gas] density and viscosity, lower [fluid] coupling_interval (now " +
+            std::to_string(sim.coupling_interval) + ") or raise [fluid] porosity_floor";
+    } else if (!force) {
+      what = "force (pressure gradient)";
+      phase = "fluid_forces";
+      fix = "lower [fluid] coupling_interval (now " + std::to_string(sim.coupling_interval) +
+            ") or refine the gas grid";
+    } else {
+      what = "velocity or angular velocity";
+      phase = "integrate (kick)";
+      fix = dt + " is too large for its forces: use run.dt = auto or a smaller run.dt";
+    }
+    throw RunError("particle " + std::to_string(p.id[i]) + " has a non-finite " + what + " at step " +
+                   std::to_string(sim.step) + " (t = " + num(sim.time) + " s), from the " + phase +
+                   " phase; " + fix);
+  }
+}
+
+void check_overlap(Simulation& sim) {
+  const double r = sim.contact_stats.max_overlap_ratio;
+  sim.guards.worst_overlap_ratio = std::max(sim.guards.worst_overlap_ratio, r);
+  if (!(r > sim.overlap_stop_ratio)) return;
+  throw RunError("an overlap reached " + num(r) + " of the smallest semi-axis of the pair (" +
+                 num(sim.contact_stats.max_overlap) + " m) at step " + std::to_string(sim.step) + " (t = " +
+                 num(sim.time) + " s; limit run.overlap_stop_ratio = " + num(sim.overlap_stop_ratio) +
+                 "): the contacts are too soft for the impact speed or dt (" + num(sim.dt) + " s) is too large; "
+                 "use run.dt = auto with run.impact_speed at least the real impact speed, a smaller run.dt, "
+                 "or a stiffer youngs_modulus");
+}
+
+void after_fluid_step(Simulation& sim) {
+  if (!sim.fluid || !sim.cells) return;
+  Figures f;
+  sim.fluid->monitors(*sim.cells, f);
+  const Figure* u = f.find("superficial_velocity");
+  if (u && std::isfinite(u->value)) {
+    const double U = std::fabs(u->value);
+    for (auto& t : sim.guards.terminal) {
+      if (t.warned || !(t.slowest > 0) || U <= t.slowest) continue;
+      t.warned = true;
+      std::string range;
+      if (U < t.fastest)
+        range = " (in its slowest-falling orientation; up to " + num(t.fastest) + " m/s in others)";
+      warn(sim, "superficial velocity " + num(U) + " m/s exceeds the terminal velocity " + num(t.slowest) +
+                    " m/s of type " + t.type + range + " at t = " + num(sim.time) + " s (isolated particle, "
+                    "porosity 1, drag law " + sim.plugin_of("drag") + "): particles will be carried out; "
+                    "lower [fluid] superficial_velocity or close the top ([domain] walls with z+)");
+    }
+  }
+  if (!sim.guards.clamp_warned && sim.coupling_stats.porosity_clamps > 0) {
+    sim.guards.clamp_warned = true;
+    warn(sim, "porosity fell to " + num(sim.coupling_stats.min_porosity) + " at t = " + num(sim.time) +
+                  " s and was clamped up to [fluid] porosity_floor (counted in porosity_clamps): the cells "
+                  "are too small for the particles or the bed is packed against a wall; use larger cells "
+                  "or set [fluid] smoothing_width to about 2 d_v");
+  }
+}
+
+std::string fluid_failure_message(const Simulation& sim, const std::string& phase, const std::string& what) {
+  return phase + " phase at step " + std::to_string(sim.step) + " (t = " + num(sim.time) + " s, [fluid] "
+         "coupling_interval = " + std::to_string(sim.coupling_interval) + ", fluid dt = " +
+         num(sim.dt * sim.coupling_interval) + " s): " + what;
+}
+
+}  // namespace ovoid
