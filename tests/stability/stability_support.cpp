@@ -1,0 +1,70 @@
+#include "stability_support.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include <omp.h>
+
+#include "ovoid_testing.hpp"
+#include "plugins/registry.hpp"
+#include "runfile/runfile.hpp"
+
+namespace ovoid::stability {
+
+std::unique_ptr<Simulation> build_scene(const std::string& text) {
+  static PluginRegistry* registry = new PluginRegistry({ovoid::testing::plugin_dir()});
+  omp_set_num_threads(1);
+  const std::string file = ovoid::testing::write_file(ovoid::testing::temp_dir("stab") + "/scene.ini", text);
+  auto sim = Simulation::build(read_run_file(file, {}), *registry, RunOptions{});
+  sim->initial_forces();
+  return sim;
+}
+
+double kinetic_energy(const Simulation& sim) {
+  const ParticleStore& p = sim.particles;
+  double ke = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ParticleType& t = p.types[p.type[i]];
+    const Vec3 wb = rotate_inverse(p.orientation[i], p.angular_velocity[i]);
+    ke += 0.5 * t.mass * norm2(p.velocity[i]) +
+          0.5 * (t.inertia.x * wb.x * wb.x + t.inertia.y * wb.y * wb.y + t.inertia.z * wb.z * wb.z);
+  }
+  return ke;
+}
+
+double mechanical_energy(const Simulation& sim) {
+  const ParticleStore& p = sim.particles;
+  double e = kinetic_energy(sim);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e -= p.types[p.type[i]].mass * dot(sim.gravity, p.position[i] - sim.box.lo);
+  return e;
+}
+
+RunResult run_text(const std::string& text, const std::vector<std::string>& sets) {
+  const std::string dir = ovoid::testing::temp_dir("stabrun");
+  const std::string file = ovoid::testing::write_file(dir + "/scene.ini", text);
+  std::vector<std::string> args = {"run", file, "--out", dir + "/out", "--quiet"};
+  for (const auto& s : sets) { args.push_back("--set"); args.push_back(s); }
+  const auto r = ovoid::testing::run_ovoid(args);
+  RunResult out;
+  out.status = r.status;
+  out.err = r.err;
+  std::ifstream in(dir + "/out/summary.json");
+  if (in) in >> out.summary;
+  return out;
+}
+
+std::string warning_with(const nlohmann::json& summary, const std::string& part) {
+  if (!summary.contains("warning_messages")) return "";
+  for (const auto& w : summary["warning_messages"])
+    if (w.get<std::string>().find(part) != std::string::npos) return w.get<std::string>();
+  return "";
+}
+
+std::string warning_with(const Simulation& sim, const std::string& part) {
+  for (const auto& w : sim.warnings)
+    if (w.find(part) != std::string::npos) return w;
+  return "";
+}
+
+}  // namespace ovoid::stability

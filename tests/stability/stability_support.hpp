@@ -1,0 +1,35 @@
+// Helpers of the stability tests: build a scene from run-file text and step
+// it, the mechanical energy of the particles, and `ovoid run` on run-file
+// text with its exit status, stderr and summary.json.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/simulation.hpp"
+
+namespace ovoid::stability {
+
+// Both run-file passes and the first forces (one OpenMP thread).
+std::unique_ptr<Simulation> build_scene(const std::string& run_file_text);
+
+// Kinetic (translational + rotational), J.
+double kinetic_energy(const Simulation& sim);
+// Kinetic plus gravitational potential m |g| (z - floor), J.
+double mechanical_energy(const Simulation& sim);
+
+struct RunResult {
+  int status = -1;          // exit status of `ovoid run`
+  std::string err;          // its stderr
+  nlohmann::json summary;   // summary.json (null when none was written)
+};
+// Writes the text to a temporary run file and runs `ovoid run FILE --quiet`.
+RunResult run_text(const std::string& run_file_text, const std::vector<std::string>& sets = {});
+
+// Message of a warning of summary.json containing `part`, or "".
+std::string warning_with(const nlohmann::json& summary, const std::string& part);
+std::string warning_with(const Simulation& sim, const std::string& part);
+
+}  // namespace ovoid::stability
