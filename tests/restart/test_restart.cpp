@@ -88,6 +88,21 @@ TEST(Restart, ContinuedRunMatchesUninterruptedBitForBit) {
   EXPECT_NE(read_file(checkpoint_at(dir + "/first", 600)), a);
 }
 
+TEST(Restart, ContinuedRunMatchesWithTwoThreadsToo) {
+  const std::string dir = temp_dir("restart2");
+  const std::vector<std::string> two = {"--quiet", "--threads", "2"};
+  auto run = [&](const std::string& steps, const std::string& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"run", scene(dir, steps, "600"), "--out", dir + "/" + out};
+    args.insert(args.end(), two.begin(), two.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_ovoid(args);
+  };
+  ASSERT_EQ(run("1200", "straight", {}).status, 0);
+  ASSERT_EQ(run("600", "first", {}).status, 0);
+  ASSERT_EQ(run("1200", "second", {"--restart", dir + "/first"}).status, 0);
+  EXPECT_TRUE(read_file(checkpoint_at(dir + "/straight", 1200)) == read_file(checkpoint_at(dir + "/second", 1200)));
+}
+
 TEST(Restart, KilledRunLeavesALoadableCheckpoint) {
   const std::string dir = temp_dir("killed");
   const std::string file = scene(dir, "400000", "50");

@@ -101,7 +101,8 @@ inline void sphere_pair(Vec3 xi, double ri, Vec3 d, double rj, geometry::Contact
 
 void ContactPhase::update_travel(const ParticleStore& p, double dt) {
   const std::size_t n = p.size();
-  if (travel_.size() != n) travel_.assign(n, 0.0);  // a size change comes with a list rebuild
+  travel_.resize(n, 0.0);  // a size change comes with a list rebuild, which resets the gaps
+  #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     travel_[i] += dt * (norm(p.velocity[i]) + norm(p.angular_velocity[i]) * p.types[p.type[i]].bounding_radius);
 }
@@ -145,46 +146,54 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
   }
 }
 
-void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
+template <class RangeFn>
+void ContactPhase::detect(std::size_t n, Batch& all, ContactStats& stats, RangeFn&& range) {
   // Each thread detects over its own contiguous range of particles into its
   // own batch; batches are joined in thread order, so the contact order (and
   // the result) is the same for a given thread count.
   const int threads = omp_get_max_threads();
   if (static_cast<int>(per_thread_.size()) < threads) per_thread_.resize(threads);
   std::vector<ContactStats> part(threads);
-  const std::size_t n = p.size();
-  // Shape matrices once per particle and step, not once per pair.
-  prepared_.resize(n);
-  #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t i = 0; i < n; ++i)
-    if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
   #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    Batch& b = per_thread_[t];
-    b.clear();
-    pair_range(p, nl, n * t / nt, n * (t + 1) / nt, b, part[t]);
+    per_thread_[t].clear();
+    range(n * t / nt, n * (t + 1) / nt, per_thread_[t], part[t]);
   }
-  Batch& all = pair_batch_;
   all.clear();
   for (int t = 0; t < threads; ++t) {
-    const Batch& b = per_thread_[t];
-    all.append(b);
+    all.append(per_thread_[t]);
     stats.detection_failures += part[t].detection_failures;
     stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, part[t].max_overlap_ratio);
     stats.max_overlap = std::max(stats.max_overlap, part[t].max_overlap);
   }
 }
 
-void ContactPhase::walls(ParticleStore& p, const Box& box, ContactStats& stats) {
-  Batch& b = wall_batch_;
-  b.clear();
+void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
   const std::size_t n = p.size();
-  if (wall_history.size() != n * nwalls_ * width_) {
-    wall_history.assign(n * nwalls_ * width_, 0.0);
-    wall_active.assign(n * nwalls_, 0);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
+  // Shape matrices once per particle and step, not once per pair.
+  prepared_.resize(n);
+  #pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
+  detect(n, pair_batch_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
+    pair_range(p, nl, b, e, batch, st);
+  });
+}
+
+void ContactPhase::walls(ParticleStore& p, const Box& box, ContactStats& stats) {
+  const std::size_t n = p.size();
+  // New particles come last: resizing keeps every existing wall contact's history.
+  wall_history.resize(n * nwalls_ * width_, 0.0);
+  wall_active.resize(n * nwalls_, 0);
+  detect(n, wall_batch_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
+    wall_range(p, box, b, e, batch, st);
+  });
+}
+
+void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Batch& b,
+                              ContactStats& stats) {
+  for (std::size_t i = begin; i < end; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     for (std::size_t w = 0; w < nwalls_; ++w) {
       const Wall& wall = box.walls[w];

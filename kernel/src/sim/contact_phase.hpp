@@ -50,6 +50,10 @@ class ContactPhase {
   void pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats);
   void update_travel(const ParticleStore& p, double dt);
   void walls(ParticleStore& p, const Box& box, ContactStats& stats);
+  void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Batch& b,
+                  ContactStats& stats);
+  template <class RangeFn>
+  void detect(std::size_t n, Batch& all, ContactStats& stats, RangeFn&& range);
   void scatter(ParticleStore& p, const Batch& b, bool is_wall);
   ContactModel* model_ = nullptr;
   int width_ = 0;

@@ -23,7 +23,11 @@ bool NeighbourList::update(ParticleStore& p, const Box& box, bool force) {
   bool due = force || reference_.size() != p.size();
   if (!due) {
     const double limit2 = 0.25 * skin * skin;
-    for (std::size_t i = 0; i < p.size() && !due; ++i) due = norm2(p.position[i] - reference_[i]) > limit2;
+    const long n = static_cast<long>(p.size());
+    int moved = 0;
+    #pragma omp parallel for schedule(static) reduction(| : moved)
+    for (long i = 0; i < n; ++i) moved |= norm2(p.position[i] - reference_[i]) > limit2;
+    due = moved != 0;
   }
   if (!due) return false;
   for (auto& x : p.position) x = box.wrap(x);
