@@ -87,8 +87,8 @@ TEST(FineParticles, FiftyMicronGlassInAirReachesItsTerminalVelocity) {
   while (sim->time < 8 * tau) sim->advance();
   EXPECT_NEAR(-sim->particles.velocity[0].z / vt, 1.0, 0.005);
   EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);
-  RecordProperty("terminal_velocity_m_per_s", std::to_string(vt));
-  RecordProperty("dt_s", std::to_string(sim->dt));
+  std::printf("50 um glass in air: tau %.4g s, dt %.3g s, terminal velocity %.4g m/s, reached %.5f of it at t = %.3g s\n",
+              tau, sim->dt, vt, -sim->particles.velocity[0].z / vt, sim->time);
 }
 
 TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
@@ -110,6 +110,8 @@ TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
       EXPECT_NEAR(v / vt, 1.0, 0.01);
     }
   }
+  std::printf("mu 10 Pa s: tau %.3g s, dt %.3g s (dt/tau %.1f), v/v_t after 2000 steps %.8f\n", tau, sim->dt,
+              sim->dt / tau, previous / vt);
   EXPECT_NEAR(previous / vt, 1.0, 1e-4);
   EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);
 }

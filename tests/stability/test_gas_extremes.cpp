@@ -92,7 +92,8 @@ TEST(GasExtremes, CellsSmallerThanParticlesWarnAndPackedCellsAreClampedAndCounte
   EXPECT_EQ(s.value("non_finite", 1), 0);
   EXPECT_TRUE(std::isfinite(s.value("pressure_drop", NAN)));
   EXPECT_LT(s.value("rms_speed", 1.0), 0.01);  // the layer rests: 0.3 m/s does not lift 3 mm glass
-  RecordProperty("porosity_clamps", std::to_string(s.value("porosity_clamps", 0.0)));
+  std::printf("cells 1 mm, spheres 3 mm: %g porosity clamps in %d steps; %s\n", s.value("porosity_clamps", 0.0),
+              s.value("steps", 0), stability::warning_with(s, "porosity fell").c_str());
 }
 
 TEST(GasExtremes, SmoothingWidthRemovesBothWarningsAndTheClamps) {
@@ -105,6 +106,7 @@ TEST(GasExtremes, SmoothingWidthRemovesBothWarningsAndTheClamps) {
 TEST(GasExtremes, DiluteFreeboardBelowTerminalVelocitySettlesQuietly) {
   auto sim = stability::build_scene(column("0.5", 0.3));
   const double vt = sim->guards.terminal[0].slowest;
+  std::printf("1 mm glass: terminal velocity %.4g m/s (di-felice, porosity 1)\n", vt);
   EXPECT_GT(vt, 0.5);
   while (sim->time < sim->end_time) sim->advance();
   EXPECT_EQ(sim->warnings.size(), 0u) << sim->warnings.front();

@@ -88,6 +88,9 @@ TEST(Stiffness, AutoTimeStepResolvesHertzImpactsFromSoftPlasticToSteel) {
     b.density = E > 1e11 ? 7800 : 2500;
     const Impact r = impact(b, "auto");
     SCOPED_TRACE("E = " + std::to_string(E) + " Pa, dt " + std::to_string(r.dt) + " s (" + r.dt_reason + ")");
+    std::printf("E %.3g Pa: dt %.3g s (t_c %.3g s), %d steps in contact, rebound %.5f, KE max/start %.5f, "
+                "overlap %.4g of r (Hertz %.4g)\n", E, r.dt, b.contact_time(), r.contact_steps, r.rebound,
+                r.energy_ratio_max, r.max_overlap / b.r, b.delta_max() / b.r);
     EXPECT_LE(r.dt, b.contact_time() / 10 * 1.01);
     EXPECT_GE(r.contact_steps, 10);
     EXPECT_NEAR(r.rebound, 1.0, 0.01);          // elastic: the speed comes back
@@ -129,6 +132,8 @@ TEST(Stiffness, TimeStepBetweenRecommendedAndHardLimitWarnsAndStaysBounded) {
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_NE(stability::warning_with(run.summary, "above the recommended"), "") << run.summary.dump(1);
   const Impact r = impact(b, dt);
+  std::printf("dt = t_c / 4: %d steps in contact, rebound %.4f, KE max/start %.4f\n", r.contact_steps, r.rebound,
+              r.energy_ratio_max);
   EXPECT_LT(r.contact_steps, 10);  // coarsely resolved, as warned
   EXPECT_LE(r.energy_ratio_max, 1.10);  // about 6 % gained at dt = t_c / 4 (undamped)
   RecordProperty("energy_ratio_max", std::to_string(r.energy_ratio_max));
