@@ -77,14 +77,13 @@ def header(lines):
     return "\n".join("# " + l if l else "#" for l in lines) + "\n"
 
 
-def plastic_file(drag_key, n, width, name_note):
+def plastic_file(drag_key, n, width, name_note, height=0.65, height_note=None):
     model, params, label = PLASTIC_DRAG[drag_key]
     batches = 12
     per = n // batches
     assert per * batches == n
     nx = max(1, round(width / 0.012))
-    height = 0.325
-    nz = 75  # 4.333 mm cells, the seed's 130 mm / 30
+    nz = int(round(height / (0.13 / 30)))  # 4.333 mm cells, the seed's 130 mm / 30
     t_pour = (batches - 1) * 0.15
     t_fluid = 2.3
     t_top = t_fluid + 2.5
@@ -104,7 +103,10 @@ def plastic_file(drag_key, n, width, name_note):
         f"to {t_fluid} s; then uniform inlet U ramped 0 -> 2.5 m/s at {t_top} s -> 0 at {t_end} s,",
         "one run tracing pressure drop against U up and down (series.csv).",
         "Gas: fvm, standard k-epsilon as in the seed; coupling every 10 DEM steps (not in the seed).",
-    ])
+    ] + (height_note or [
+        "650 mm: the 3,600-particle run in a 325 mm column (reduced/) lifted its bed against the",
+        "lid above U = 1.5 m/s (bed height 139 mm at rest); this height is not yet tested.",
+    ]))
     txt += f"""[run]
 dt = {DT}            # Table 2
 end_time = {t_end:g}
@@ -162,8 +164,8 @@ def chocolate_file(case, n, width, fluidize, name_note):
     per = n // batches
     assert per * batches == n
     nx = max(1, round(width / 0.030))
-    height = 0.8
-    nz = 150  # 5.333 mm cells, the seed's 320 mm / 60
+    height = 1.2 if fluidize else 0.8
+    nz = int(round(height / (0.32 / 60)))  # 5.333 mm cells, the seed's 320 mm / 60
     t_fluid = 3.0
     t_top = t_fluid + 4.0
     t_end = t_top + 4.0
@@ -178,8 +180,9 @@ def chocolate_file(case, n, width, fluidize, name_note):
         f"Bed {width*1e3:g} mm wide (x) x 50 mm thick (y){name_note}.",
         "COLUMN HEIGHT: Table 2 gives 320 mm, but 10,000 such particles fill 348-372 mm at",
         "Table 3's porosities 0.354-0.396 (scripts/seed/geometry.py), more than the column.",
-        f"This file uses {height*1e3:g} mm (pour slabs above the bed, freeboard for the expanded",
-        "bed) and keeps the seed's cell size 30 x 5.333 mm (x, z)" +
+        f"This file uses {height*1e3:g} mm (pour slabs above the bed" +
+        (", freeboard for a bed expanding 2-3 times)," if fluidize else "),"),
+        "and keeps the seed's cell size 30 x 5.333 mm (x, z)" +
         (f": cells = {nx}, 1, {nz} instead of 10 x 60." if fluidize else " when gas is on."),
         f"Pour: {batches} batches of {per} every 0.25 s, each into a 400 mm slab 30 mm above the",
         "bed poured so far (bounding-sphere fraction about 0.2).",
@@ -273,7 +276,9 @@ def main():
         files[f"plastic-{key}.ini"] = plastic_file(key, 12000, 0.12, " as in Table 2")
     files["reduced/plastic-holzer-sommerfeld-3600.ini"] = plastic_file(
         "holzer-sommerfeld", 3600, 0.036,
-        ": REDUCED from 120 mm and 12,000 particles in proportion (3 cells of 12 mm)")
+        ": REDUCED from 120 mm and 12,000 particles in proportion (3 cells of 12 mm)", 0.325,
+        ["AS RUN: 325 mm was too short; above U = 1.5 m/s the expanded bed reached the lid",
+         "(pressure drop then above the bed weight). The full files use 650 mm."])
     for c in CHOC_ETA:
         files[f"chocolate-case{c}.ini"] = chocolate_file(c, 10000, 0.3, True, " as in Table 2")
         files[f"chocolate-case{c}-pack.ini"] = chocolate_file(c, 10000, 0.3, False, " as in Table 2")
