@@ -125,3 +125,15 @@ TEST(Cli, DescribeListsDeclaredParameters) {
   EXPECT_EQ(run_ovoid({"describe", "hertz-mindlun"}).status, 2);
   EXPECT_EQ(run_ovoid({"describe", "kernel"}).status, 0);
 }
+
+TEST(Cli, TimeAveragesOfTheMonitorsFromAGivenTime) {
+  const std::string out = temp_dir("cli-out") + "/o";
+  const auto r = run_ovoid({"run", scene(), "--out", out, "--quiet", "--set", "run.average_from=0.001",
+                            "--set", "run.average_interval=100"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_file(out + "/summary.json"));
+  // steps 500, 600, ..., 1000 of 2e-6 s: six samples from t = 0.001 s
+  EXPECT_EQ(j["mean_samples"], 6);
+  EXPECT_DOUBLE_EQ(j["mean"]["particles"].get<double>(), 2.0);
+  EXPECT_GT(j["mean"]["kinetic_energy"].get<double>(), 0.0);
+}

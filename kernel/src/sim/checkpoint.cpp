@@ -12,7 +12,7 @@ namespace ovoid {
 
 namespace {
 const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
-const std::uint32_t kFormat = 1;
+const std::uint32_t kFormat = 2;  // 2: time averages of the monitors
 
 void put_types(std::ostream& out, const ParticleStore& p) {
   io::put(out, static_cast<std::uint64_t>(p.types.size()));
@@ -91,6 +91,10 @@ void Simulation::save(std::ostream& out) const {
   put_plugin(out, contact.get());
   put_plugin(out, fluid.get());
   put_plugin(out, drag.get());
+  io::put(out, static_cast<std::uint64_t>(means.size()));
+  for (const auto& m : means) {
+    io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
+  }
 }
 
 void Simulation::restore(std::istream& in) {
@@ -136,6 +140,13 @@ void Simulation::restore(std::istream& in) {
   get_plugin(in, contact.get());
   get_plugin(in, fluid.get());
   get_plugin(in, drag.get());
+  std::uint64_t n_means = 0;
+  io::get(in, n_means);
+  if (n_means > 10000) throw InputError("checkpoint holds an implausible number of averages: not a checkpoint");
+  means.resize(n_means);
+  for (auto& m : means) {
+    io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
+  }
   setup_phases();
   restored_ = true;
 }

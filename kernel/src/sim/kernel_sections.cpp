@@ -21,6 +21,9 @@ ParamSpecs run() {
       real("overlap_stop_ratio", "0.5", "-", "stop when an overlap exceeds this fraction of the "
            "smallest semi-axis of the pair (contacts far too soft or dt too large)").range(0.01, 1),
       text("name", "", "name of the run (default: the run file's stem)"),
+      real("average_from", "", "s", "from this time on, summary.json's 'mean' holds the time average of "
+           "every monitor (e.g. mean.pressure_drop of a fluidized bed)").at_least(0),
+      integer("average_interval", "100", "steps between the samples of those averages").at_least(1),
       path("restart", "", "continue from this checkpoint file or folder (as ovoid run --restart; "
            "relative to the run file)"),
   };

@@ -1,5 +1,6 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -212,6 +213,7 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
         for (const auto& w : writers) due = due || step % w.interval == 0;
         if (due) write_frame(false);
       }
+      if (average_from >= 0 && time >= average_from - 0.5 * dt && step % average_interval == 0) accumulate_means();
       if (step % 200 == 0) {
         progress(total ? static_cast<double>(step) / total : 0);
         if (settle_speed > 0) {
@@ -240,6 +242,16 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
   wall_seconds = seconds_since(t0);
   progress(1.0);
   return status;
+}
+
+void Simulation::accumulate_means() {
+  compute_monitors();
+  for (const auto& f : monitors.all()) {
+    auto it = std::find_if(means.begin(), means.end(), [&](const Mean& m) { return m.name == f.name; });
+    if (it == means.end()) it = means.insert(means.end(), Mean{f.name, f.unit, 0, 0});
+    it->sum += f.value;
+    ++it->samples;
+  }
 }
 
 std::size_t Simulation::memory_bytes() const {

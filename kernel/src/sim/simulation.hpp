@@ -102,6 +102,17 @@ class Simulation : public StateSource {
   Figures monitors;            // latest monitors
   std::string name;
   std::string restart_from;    // [run] restart, resolved; "" when none
+  // Time averages of the monitors from average_from (s; < 0: off), sampled
+  // every average_interval steps: what converges in a chaotic fluidized bed.
+  struct Mean {
+    std::string name, unit;
+    double sum = 0;
+    std::uint64_t samples = 0;
+  };
+  double average_from = -1;
+  std::uint64_t average_interval = 100;
+  std::vector<Mean> means;
+  void accumulate_means();
   double wall_seconds = 0;
   double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;

@@ -31,6 +31,13 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["warning_messages"] = sim.warnings;
   j["overrides"] = options.overrides;
   for (const auto& f : sim.monitors.all()) j[f.name] = f.value;
+  if (!sim.means.empty()) {
+    nlohmann::ordered_json mean;
+    for (const auto& m : sim.means) mean[m.name] = m.sum / static_cast<double>(m.samples);
+    j["mean"] = mean;
+    j["mean_samples"] = sim.means.front().samples;
+    j["mean_from"] = sim.average_from;
+  }
   j["contact_detection_failures"] = sim.contact_stats.detection_failures;
   j["neighbour_builds"] = sim.neighbours.builds;
   j["non_finite"] = sim.non_finite;
