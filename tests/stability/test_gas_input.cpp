@@ -67,7 +67,8 @@ TEST(GasInput, NegativeOrZeroViscosityAndDensityAreRefused) {
 // (about 31 outer iterations per fluid step against 3.6 at interval 10): no
 // error and no NaN, but the gas lags the particles (rms particle speed 0.07
 // against 0.0015 m/s at interval 10). The pressure drop, set by the bed's
-// weight, agrees within 25 %.
+// weight, agrees within 25 %. A warning says the gas lags (a particle
+// crosses more than half a cell per fluid step); none at interval 10.
 TEST(GasInput, CouplingIntervalOfAThousandStepsNeverGivesNaN) {
   const std::vector<std::string> sets = {"run.steps=50000", "fluid.superficial_velocity=3"};
   auto with = [&](const char* interval) {
@@ -86,6 +87,10 @@ TEST(GasInput, CouplingIntervalOfAThousandStepsNeverGivesNaN) {
     EXPECT_EQ(r.summary["fluid_solver"].value("fluid_steps", 0.0), 51);
     EXPECT_NEAR(r.summary.value("pressure_drop", NAN) / ref.summary.value("pressure_drop", NAN), 1.0, 0.25);
     EXPECT_TRUE(std::isfinite(r.summary.value("kinetic_energy", NAN)));
+    const std::string lag = stability::warning_with(r.summary, "the gas lags the particles");
+    EXPECT_NE(lag.find("lower [fluid] coupling_interval"), std::string::npos) << r.summary.dump(1);
+    EXPECT_EQ(stability::warning_with(ref.summary, "the gas lags"), "") << "not at interval 10";
+    std::printf("%s\n", lag.c_str());
   } else {
     EXPECT_EQ(r.status, 1);
     EXPECT_TRUE(status.find("[fluid] coupling_interval") != std::string::npos ||

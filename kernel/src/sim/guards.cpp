@@ -173,6 +173,20 @@ void after_fluid_step(Simulation& sim) {
                     "lower [fluid] superficial_velocity or close the top ([domain] walls with z+)");
     }
   }
+  if (!sim.guards.lag_warned) {
+    double v2 = 0;
+    for (const auto& v : sim.particles.velocity) v2 = std::max(v2, norm2(v));
+    const CellStore& c = *sim.cells;
+    const double cell = std::min({c.spacing.x, c.spacing.z, c.ny > 1 ? c.spacing.y : 1e300});
+    const double fluid_dt = sim.dt * sim.coupling_interval, travel = std::sqrt(v2) * fluid_dt;
+    if (travel > 0.5 * cell) {
+      sim.guards.lag_warned = true;
+      warn(sim, "a particle moves " + num(travel) + " m in one fluid step ([fluid] coupling_interval = " +
+                    std::to_string(sim.coupling_interval) + " x dt = " + num(fluid_dt) + " s) at t = " +
+                    num(sim.time) + " s, more than half of the smallest cell (" + num(cell) + " m): the gas lags the "
+                    "particles; lower [fluid] coupling_interval");
+    }
+  }
   if (!sim.guards.clamp_warned && sim.coupling_stats.porosity_clamps > 0) {
     sim.guards.clamp_warned = true;
     warn(sim, "porosity fell to " + num(sim.coupling_stats.min_porosity) + " at t = " + num(sim.time) +

@@ -8,6 +8,8 @@
 //     build; an inlet above it is a warning;
 //   - porosity clamps: the first cell clamped up to [fluid] porosity_floor is
 //     a warning (the count is in summary.json porosity_clamps);
+//   - coupling lag: a particle that moves more than half a cell in one fluid
+//     step (coupling_interval x dt) is a warning;
 //   - fluid solver failures: the solver's RunError is given the phase, step
 //     and coupling settings, and counted.
 //   - overlap: an overlap above run.overlap_stop_ratio of the smallest
@@ -33,6 +35,7 @@ struct GuardState {
   std::vector<TerminalVelocity> terminal;  // one per particle type (scenes with gas)
   std::uint64_t fluid_failures = 0;        // fluid solver errors (the run stopped)
   bool clamp_warned = false;
+  bool lag_warned = false;                 // particles crossed half a cell in one fluid step
   std::uint64_t drag_clamps_at_build = 0;  // the drag law's own clamp count after the guards' probes
   double worst_overlap_ratio = 0;          // largest overlap / smallest semi-axis seen
 };
