@@ -5,6 +5,7 @@
 #include "ovoid_testing.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
+#include "sim/single_particle.hpp"
 
 namespace ovoid::testing {
 
@@ -22,29 +23,9 @@ void run_until(Simulation& sim, double t) {
 }
 
 double terminal_speed(const Simulation& sim, DragLaw& law, double porosity) {
-  const ParticleStore& p = sim.particles;
-  const ParticleType& t = p.types[p.type[0]];
-  const double weight = (t.mass - sim.gas.density * t.volume) * norm(sim.gravity);
-  auto drag_force = [&](double v) {
-    const Vec3 slip{0, 0, v};  // gas at rest, particle falling: u - v points up
-    double K = 0;
-    DragBatch b;
-    b.count = 1;
-    b.type = &p.type[0];
-    b.orientation = &p.orientation[0];
-    b.slip_velocity = &slip;
-    b.porosity = &porosity;
-    b.drag_coefficient = &K;
-    law.compute(DragContext{&p, sim.gas}, b);
-    return K * v;
-  };
-  double lo = 0, hi = 1;
-  while (drag_force(hi) < weight) hi *= 2;
-  for (int k = 0; k < 200; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (drag_force(mid) < weight ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  const double g = norm(sim.gravity);
+  return ovoid::terminal_speed(law, sim.particles, sim.particles.type[0], sim.particles.orientation[0],
+                               sim.gravity * (1 / g), g, porosity, sim.gas);
 }
 
 }  // namespace ovoid::testing

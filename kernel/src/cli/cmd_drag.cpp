@@ -17,6 +17,7 @@
 #include "ovoid/errors.hpp"
 #include "ovoid/particles.hpp"
 #include "plugins/registry.hpp"
+#include "sim/single_particle.hpp"
 
 namespace ovoid::cli {
 
@@ -107,21 +108,7 @@ bool law_values(const PluginEntry& e, const std::map<std::string, std::string>& 
 double particle_k(DragLaw& law, const ParticleStore& store, double slip_speed, double angle_rad,
                   double porosity, const GasProperties& gas) {
   const Vec3 slip = slip_speed * Vec3{std::cos(angle_rad), std::sin(angle_rad), 0};
-  const Quat q = store.orientation[0];
-  const std::uint32_t type = 0;
-  double k = -1;
-  DragBatch batch;
-  batch.count = 1;
-  batch.type = &type;
-  batch.orientation = &q;
-  batch.slip_velocity = &slip;
-  batch.porosity = &porosity;
-  batch.drag_coefficient = &k;
-  DragContext ctx;
-  ctx.particles = &store;
-  ctx.gas = gas;
-  law.compute(ctx, batch);
-  return k;
+  return single_particle_drag(law, store, 0, store.orientation[0], slip, porosity, gas);
 }
 
 struct Row { double cd, k, slip; };

@@ -8,6 +8,7 @@
 
 #include "ovoid/errors.hpp"
 #include "sim/simulation.hpp"
+#include "sim/single_particle.hpp"
 
 namespace ovoid {
 
@@ -37,36 +38,12 @@ void warn(Simulation& sim, const std::string& message) {
 }  // namespace
 
 double terminal_velocity(const Simulation& sim, DragLaw& law, std::uint32_t t, int axis) {
-  const ParticleType& type = sim.particles.types[t];
   const double g = norm(sim.gravity);
-  const double weight = (type.mass - sim.gas.density * type.volume) * g;
-  if (!(g > 0) || !(weight > 0)) return 0;
+  if (!(g > 0)) return 0;
   const Vec3 down = sim.gravity * (1 / g);
   Vec3 body;
   body[axis] = 1;
-  const Quat q = rotation_onto(body, down);
-  const double porosity = 1;
-  auto drag_force = [&](double v) {
-    const Vec3 slip = -v * down;  // gas at rest, particle falling at v
-    double K = 0;
-    DragBatch b;
-    b.count = 1;
-    b.type = &t;
-    b.orientation = &q;
-    b.slip_velocity = &slip;
-    b.porosity = &porosity;
-    b.drag_coefficient = &K;
-    law.compute(DragContext{&sim.particles, sim.gas}, b);
-    return K * v;
-  };
-  double lo = 0, hi = 1e-3;
-  while (drag_force(hi) < weight && hi < 1e6) hi *= 2;
-  if (!(drag_force(hi) >= weight)) return hi;  // drag law gives (almost) no drag: as fast as can be told
-  for (int k = 0; k < 100 && hi - lo > 1e-12 * hi; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (drag_force(mid) < weight ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return terminal_speed(law, sim.particles, t, rotation_onto(body, down), down, g, 1.0, sim.gas);
 }
 
 void prepare_guards(Simulation& sim) {
