@@ -301,8 +301,8 @@ def main():
                        RHO_CHOC, TABLE3[c][2], col))
     if fl:
         print("### Fluidization runs (reduced counts): ramp up then down\n")
-        print("| run | status, t (s) | packed porosity | U_mf ovoid up ramp (dP = W) | peak dP/W (at U) | plateau dP/W (mean, U > 1.3 U_mf, up ramp) | U_mf Ergun (eps, phi) | U_mf Wen-Yu | wall (s) | phases (s) |")
-        print("|---|---|---|---|---|---|---|---|---|---|")
+        print("| run | status, t (s) | packed porosity | U_mf ovoid up ramp (dP = W) | U_mf ovoid down ramp | peak dP/W (at U) | plateau dP/W (mean, 1.3-2 U_mf, up ramp) | U_mf Ergun (eps, phi) | U_mf Wen-Yu | wall (s) | phases (s) |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|")
         plots_dp, plots_c = [], []
         for name, d, w1, t0, dv, rho, phi, col in fl:
             s, rows = load(d)
@@ -320,15 +320,22 @@ def main():
                 if upr and r["superficial_velocity"] < upr[-1]["superficial_velocity"]:
                     break
                 upr.append(r)
-            peak = max(rows, key=lambda r: r["pressure_drop"])
-            plat = [r["pressure_drop"] / w for r in upr if umf and r["superficial_velocity"] > 1.3 * umf]
+            peak = max((r for r in rows if r["time"] >= t0), key=lambda r: r["pressure_drop"])
+            plat = [r["pressure_drop"] / w for r in upr if umf and 1.3 * umf < r["superficial_velocity"] < 2 * umf]
+            # down ramp: first fall of dP below W at U below 2 U_mf (up)
+            umf_down = None
+            down = [r for r in rows if r["time"] > (upr[-1]["time"] if upr else 1e9)]
+            for r0, r1 in zip(down, down[1:]):
+                if umf and r1["superficial_velocity"] < 2 * umf and r0["pressure_drop"] >= w > r1["pressure_drop"]:
+                    umf_down = r1["superficial_velocity"]
+                    break
             status = f"{s['status']}, {s['time']:.2f}" if s else f"running, {rows[-1]['time']:.2f}"
             phases = ", ".join(f"{k} {v:.0f}" for k, v in s["phases"].items()) if s else "-"
-            print(f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | "
+            print(f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | {fmt(umf_down, '.2f')} | "
                   f"{peak['pressure_drop'] / w:.2f} ({peak['superficial_velocity']:.2f}) | "
                   f"{(sum(plat) / len(plat)) if plat else float('nan'):.3f} | {umf_ergun(dv, rho, eps, phi):.2f} | "
                   f"{umf_wen_yu(dv, rho):.2f} | {s['wall_seconds']:.0f} | {phases} |" if s else
-                  f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | - | - | - | - | - | - |")
+                  f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | - | - | - | - | - | - | - |")
             after = [r for r in rows if r["time"] >= t0]
             plots_dp.append((name, col, [(r["superficial_velocity"], r["pressure_drop"] / w) for r in after], "dot"))
             if name.startswith("case"):
@@ -338,8 +345,8 @@ def main():
         ch = [p for p in plots_dp if p[0].startswith("case")]
         if pl:
             svg_plot(os.path.join(a.figures, "seed-fig2-sweep-dp-u.svg"),
-                     "Fig. 2: plastic, 3,600 particles, 36 x 33 mm, U up and down (ovoid)", "U (m/s)",
-                     "dP / (bed weight / area)", pl, 2.6, 1.5, hline=1.0)
+                     "Fig. 2: plastic, 3,600, 36 x 33 mm, up and down (ovoid); off scale: bed at the lid", "U (m/s)",
+                     "dP / (bed weight / area)", pl, 2.6, 2.0, hline=1.0)
         if ch:
             svg_plot(os.path.join(a.figures, "seed-fig6-dp-u.svg"),
                      "Fig. 6: candies, 2,000 particles, 60 x 50 mm, U up and down (ovoid)", "U (m/s)",
