@@ -99,7 +99,7 @@ def svg_plot(path, title, xlabel, ylabel, series, xmax, ymax, hline=None, w=560,
         o.append(f'<line x1="{X(xv):.1f}" y1="{T+ph}" x2="{X(xv):.1f}" y2="{T+ph+4}" stroke="black"/>')
         o.append(f'<text x="{X(xv):.1f}" y="{T+ph+17}" text-anchor="middle">{xv:g}</text>')
         o.append(f'<line x1="{L-4}" y1="{Y(yv):.1f}" x2="{L}" y2="{Y(yv):.1f}" stroke="black"/>')
-        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{yv:.3g}</text>')
+        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{yv:.4g}</text>')
     o.append(f'<text x="{L+pw/2}" y="{h-10}" text-anchor="middle">{xlabel}</text>')
     o.append(f'<text x="16" y="{T+ph/2}" text-anchor="middle" transform="rotate(-90 16 {T+ph/2})">{ylabel}</text>')
     if hline is not None:
@@ -131,7 +131,7 @@ def svg_bars(path, title, groups, labels, colours, ymax, ylabel, w=560, h=340):
          f'<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="none" stroke="black"/>']
     for i in range(6):
         yv = ymax * i / 5
-        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{yv:.3g}</text>')
+        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{yv:.4g}</text>')
         o.append(f'<line x1="{L}" y1="{Y(yv):.1f}" x2="{L+pw}" y2="{Y(yv):.1f}" stroke="#ddd"/>')
     gw = pw / len(groups)
     bw = gw * 0.8 / len(labels)
@@ -297,7 +297,9 @@ def main():
     for c, col in ((1, "#d62728"), (5, "#1f77b4"), (3, "#2ca02c")):
         d = os.path.join(a.fluid, f"chocolate-case{c}-2000") if a.fluid else None
         if d and os.path.isdir(d):
-            fl.append((f"case {c} {TABLE3[c][0]}", d, vp * (RHO_CHOC - RHO_F) * G / (0.06 * 0.05), 3.0, DV_CHOC,
+            # inlet opens at 1.6 s (case 5) / 2.0 s (case 1) in the single-pour files that ran
+            fl.append((f"case {c} {TABLE3[c][0]}", d, vp * (RHO_CHOC - RHO_F) * G / (0.06 * 0.05),
+                       {5: 1.6, 1: 2.0}.get(c, 3.0), DV_CHOC,
                        RHO_CHOC, TABLE3[c][2], col))
     if fl:
         print("### Fluidization runs (reduced counts): ramp up then down\n")
@@ -307,6 +309,8 @@ def main():
         for name, d, w1, t0, dv, rho, phi, col in fl:
             s, rows = load(d)
             if not rows:
+                continue
+            if not any(r["time"] >= t0 + 0.1 for r in rows):
                 continue
             n = rows[-1]["particles"]
             w = n * w1
@@ -349,8 +353,8 @@ def main():
                      "dP / (bed weight / area)", pl, 2.6, 2.0, hline=1.0)
         if ch:
             svg_plot(os.path.join(a.figures, "seed-fig6-dp-u.svg"),
-                     "Fig. 6: candies, 2,000 particles, 60 x 50 mm, U up and down (ovoid)", "U (m/s)",
-                     "dP / (bed weight / area)", ch, 4.0, 1.5, hline=1.0)
+                     "Fig. 6: candies, 2,000 particles, 60 x 50 mm, up ramp (ovoid)", "U (m/s)",
+                     "dP / (bed weight / area)", ch, 4.0, 2.0, hline=1.0)
         if plots_c:
             cmax = max(max(y for _, y in p[2]) for p in plots_c if p[2])
             svg_plot(os.path.join(a.figures, "seed-fig7-contacts-u.svg"),
