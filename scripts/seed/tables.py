@@ -162,6 +162,7 @@ def main():
     ap.add_argument("--packs", required=True)
     ap.add_argument("--quick", required=True)
     ap.add_argument("--sweep")
+    ap.add_argument("--packs-full", help="folder holding chocolate-case<N>-pack/ runs at 10,000 particles")
     ap.add_argument("--fluid", help="folder holding chocolate-case<N>-2000/ fluidization runs")
     ap.add_argument("--figures", default="docs/figures")
     a = ap.parse_args()
@@ -182,6 +183,18 @@ def main():
     print("| difference | " + " | ".join(
         (f"{packs[c][0]['porosity'] - TABLE3[c][3]:+.3f} ({(packs[c][0]['porosity'] / TABLE3[c][3] - 1) * 100:+.1f} %)"
          if c in packs else "not run") for c in TABLE3) + " |")
+    if a.packs_full:
+        full = {}
+        for c in TABLE3:
+            s, _ = load(os.path.join(a.packs_full, f"chocolate-case{c}-pack"))
+            if s and s["status"] in ("settled", "completed"):
+                full[c] = s
+        print("| bed porosity, ovoid 10,000 (300 x 50 mm) | " + " | ".join(
+            fmt(full[c].get("porosity") if c in full else None, ".3f") for c in TABLE3) + " |")
+        print("| Z, ovoid 10,000 | " + " | ".join(
+            fmt(full[c]["coordination_number"] if c in full else None, ".2f") for c in TABLE3) + " |")
+        print("| 10,000: simulated time (s), wall time (s) | " + " | ".join(
+            (f"{full[c]['time']:.2f}, {full[c]['wall_seconds']:.0f}" if c in full else "not run") for c in TABLE3) + " |")
     print("| contact number, paper (10,000 particles) | " + " | ".join(f"{TABLE3[c][4]}" for c in TABLE3) + " |")
     print("| paper / 10,000 (contacts per particle) | " + " | ".join(f"{TABLE3[c][4] / 1e4:.2f}" for c in TABLE3) + " |")
     print("| ovoid coordination number Z = 2 pairs / N | " + " | ".join(
