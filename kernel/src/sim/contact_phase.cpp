@@ -171,11 +171,16 @@ void ContactPhase::detect(std::size_t n, Batch& all, ContactStats& stats, RangeF
 
 void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
   const std::size_t n = p.size();
-  // Shape matrices once per particle and step, not once per pair.
-  prepared_.resize(n);
-  #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
+  // Shape matrices once per particle and step, not once per pair (a scene of
+  // spheres needs none).
+  bool ellipsoids = false;
+  for (const auto& t : p.types) ellipsoids = ellipsoids || !t.is_sphere;
+  prepared_.resize(ellipsoids ? n : 0);
+  if (ellipsoids) {
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
+  }
   detect(n, pair_batch_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
     pair_range(p, nl, b, e, batch, st);
   });
