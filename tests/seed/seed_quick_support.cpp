@@ -62,8 +62,8 @@ Series read_series(const std::string& path) {
 }
 }  // namespace
 
-Run run_quick(const std::string& stem) {
-  Run r;
+QuickRun run_quick(const std::string& stem) {
+  QuickRun r;
   r.dir = temp_dir("seed-" + stem);
   const auto res = run_ovoid({"run", source_dir() + "/sims/quick/" + stem + ".ini", "--out", r.dir, "--force",
                               "--threads", "1", "--quiet"});

@@ -17,7 +17,7 @@ struct Series {
   std::size_t nearest(const std::string& name, double value, double t0, double t1) const;
 };
 
-struct Run {
+struct QuickRun {
   int status = -1;
   std::string dir, err;
   Series series;
@@ -25,7 +25,7 @@ struct Run {
 };
 
 // Runs sims/quick/<stem>.ini (one thread) into a fresh temporary folder.
-Run run_quick(const std::string& stem);
+QuickRun run_quick(const std::string& stem);
 
 // The axis_a point data (3 per particle) of an ascii .vtp file.
 std::vector<double> vtp_axis_a(const std::string& path);

@@ -31,20 +31,20 @@ constexpr double kPi = 3.14159265358979323846;
 const double kWeightPerArea =
     300 * (kPi / 6 * 8.634e-3 * 8.634e-3 * 8.634e-3) * (1439 - 1.2) * 9.81 / (0.06 * 0.05);
 
-const Run& quick(const std::string& shape) {
-  static std::map<std::string, Run> runs;
+const QuickRun& quick(const std::string& shape) {
+  static std::map<std::string, QuickRun> runs;
   auto it = runs.find(shape);
   if (it == runs.end()) it = runs.emplace(shape, run_quick("seed-chocolate-" + shape)).first;
   return it->second;
 }
 
-double packed_porosity(const Run& r) { return r.series.at(r.series.nearest("time", 0.69, 0.6, 0.7), "porosity"); }
+double packed_porosity(const QuickRun& r) { return r.series.at(r.series.nearest("time", 0.69, 0.6, 0.7), "porosity"); }
 
-double dp_at(const Run& r, double u) {
+double dp_at(const QuickRun& r, double u) {
   return r.series.at(r.series.nearest("superficial_velocity", u, 0.7, 1.25), "pressure_drop");
 }
 
-double mean_abs_az(const Run& r) {
+double mean_abs_az(const QuickRun& r) {
   const auto a = vtp_axis_a(r.dir + "/particles_000018939.vtp");
   double s = 0;
   for (std::size_t i = 2; i < a.size(); i += 3) s += std::fabs(a[i]);
@@ -52,7 +52,7 @@ double mean_abs_az(const Run& r) {
 }
 
 void check_bed(const std::string& shape) {
-  const Run& r = quick(shape);
+  const QuickRun& r = quick(shape);
   ASSERT_EQ(r.status, 0) << r.err;
   const double eps = packed_porosity(r);
   ::testing::Test::RecordProperty("packed_porosity", std::to_string(eps));
@@ -91,9 +91,9 @@ TEST(SeedQuickChocolate, SphereCase3) { check_bed("sphere"); }
 TEST(SeedQuickChocolate, OblateCase5) { check_bed("oblate"); }
 
 TEST(SeedQuickChocolate, SpheresPackLoosestAndResistLeast) {
-  const Run& p = quick("prolate");
-  const Run& s = quick("sphere");
-  const Run& o = quick("oblate");
+  const QuickRun& p = quick("prolate");
+  const QuickRun& s = quick("sphere");
+  const QuickRun& o = quick("oblate");
   ASSERT_TRUE(p.status == 0 && s.status == 0 && o.status == 0);
   EXPECT_GT(packed_porosity(s), packed_porosity(p)) << "Table 3: spheres 0.396, prolate 0.354";
   EXPECT_GT(packed_porosity(s), packed_porosity(o)) << "Table 3: spheres 0.396, oblate 0.360";

@@ -24,15 +24,15 @@ constexpr double kPi = 3.14159265358979323846;
 const double kWeightPerArea =
     300 * (4.0 / 3.0 * kPi * 0.841e-3 * 2.75e-3 * 2.75e-3) * (950 - 1.2) * 9.81 / (0.03 * 0.033);
 
-const Run& quick(const std::string& stem) {
-  static std::map<std::string, Run> runs;
+const QuickRun& quick(const std::string& stem) {
+  static std::map<std::string, QuickRun> runs;
   auto it = runs.find(stem);
   if (it == runs.end()) it = runs.emplace(stem, run_quick(stem)).first;
   return it->second;
 }
 
 void check_bed(const std::string& stem) {
-  const Run& r = quick(stem);
+  const QuickRun& r = quick(stem);
   ASSERT_EQ(r.status, 0) << r.err;
   const Series& s = r.series;
   // packed bed: last row before the inlet opens (0.2 s)
