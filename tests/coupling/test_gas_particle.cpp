@@ -167,3 +167,78 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
   EXPECT_GT(sim->monitors.find("bed_height")->value, packed_height) << "the bed must have expanded";
   EXPECT_GT(sim->monitors.find("rms_speed")->value, 0.02) << "the particles must be moving";
 }
+
+namespace {
+// A settled bed of 150 glass beads, then 150 more released at rest above it
+// while gas flows at U = 0.2 m/s (below minimum fluidization).
+std::string batched_pour(const std::string& fluid) {
+  return R"([run]
+dt = 4e-5
+end_time = 1
+seed = 5
+[domain]
+lo = 0,0,0
+hi = 0.015,0.015,0.12
+[type.glass]
+semi_axes = 0.0015,0.0015,0.0015
+density = 2500
+restitution = 0.3
+[insert.first]
+type = glass
+count = 150
+region_lo = 0,0,0
+region_hi = 0.015,0.015,0.05
+[insert.second]
+type = glass
+count = 150
+region_lo = 0,0,0.06
+region_hi = 0.015,0.015,0.11
+velocity = 0,0,0
+velocity_spread = 0
+time = 0.3
+[contact]
+model = hertz-mindlin
+[fluid]
+coupling_interval = 5
+superficial_velocity = 0.2
+)" + fluid + R"(
+[drag]
+model = ergun
+)";
+}
+
+// Gas volume flux eps u_z through layer k, mean over the layer (m/s).
+double layer_flux(const CellStore& c, int k) {
+  double q = 0;
+  for (int j = 0; j < c.ny; ++j)
+    for (int i = 0; i < c.nx; ++i) {
+      const std::size_t P = c.index(i, j, k);
+      q += c.porosity[P] * c.gas_velocity[P].z;
+    }
+  return q / (c.nx * c.ny);
+}
+}  // namespace
+
+// Particles inserted mid-run appear without displacing gas. Reference:
+// continuity with the solid at rest, so the gas volume flux through every
+// layer above the new particles stays the inlet's U = 0.2 m/s; tolerance
+// 0.02 m/s (the released beads start to fall, which pushes a little gas up).
+// Were the insertion taken as solid flowing in within one fluid step
+// (3.2 mm^3 x 150 in 2e-4 s), the layers above would carry several m/s.
+TEST(Insertion, NewParticlesDisplaceNoGas) {
+  const char* fluids[] = {"model = plug-flow\ncells_z = 24\n",
+                          "model = fvm\ncells = 1,1,24\nviscosity_model = k-epsilon\n"};
+  for (const char* fluid : fluids) {
+    auto sim = ovoid::testing::build_scene(batched_pour(fluid));
+    ovoid::testing::run_until(*sim, 0.3 + 12 * sim->dt);  // two fluid steps after the second batch
+    ASSERT_EQ(sim->particles.size(), 300u) << fluid;
+    const CellStore& c = *sim->cells;
+    for (int k = c.nz - 2; k < c.nz; ++k) EXPECT_NEAR(layer_flux(c, k), 0.2, 0.02) << fluid << " layer " << k;
+    ovoid::testing::run_until(*sim, 0.6);  // the second batch lands and settles, gas on throughout
+    sim->compute_monitors();
+    const Figure* mb = sim->monitors.find("mass_balance_error");
+    ASSERT_NE(mb, nullptr) << fluid;
+    EXPECT_LT(mb->value, 1e-3) << fluid;
+    for (int k = c.nz - 2; k < c.nz; ++k) EXPECT_NEAR(layer_flux(c, k), 0.2, 0.02) << fluid << " layer " << k;
+  }
+}

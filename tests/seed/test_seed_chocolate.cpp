@@ -80,8 +80,12 @@ void check_bed(const std::string& shape) {
   } else {
     EXPECT_GT(peak / kWeightPerArea, 0.9);
     EXPECT_LT(peak / kWeightPerArea, 1.4);
-    if (shape == "prolate") EXPECT_LT(az, 0.45) << "prolate axis a should lie down (Figure 5a)";
-    if (shape == "oblate") EXPECT_GT(az, 0.55) << "oblate axis a should stand up (Figure 5c)";
+    if (shape == "prolate") {
+      EXPECT_LT(az, 0.45) << "prolate axis a should lie down (Figure 5a)";
+    }
+    if (shape == "oblate") {
+      EXPECT_GT(az, 0.55) << "oblate axis a should stand up (Figure 5c)";
+    }
   }
 }
 }  // namespace

@@ -32,6 +32,12 @@ class FluidSolver : public Plugin {
   // drag_solid_momentum, writing gas_velocity, pressure, pressure_gradient.
   // Throws ovoid::RunError (see ovoid/errors.hpp) if it cannot converge.
   virtual void advance(const FluidContext& ctx, CellStore& cells, double dt) = 0;
+  // Particles were inserted (or removed) since the last advance(): the
+  // porosity now in `cells` changed without any solid moving, so it displaces
+  // no gas. A solver that keeps the previous porosity for d(eps)/dt takes this
+  // one as the previous level too, keeping the gas volume flux (superficial
+  // velocity) as it was. Called after the couple phase, before advance().
+  virtual void reset_porosity_history(const CellStore& cells) { (void)cells; }
   // Monitors for the time series: pressure_drop (Pa), superficial_velocity (m/s), ...
   virtual void monitors(const CellStore& cells, Figures& out) const = 0;
 };

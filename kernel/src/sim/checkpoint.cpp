@@ -12,7 +12,8 @@ namespace ovoid {
 
 namespace {
 const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
-const std::uint32_t kFormat = 2;  // 2: time averages of the monitors
+const std::uint32_t kFormat = 3;  // 2: time averages of the monitors; 3: insertion pending for the gas
+const std::uint32_t kOldestFormat = 2;
 
 void put_types(std::ostream& out, const ParticleStore& p) {
   io::put(out, static_cast<std::uint64_t>(p.types.size()));
@@ -78,6 +79,7 @@ void Simulation::save(std::ostream& out) const {
   std::vector<std::uint8_t> done;
   for (const auto& ins : insertions) done.push_back(ins.done);
   io::put(out, done);
+  io::put(out, static_cast<std::uint8_t>(porosity_history_stale_));
   particles.save(out);
   neighbours.save(out);
   contact_phase_.save(out);
@@ -103,9 +105,9 @@ void Simulation::restore(std::istream& in) {
   if (!in || !std::equal(magic, magic + 8, kMagic)) throw InputError("not an ovoid checkpoint (bad header)");
   std::uint32_t format = 0;
   io::get(in, format);
-  if (format != kFormat)
-    throw InputError("checkpoint format " + std::to_string(format) + " is not this ovoid's (" +
-                     std::to_string(kFormat) + ")");
+  if (format < kOldestFormat || format > kFormat)
+    throw InputError("checkpoint format " + std::to_string(format) + " is not one this ovoid reads (" +
+                     std::to_string(kOldestFormat) + " to " + std::to_string(kFormat) + ")");
   check_types(in, particles);
   if (fluid && cells) {  // let the solver size its internals, then overwrite them
     FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
@@ -124,6 +126,9 @@ void Simulation::restore(std::istream& in) {
   io::get(in, done);
   if (done.size() != insertions.size()) throw InputError("checkpoint insertions differ from the run file's");
   for (std::size_t k = 0; k < done.size(); ++k) insertions[k].done = done[k];
+  std::uint8_t stale = 0;
+  if (format >= 3) io::get(in, stale);
+  porosity_history_stale_ = stale != 0;
   particles.load(in);
   neighbours.load(in);
   contact_phase_.load(in);

@@ -87,6 +87,7 @@ void Simulation::insert_due() {
       particles.add(ins.type, x, q, v);
       ++placed;
     }
+    porosity_history_stale_ = porosity_history_stale_ || placed > 0;
   }
 }
 
@@ -97,6 +98,8 @@ void Simulation::couple_and_solve() {
   timed(ph_couple_, [&] {
     try {
       coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats);
+      if (porosity_history_stale_) fluid->reset_porosity_history(*cells);
+      porosity_history_stale_ = false;
     } catch (const RunError& e) {
       throw RunError(fluid_failure_message(*this, "couple", e.what()));
     }

@@ -147,6 +147,9 @@ class Simulation : public StateSource {
               ph_fluid_forces_ = 0, ph_output_ = 0;
   bool has_fluid_phase_ = false;
   bool restored_ = false;
+  // Particles were inserted since the last couple phase: their porosity
+  // appeared without displacing gas (FluidSolver::reset_porosity_history).
+  bool porosity_history_stale_ = false;
   friend struct SceneBuilder;
 };
 

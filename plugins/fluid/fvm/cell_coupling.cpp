@@ -16,22 +16,32 @@ Ijk above(Ijk c, int d) {
 }
 }  // namespace
 
+double face_porosity(const CellStore& cells, const FaceField& F, std::size_t f) {
+  double eps = 0;
+  int count = 0;
+  for (std::ptrdiff_t c : {F.low_cell[f], F.up_cell[f]})
+    if (c >= 0) {
+      eps += cells.porosity[static_cast<std::size_t>(c)];
+      ++count;
+    }
+  return eps / count;
+}
+
 void load_faces(const CellStore& cells, double density, Vec3 gravity,
                 std::array<FaceField, 3>& faces) {
   for (int d = 0; d < 3; ++d) {
     FaceField& F = faces[d];
     for (std::size_t f = 0; f < F.u.size(); ++f) {
-      double eps = 0, beta_per_eps = 0, s = 0;
+      double beta_per_eps = 0, s = 0;
       int count = 0;
       for (std::ptrdiff_t c : {F.low_cell[f], F.up_cell[f]}) {
         if (c < 0) continue;
         const auto i = static_cast<std::size_t>(c);
-        eps += cells.porosity[i];
         beta_per_eps += cells.drag_beta[i] / cells.porosity[i];
         s += cells.drag_solid_momentum[i][d];
         ++count;
       }
-      F.eps[f] = eps / count;
+      F.eps[f] = face_porosity(cells, F, f);
       F.beta[f] = F.eps[f] * beta_per_eps / count;
       F.source[f] = s / count + density * F.eps[f] * gravity[d];
     }

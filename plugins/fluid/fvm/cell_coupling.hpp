@@ -20,6 +20,8 @@ namespace ovoid::fluid {
 // cells (sum of (beta_P u_P - S_P) dV): no momentum is lost between phases.
 void load_faces(const CellStore& cells, double density, Vec3 gravity,
                 std::array<FaceField, 3>& faces);
+// The face porosity load_faces() gives face f of F.
+double face_porosity(const CellStore& cells, const FaceField& F, std::size_t f);
 // Inlet faces carry the interstitial velocity U / eps_face (superficial U).
 void set_inlet(const MacGrid& g, double superficial_velocity, FaceField& w);
 // Net volumetric outflow plus (eps^{n+1} - eps^n) V / dt per cell (m^3/s);

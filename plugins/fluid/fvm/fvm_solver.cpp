@@ -138,6 +138,20 @@ void FvmSolver::start_from_plug_flow(const FluidContext& ctx, const CellStore& c
   }
 }
 
+// Inserted particles displace no gas: the new porosity becomes the old level
+// too, and every face keeps its volume flux eps u, so the field that satisfied
+// continuity before still does and no d(eps)/dt source appears.
+void FvmSolver::reset_porosity_history(const CellStore& cells) {
+  if (history_unset_) return;  // the first advance() starts from plug flow through the bed as it is
+  for (auto& F : faces_)
+    for (std::size_t f = 0; f < F.u.size(); ++f) {
+      const double eps = face_porosity(cells, F, f);
+      F.u[f] *= F.eps_old[f] / eps;
+      F.eps_old[f] = eps;
+    }
+  eps_old_ = cells.porosity;
+}
+
 void FvmSolver::update_viscosity(const CellStore& cells, double mu) {
   for (std::size_t P = 0; P < eps_mu_.size(); ++P) {
     const double mu_t = turbulence_ ? turbulence_->turbulent_viscosity()[P] : 0.0;

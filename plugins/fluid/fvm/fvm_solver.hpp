@@ -28,6 +28,7 @@ class FvmSolver : public FluidSolver {
   GridRequest grid() const override { return request_; }
   void initialise(const FluidContext& ctx, CellStore& cells) override;
   void advance(const FluidContext& ctx, CellStore& cells, double dt) override;
+  void reset_porosity_history(const CellStore& cells) override;
   void monitors(const CellStore& cells, Figures& out) const override;
   void report(Figures& out) const override;
   void save_state(std::ostream& out) const override;

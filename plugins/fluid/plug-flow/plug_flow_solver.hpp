@@ -24,6 +24,9 @@ class PlugFlow : public FluidSolver {
   GridRequest grid() const override { return {1, 1, cells_z_}; }
   void initialise(const FluidContext& ctx, CellStore& cells) override;
   void advance(const FluidContext& ctx, CellStore& cells, double dt) override;
+  // Inserted particles displace no gas: the layer fluxes stay, the new
+  // porosity becomes the old one.
+  void reset_porosity_history(const CellStore& cells) override { porosity_old_ = cells.porosity; }
   void monitors(const CellStore& cells, Figures& out) const override;
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
