@@ -141,8 +141,11 @@ TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
 
 // Periodic sides: no wall friction to carry part of the bed (Janssen) and no
 // slug jammed against a lid, as happens in a column five particles wide.
-// Reference: a fluidized bed carries its weight less buoyancy,
-// dP = N m g (1 - rho_f / rho_p) / A; tolerance 3 % on the time average.
+// Reference: the gas carries the bed's weight less buoyancy,
+// W = N m g (1 - rho_f / rho_p), so over a window T the impulse balance is
+// mean(dP) A = W + (change of the bed's vertical momentum) / T; tolerance 3 %.
+// (Without the momentum term a 0.2 s window of this slugging bed is off by up
+// to 8 %, and which way depends on round-off.)
 TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
   auto sim = ovoid::testing::build_scene(bed("model = plug-flow\ncells_z = 24\n", "gidaspow", "0.5:0, 0.6:2.2",
                                                  "periodic = x,y\n"));
@@ -150,9 +153,16 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
   sim->compute_monitors();
   const double packed_height = sim->monitors.find("bed_height")->value;
   ovoid::testing::run_until(*sim, 0.8);
+  const ParticleType& t = sim->particles.types[0];
+  auto momentum_z = [&] {
+    double pz = 0;
+    for (std::size_t i = 0; i < sim->particles.size(); ++i) pz += t.mass * sim->particles.velocity[i].z;
+    return pz;
+  };
+  const double t0 = sim->time, pz0 = momentum_z();
   double sum = 0;
   int n = 0;
-  while (sim->time < 1.0) {
+  while (sim->time < 1.4) {
     sim->advance();
     if (sim->step % 25 == 0) {
       sim->compute_monitors();
@@ -160,9 +170,10 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
       ++n;
     }
   }
-  const ParticleType& t = sim->particles.types[0];
-  const double weight = 300 * t.mass * 9.81 * (1 - sim->gas.density / t.density) / (0.015 * 0.015);
-  EXPECT_NEAR(sum / n / weight, 1, 0.03);
+  const double area = 0.015 * 0.015;
+  const double weight = 300 * t.mass * 9.81 * (1 - sim->gas.density / t.density) / area;
+  const double momentum_rate = (momentum_z() - pz0) / (sim->time - t0) / area;  // Pa
+  EXPECT_NEAR((sum / n - momentum_rate) / weight, 1, 0.03);
   sim->compute_monitors();
   EXPECT_GT(sim->monitors.find("bed_height")->value, packed_height) << "the bed must have expanded";
   EXPECT_GT(sim->monitors.find("rms_speed")->value, 0.02) << "the particles must be moving";

@@ -51,8 +51,8 @@ constexpr Quat operator*(Quat p, Quat q) {
 }
 constexpr Quat conjugate(Quat q) { return {q.w, -q.x, -q.y, -q.z}; }
 inline Quat normalized(Quat q) {
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  return {q.w / n, q.x / n, q.y / n, q.z / n};
+  const double inv = 1.0 / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
 }
 // Rotation by angle (rad) about a unit axis.
 inline Quat axis_angle(Vec3 unit_axis, double angle) {

@@ -29,16 +29,10 @@ void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t wh
   history.insert(history.end(), hist, hist + width);
 }
 
-void ContactPhase::Batch::append(const Batch& o) {
-  i.insert(i.end(), o.i.begin(), o.i.end());
-  j.insert(j.end(), o.j.begin(), o.j.end());
-  slot.insert(slot.end(), o.slot.begin(), o.slot.end());
-  normal.insert(normal.end(), o.normal.begin(), o.normal.end());
-  point.insert(point.end(), o.point.begin(), o.point.end());
-  shift.insert(shift.end(), o.shift.begin(), o.shift.end());
-  overlap.insert(overlap.end(), o.overlap.begin(), o.overlap.end());
-  r_star.insert(r_star.end(), o.r_star.begin(), o.r_star.end());
-  history.insert(history.end(), o.history.begin(), o.history.end());
+std::size_t ContactPhase::Batches::count() const {
+  std::size_t n = 0;
+  for (int t = 0; t < used; ++t) n += part[static_cast<std::size_t>(t)].i.size();
+  return n;
 }
 
 ContactBatch ContactPhase::Batch::view(bool is_wall) {
@@ -147,25 +141,41 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
 }
 
 template <class RangeFn>
-void ContactPhase::detect(std::size_t n, Batch& all, ContactStats& stats, RangeFn&& range) {
+void ContactPhase::detect(std::size_t n, const std::uint32_t* work_prefix, Batches& out, ContactStats& stats,
+                          RangeFn&& range) {
   // Each thread detects over its own contiguous range of particles into its
-  // own batch; batches are joined in thread order, so the contact order (and
-  // the result) is the same for a given thread count.
+  // own batch; the batches go to the model in thread order, so the contact
+  // order (and the result) does not depend on where the ranges are cut. They
+  // are cut at equal shares of work_prefix (the neighbour list's first[]: a
+  // half list by index gives low indices most of the pairs), or of particles
+  // if null.
   const int threads = omp_get_max_threads();
-  if (static_cast<int>(per_thread_.size()) < threads) per_thread_.resize(threads);
-  std::vector<ContactStats> part(threads);
+  if (static_cast<int>(out.part.size()) < threads) out.part.resize(static_cast<std::size_t>(threads));
+  std::vector<ContactStats> part(static_cast<std::size_t>(threads));
+  int used = 1;
   #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    per_thread_[t].clear();
-    range(n * t / nt, n * (t + 1) / nt, per_thread_[t], part[t]);
+    if (t == 0) used = nt;  // the runtime may give fewer threads than asked
+    Batch& mine = out.part[static_cast<std::size_t>(t)];
+    mine.clear();
+    ContactStats local;  // on this thread's stack: part[] share cache lines
+    auto cut = [&](int k) -> std::size_t {
+      if (k == nt) return n;
+      if (!work_prefix) return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(nt);
+      const std::uint64_t share = static_cast<std::uint64_t>(work_prefix[n]) * static_cast<std::uint64_t>(k) /
+                                  static_cast<std::uint64_t>(nt);
+      return static_cast<std::size_t>(std::lower_bound(work_prefix, work_prefix + n, share) - work_prefix);
+    };
+    range(cut(t), cut(t + 1), mine, local);
+    part[static_cast<std::size_t>(t)] = local;
   }
-  all.clear();
-  for (int t = 0; t < threads; ++t) {
-    all.append(per_thread_[t]);
-    stats.detection_failures += part[t].detection_failures;
-    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, part[t].max_overlap_ratio);
-    stats.max_overlap = std::max(stats.max_overlap, part[t].max_overlap);
+  out.used = used;
+  for (int t = 0; t < used; ++t) {
+    const ContactStats& st = part[static_cast<std::size_t>(t)];
+    stats.detection_failures += st.detection_failures;
+    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, st.max_overlap_ratio);
+    stats.max_overlap = std::max(stats.max_overlap, st.max_overlap);
   }
 }
 
@@ -181,7 +191,7 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stat
     for (std::size_t i = 0; i < n; ++i)
       if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
   }
-  detect(n, pair_batch_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
+  detect(n, nl.first.data(), pair_batches_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
     pair_range(p, nl, b, e, batch, st);
   });
 }
@@ -191,7 +201,7 @@ void ContactPhase::walls(ParticleStore& p, const Box& box, ContactStats& stats) 
   // New particles come last: resizing keeps every existing wall contact's history.
   wall_history.resize(n * nwalls_ * width_, 0.0);
   wall_active.resize(n * nwalls_, 0);
-  detect(n, wall_batch_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
+  detect(n, nullptr, wall_batches_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
     wall_range(p, box, b, e, batch, st);
   });
 }
@@ -255,17 +265,22 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, doub
   walls(p, box, stats);
   ContactContext ctx{&p, dt};
   for (bool is_wall : {false, true}) {
-    Batch& b = is_wall ? wall_batch_ : pair_batch_;
-    if (b.i.empty()) continue;
-    model_->compute(ctx, b.view(is_wall));
-    // history back to its home (pair list or wall table)
-    double* home = is_wall ? wall_history.data() : nl.history.data();
-    for (std::size_t c = 0; c < b.i.size(); ++c)
-      std::copy_n(b.history.data() + c * width_, width_, home + static_cast<std::size_t>(b.slot[c]) * width_);
-    scatter(p, b, is_wall);
+    Batches& all = is_wall ? wall_batches_ : pair_batches_;
+    double* home = is_wall ? wall_history.data() : nl.history.data();  // where history lives between steps
+    for (int t = 0; t < all.used; ++t) {
+      Batch& b = all.part[static_cast<std::size_t>(t)];
+      if (!b.i.empty()) model_->compute(ctx, b.view(is_wall));
+    }
+    #pragma omp parallel for schedule(static, 1)
+    for (int t = 0; t < all.used; ++t) {  // distinct slots: no two parts write the same
+      const Batch& b = all.part[static_cast<std::size_t>(t)];
+      for (std::size_t c = 0; c < b.i.size(); ++c)
+        std::copy_n(b.history.data() + c * width_, width_, home + static_cast<std::size_t>(b.slot[c]) * width_);
+    }
+    for (int t = 0; t < all.used; ++t) scatter(p, all.part[static_cast<std::size_t>(t)], is_wall);
   }
-  stats.pair_contacts = pair_batch_.i.size();
-  stats.wall_contacts = wall_batch_.i.size();
+  stats.pair_contacts = pair_batches_.count();
+  stats.wall_contacts = wall_batches_.count();
 }
 
 }  // namespace ovoid

@@ -42,8 +42,14 @@ class ContactPhase {
     void clear();
     void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
              const double* hist, Vec3 shift_b = {});
-    void append(const Batch& other);
     ContactBatch view(bool is_wall);
+  };
+  // One batch per thread's range of particles, in particle order: handed to
+  // the model one after the other, never copied into one.
+  struct Batches {
+    std::vector<Batch> part;
+    int used = 0;  // parts filled this step
+    std::size_t count() const;
   };
   void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Batch& b,
                   ContactStats& stats);
@@ -53,13 +59,12 @@ class ContactPhase {
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Batch& b,
                   ContactStats& stats);
   template <class RangeFn>
-  void detect(std::size_t n, Batch& all, ContactStats& stats, RangeFn&& range);
+  void detect(std::size_t n, const std::uint32_t* work_prefix, Batches& out, ContactStats& stats, RangeFn&& range);
   void scatter(ParticleStore& p, const Batch& b, bool is_wall);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
-  Batch pair_batch_, wall_batch_;
-  std::vector<Batch> per_thread_;
+  Batches pair_batches_, wall_batches_;
   std::vector<double> travel_;  // path of each particle's surface since the start, m
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };

@@ -20,15 +20,26 @@ void half_angle(double x, double& c, double& s) {
   }
 }
 
-void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, int k, double dt) {
+// q <- q (c, s e_k), written out per axis: the generic product would spend
+// twelve of its sixteen multiplications on zeros.
+template <int k>
+Quat turn_about(Quat q, double c, double s) {
+  if constexpr (k == 0)
+    return {c * q.w - s * q.x, c * q.x + s * q.w, c * q.y + s * q.z, c * q.z - s * q.y};
+  else if constexpr (k == 1)
+    return {c * q.w - s * q.y, c * q.x - s * q.z, c * q.y + s * q.w, c * q.z + s * q.x};
+  else
+    return {c * q.w - s * q.z, c * q.x + s * q.y, c * q.y - s * q.x, c * q.z + s * q.w};
+}
+
+template <int k>
+void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, double dt) {
+  constexpr int a = (k + 1) % 3, b = (k + 2) % 3;
   const double theta = dt * L[k] / inertia[k];
   double c, s;
   half_angle(0.5 * theta, c, s);
-  Quat r{c, 0, 0, 0};
-  if (k == 0) r.x = s; else if (k == 1) r.y = s; else r.z = s;
-  q = q * r;
+  q = turn_about<k>(q, c, s);
   const double ct = 1 - 2 * s * s, st = 2 * s * c;  // double-angle: no second sincos
-  const int a = (k + 1) % 3, b = (k + 2) % 3;
   const double La = L[a], Lb = L[b];
   L[a] = ct * La + st * Lb;
   L[b] = -st * La + ct * Lb;
@@ -42,11 +53,11 @@ Quat small_rotation(Vec3 axis, double angle) {
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
-  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
-  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
-  rotate_about_body_axis(q, L, inertia, 2, dt);
-  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
-  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
+  rotate_about_body_axis<0>(q, L, inertia, 0.5 * dt);
+  rotate_about_body_axis<1>(q, L, inertia, 0.5 * dt);
+  rotate_about_body_axis<2>(q, L, inertia, dt);
+  rotate_about_body_axis<1>(q, L, inertia, 0.5 * dt);
+  rotate_about_body_axis<0>(q, L, inertia, 0.5 * dt);
   q = normalized(q);
 }
 
@@ -67,12 +78,11 @@ void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
       p.angular_velocity[i] += (h / t.inertia.x) * p.torque[i];
       continue;
     }
-    // Angular: dL/dt = T in the world frame; omega = R I^-1 R^T L.
+    // Angular: dL/dt = T in the world frame, omega = R I^-1 R^T L, so at
+    // fixed orientation omega gains h R I^-1 R^T T.
     const Quat q = p.orientation[i];
-    Vec3 Lb = rotate_inverse(q, p.angular_velocity[i]);
-    Lb = {Lb.x * t.inertia.x, Lb.y * t.inertia.y, Lb.z * t.inertia.z};
-    Lb += h * rotate_inverse(q, p.torque[i]);
-    p.angular_velocity[i] = rotate(q, Vec3{Lb.x / t.inertia.x, Lb.y / t.inertia.y, Lb.z / t.inertia.z});
+    const Vec3 Tb = rotate_inverse(q, p.torque[i]);
+    p.angular_velocity[i] += h * rotate(q, Vec3{Tb.x / t.inertia.x, Tb.y / t.inertia.y, Tb.z / t.inertia.z});
   }
 }
 

@@ -75,7 +75,7 @@ inline void store_history(double* history, Vec3 d) {
 // returned too.
 inline bool cap_length(Vec3& d, double max_length, Vec3& direction, double& length) {
   length = norm(d);
-  direction = length > 0 ? d / length : Vec3{};
+  direction = length > 0 ? (1.0 / length) * d : Vec3{};
   if (length < max_length) return false;
   length = max_length;
   d = max_length * direction;
@@ -117,7 +117,7 @@ void compute_batch(const ContactContext& ctx, const ContactBatch& b, const Table
                    int history_width, const Law& law) {
   const ParticleStore& p = *ctx.particles;
   const long n = static_cast<long>(b.count);
-#pragma omp parallel for schedule(static) if (n > 2048)
+#pragma omp parallel for schedule(static) if (n > 512)
   for (long kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     const ContactKinematics kin = kinematics(p, b, k);

@@ -17,14 +17,28 @@ struct HertzPair {
   double normal_damping = 0;      // c_n, -
   double tangential_damping = 0;  // c_t, -
   double slip_ratio = 0;          // delta_t,max / delta_n = mu_s E*/(4 G*), -
+  // The damping coefficients of Table 1 over their contact-dependent roots,
+  // made once per type pair (below): eta_n = normal_damping_scale sqrt(a),
+  // eta_t = tangential_damping_scale sqrt(a sqrt(1 - delta_t/delta_t,max)),
+  // a = sqrt(R* delta_n); kg/(s m^(1/2)).
+  double normal_damping_scale = 0;
+  double tangential_damping_scale = 0;
 };
 
+// Table 1: eta_n = c_n (8 m_ij E* a)^(1/2) and
+// eta_t = c_t (6 mu_s m_ij F_cn (1 - delta_t/delta_t,max)^(1/2) / delta_t,max)^(1/2)
+// with F_cn = 4/3 E* a delta_n and delta_t,max = slip_ratio delta_n, so
+// eta_t = c_t (8 mu_s m_ij E* / slip_ratio)^(1/2) (a (1 - delta_t/delta_t,max)^(1/2))^(1/2).
 inline HertzPair make_pair(const PairBase& base, double normal_damping, double tangential_damping) {
   HertzPair p;
   p.base = base;
   p.normal_damping = normal_damping;
   p.tangential_damping = tangential_damping;
   p.slip_ratio = base.friction * base.modulus_ratio;
+  const double m_e = base.effective_mass * base.effective_modulus;
+  p.normal_damping_scale = normal_damping * std::sqrt(8 * m_e);
+  p.tangential_damping_scale =
+      p.slip_ratio > 0 ? tangential_damping * std::sqrt(8 * base.friction * m_e / p.slip_ratio) : 0.0;
   return p;
 }
 
@@ -33,7 +47,7 @@ inline HertzPair make_pair(const PairBase& base, double normal_damping, double t
 // is then held at delta_t,max so the stored displacement cannot grow). The
 // whole tangential force never exceeds mu_s |F_cn|.
 inline Vec3 tangential_force(const HertzPair& c, const ContactKinematics& k, double f_cn,
-                             double* history, double dt) {
+                             double contact_radius, double* history, double dt) {
   const double max_displacement = c.slip_ratio * k.overlap;  // delta_t,max, m
   if (!(max_displacement > 0)) {  // frictionless: no spring to keep
     store_history(history, Vec3{});
@@ -49,9 +63,7 @@ inline Vec3 tangential_force(const HertzPair& c, const ContactKinematics& k, dou
   const double s = 1 - length / max_displacement;  // 1 - delta_t/delta_t,max in (0, 1]
   const double root = std::sqrt(s);
   const double elastic = coulomb * (1 - s * root);
-  const double eta_t = c.tangential_damping *
-                       std::sqrt(6 * c.base.friction * c.base.effective_mass * f_cn * root /
-                                 max_displacement);
+  const double eta_t = c.tangential_damping_scale * std::sqrt(contact_radius * root);
   return cap_force((-elastic) * dir - eta_t * k.slip, coulomb);
 }
 
@@ -63,10 +75,10 @@ inline ContactForce force(const HertzPair& c, const ContactKinematics& k, double
   const double e_star = c.base.effective_modulus;
   const double f_cn = 4.0 / 3.0 * e_star * contact_radius * k.overlap;
   // Seed: c_n (8 m_ij E* sqrt(R* delta_n))^{1/2}, a damping coefficient in kg/s.
-  const double eta_n = c.normal_damping * std::sqrt(8 * c.base.effective_mass * e_star * contact_radius);
+  const double eta_n = c.normal_damping_scale * std::sqrt(contact_radius);
   const double f_n = f_cn + eta_n * k.approach;  // > 0 pushes i away from j
   ContactForce out;
-  out.on_i = (-f_n) * k.normal + tangential_force(c, k, f_cn, history, dt);
+  out.on_i = (-f_n) * k.normal + tangential_force(c, k, f_cn, contact_radius, history, dt);
   out.normal_force = std::abs(f_n);
   return out;
 }
