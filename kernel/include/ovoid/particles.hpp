@@ -31,6 +31,7 @@ struct ParticleType {
   double volume = 0;             // m^3
   double mass = 0;               // kg
   Vec3 inertia;                  // principal moments about x', y', z', kg m^2
+  Vec3 inverse_inertia;          // 1 / inertia, 1/(kg m^2): the integrator multiplies
   double d_v = 0;                // volume-equivalent diameter, m
   double sphericity = 1;         // -
   double bounding_radius = 0;    // largest semi-axis, m

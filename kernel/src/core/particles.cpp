@@ -18,6 +18,7 @@ ParticleType ParticleType::make(std::string name, double a, double b, double c, 
   t.volume = shape::volume(a, b, c);
   t.mass = density * t.volume;
   t.inertia = shape::principal_inertia(t.mass, a, b, c);
+  t.inverse_inertia = {1 / t.inertia.x, 1 / t.inertia.y, 1 / t.inertia.z};
   t.d_v = shape::volume_equivalent_diameter(a, b, c);
   t.sphericity = shape::sphericity(a, b, c);
   t.bounding_radius = shape::bounding_radius(a, b, c);

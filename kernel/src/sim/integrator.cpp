@@ -33,9 +33,9 @@ Quat turn_about(Quat q, double c, double s) {
 }
 
 template <int k>
-void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inertia, double dt) {
+void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inverse_inertia, double dt) {
   constexpr int a = (k + 1) % 3, b = (k + 2) % 3;
-  const double theta = dt * L[k] / inertia[k];
+  const double theta = dt * L[k] * inverse_inertia[k];
   double c, s;
   half_angle(0.5 * theta, c, s);
   q = turn_about<k>(q, c, s);
@@ -50,15 +50,20 @@ Quat small_rotation(Vec3 axis, double angle) {
   half_angle(0.5 * angle, c, s);
   return {c, s * axis.x, s * axis.y, s * axis.z};
 }
+
+// free_rotation with the inverse moments, as the particle types carry them.
+void turn_freely(Quat& q, Vec3& L, Vec3 inverse_inertia, double dt) {
+  rotate_about_body_axis<0>(q, L, inverse_inertia, 0.5 * dt);
+  rotate_about_body_axis<1>(q, L, inverse_inertia, 0.5 * dt);
+  rotate_about_body_axis<2>(q, L, inverse_inertia, dt);
+  rotate_about_body_axis<1>(q, L, inverse_inertia, 0.5 * dt);
+  rotate_about_body_axis<0>(q, L, inverse_inertia, 0.5 * dt);
+  q = normalized(q);
+}
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
-  rotate_about_body_axis<0>(q, L, inertia, 0.5 * dt);
-  rotate_about_body_axis<1>(q, L, inertia, 0.5 * dt);
-  rotate_about_body_axis<2>(q, L, inertia, dt);
-  rotate_about_body_axis<1>(q, L, inertia, 0.5 * dt);
-  rotate_about_body_axis<0>(q, L, inertia, 0.5 * dt);
-  q = normalized(q);
+  turn_freely(q, L, {1 / inertia.x, 1 / inertia.y, 1 / inertia.z}, dt);
 }
 
 void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
@@ -75,14 +80,15 @@ void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
     }
     p.velocity[i] = v;
     if (t.is_sphere) {  // isotropic inertia: no frame change needed
-      p.angular_velocity[i] += (h / t.inertia.x) * p.torque[i];
+      p.angular_velocity[i] += (h * t.inverse_inertia.x) * p.torque[i];
       continue;
     }
     // Angular: dL/dt = T in the world frame, omega = R I^-1 R^T L, so at
     // fixed orientation omega gains h R I^-1 R^T T.
     const Quat q = p.orientation[i];
     const Vec3 Tb = rotate_inverse(q, p.torque[i]);
-    p.angular_velocity[i] += h * rotate(q, Vec3{Tb.x / t.inertia.x, Tb.y / t.inertia.y, Tb.z / t.inertia.z});
+    const Vec3 inv = t.inverse_inertia;
+    p.angular_velocity[i] += h * rotate(q, Vec3{Tb.x * inv.x, Tb.y * inv.y, Tb.z * inv.z});
   }
 }
 
@@ -96,7 +102,7 @@ void Integrator::drift(ParticleStore& p, double dt) {
       const Vec3 w = p.angular_velocity[i];
       const double rate = norm(w);
       if (rate == 0) continue;
-      const Quat r = small_rotation(w / rate, rate * dt);
+      const Quat r = small_rotation((1.0 / rate) * w, rate * dt);
       p.orientation[i] = normalized(r * p.orientation[i]);
       continue;
     }
@@ -104,9 +110,10 @@ void Integrator::drift(ParticleStore& p, double dt) {
     Vec3 Lb = rotate_inverse(q, p.angular_velocity[i]);
     if (norm2(Lb) == 0) continue;
     Lb = {Lb.x * t.inertia.x, Lb.y * t.inertia.y, Lb.z * t.inertia.z};
-    free_rotation(q, Lb, t.inertia, dt);
+    const Vec3 inv = t.inverse_inertia;
+    turn_freely(q, Lb, inv, dt);
     p.orientation[i] = q;
-    p.angular_velocity[i] = rotate(q, Vec3{Lb.x / t.inertia.x, Lb.y / t.inertia.y, Lb.z / t.inertia.z});
+    p.angular_velocity[i] = rotate(q, Vec3{Lb.x * inv.x, Lb.y * inv.y, Lb.z * inv.z});
   }
 }
 

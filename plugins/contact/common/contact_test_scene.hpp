@@ -37,6 +37,7 @@ inline ParticleType hand_made_type(const char* name, double a, double b, double 
   t.volume = 4.0 / 3.0 * pi * a * b * c;
   t.mass = density * t.volume;
   t.inertia = {t.mass * (b * b + c * c) / 5, t.mass * (a * a + c * c) / 5, t.mass * (a * a + b * b) / 5};
+  t.inverse_inertia = {1 / t.inertia.x, 1 / t.inertia.y, 1 / t.inertia.z};
   t.d_v = 2 * std::cbrt(a * b * c);
   t.bounding_radius = std::fmax(a, std::fmax(b, c));
   t.is_sphere = (a == b && b == c);
