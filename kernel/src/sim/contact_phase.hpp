@@ -35,7 +35,7 @@ class ContactPhase {
   std::vector<std::uint8_t> wall_active;
 
  private:
-  struct Batch {
+  struct alignas(64) Batch {  // one per thread, filled at once: no shared cache lines
     std::vector<std::uint32_t> i, j, slot;
     std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;
     std::vector<double> overlap, r_star, history;
