@@ -195,10 +195,9 @@ def chocolate_file(case, n, width, fluidize, name_note):
             "Cells (5.333 mm) are smaller than d_v: the solid fraction is smoothed over one d_v",
             "(smoothing_width; the seed does not say how it treated this).",
             "Gas: fvm, standard k-epsilon as in the seed; coupling every 10 DEM steps (not in the seed).",
-            "KNOWN PROBLEM: with the gas on, the 2,000-particle version of this batched pour stopped",
-            "at the second batch (t = 0.2506 s, fvm continuity residual 1e36; fvm treats particles",
-            "that appear mid-run as a porosity change). reduced/chocolate-case5-2000-single-pour.ini",
-            "pours everything at t = 0 instead; for 10,000 candies that needs a 1.6-3 m slab.",
+            "The gas is on during the batched pour: particles that appear displace no gas",
+            "(FluidSolver::reset_porosity_history); before that fix this pour stopped at the",
+            "second batch, and reduced/chocolate-case5-2000-single-pour.ini was the workaround.",
         ]
     else:
         lines += ["Stops when the rms speed is below 5 mm/s after the last batch (status 'settled')."]
