@@ -183,8 +183,8 @@ def main():
     print("| difference | " + " | ".join(
         (f"{packs[c][0]['porosity'] - TABLE3[c][3]:+.3f} ({(packs[c][0]['porosity'] / TABLE3[c][3] - 1) * 100:+.1f} %)"
          if c in packs else "not run") for c in TABLE3) + " |")
+    full = {}
     if a.packs_full:
-        full = {}
         for c in TABLE3:
             s, _ = load(os.path.join(a.packs_full, f"chocolate-case{c}-pack"))
             if s and s["status"] in ("settled", "completed"):
@@ -209,13 +209,16 @@ def main():
     print()
     if packs:
         svg_bars(os.path.join(a.figures, "seed-table3-porosity.svg"),
-                 "Table 3 bed porosity: paper (10,000) vs ovoid (2,000, 60 mm wide)",
-                 [(f"case {c}", [TABLE3[c][3], packs[c][0]["porosity"] if c in packs else None]) for c in TABLE3],
-                 ["paper", "ovoid"], ["#888888", "#1f77b4"], 0.5, "porosity")
+                 "Table 3 bed porosity: paper vs ovoid",
+                 [(f"case {c}", [TABLE3[c][3], packs[c][0]["porosity"] if c in packs else None,
+                                 full[c]["porosity"] if c in full else None]) for c in TABLE3],
+                 ["paper", "ovoid 2,000", "ovoid 10,000"], ["#888888", "#9ecae1", "#1f77b4"], 0.5, "porosity")
         svg_bars(os.path.join(a.figures, "seed-table3-contacts.svg"),
                  "Table 3 contacts per particle: paper CN/10,000 vs ovoid Z",
-                 [(f"case {c}", [TABLE3[c][4] / 1e4, packs[c][0]["coordination_number"] if c in packs else None])
-                  for c in TABLE3], ["paper CN/N", "ovoid Z"], ["#888888", "#1f77b4"], 30, "contacts per particle")
+                 [(f"case {c}", [TABLE3[c][4] / 1e4, packs[c][0]["coordination_number"] if c in packs else None,
+                                 full[c]["coordination_number"] if c in full else None])
+                  for c in TABLE3], ["paper CN/N", "ovoid Z 2,000", "ovoid Z 10,000"],
+                 ["#888888", "#9ecae1", "#1f77b4"], 30, "contacts per particle")
         for c in (1, 3, 5):
             src = os.path.join(a.packs, f"chocolate-case{c}-pack-2000", "orientation.svg")
             if c in packs and os.path.isfile(src):
