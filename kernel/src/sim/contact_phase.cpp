@@ -240,19 +240,32 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
   }
 }
 
-void ContactPhase::scatter(ParticleStore& p, const Batch& b, bool is_wall) {
-  for (std::size_t c = 0; c < b.i.size(); ++c) {
-    const std::uint32_t i = b.i[c];
-    p.force[i] += b.force[c];
-    p.contact_force[i] += b.force[c];
-    p.torque[i] += b.torque_i[c];
-    ++p.contacts[i];
-    if (is_wall) continue;
-    const std::uint32_t j = b.j[c];
-    p.force[j] -= b.force[c];
-    p.contact_force[j] -= b.force[c];
-    p.torque[j] += b.torque_j[c];
-    ++p.contacts[j];
+// Forces and torques onto the particles. Contacts in a part come in order of
+// i and parts cover disjoint ranges of i, so the i sides of all parts are
+// added in parallel; the j sides (any index above i) then one part after
+// the other. Each particle's sum runs in the same order for any thread count.
+void ContactPhase::scatter(ParticleStore& p, const Batches& all, bool is_wall) {
+  #pragma omp parallel for schedule(static, 1)
+  for (int t = 0; t < all.used; ++t) {
+    const Batch& b = all.part[static_cast<std::size_t>(t)];
+    for (std::size_t c = 0; c < b.i.size(); ++c) {
+      const std::uint32_t i = b.i[c];
+      p.force[i] += b.force[c];
+      p.contact_force[i] += b.force[c];
+      p.torque[i] += b.torque_i[c];
+      ++p.contacts[i];
+    }
+  }
+  if (is_wall) return;
+  for (int t = 0; t < all.used; ++t) {
+    const Batch& b = all.part[static_cast<std::size_t>(t)];
+    for (std::size_t c = 0; c < b.i.size(); ++c) {
+      const std::uint32_t j = b.j[c];
+      p.force[j] -= b.force[c];
+      p.contact_force[j] -= b.force[c];
+      p.torque[j] += b.torque_j[c];
+      ++p.contacts[j];
+    }
   }
 }
 
@@ -277,7 +290,7 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, doub
       for (std::size_t c = 0; c < b.i.size(); ++c)
         std::copy_n(b.history.data() + c * width_, width_, home + static_cast<std::size_t>(b.slot[c]) * width_);
     }
-    for (int t = 0; t < all.used; ++t) scatter(p, all.part[static_cast<std::size_t>(t)], is_wall);
+    scatter(p, all, is_wall);
   }
   stats.pair_contacts = pair_batches_.count();
   stats.wall_contacts = wall_batches_.count();

@@ -60,7 +60,7 @@ class ContactPhase {
                   ContactStats& stats);
   template <class RangeFn>
   void detect(std::size_t n, const std::uint32_t* work_prefix, Batches& out, ContactStats& stats, RangeFn&& range);
-  void scatter(ParticleStore& p, const Batch& b, bool is_wall);
+  void scatter(ParticleStore& p, const Batches& all, bool is_wall);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
