@@ -29,6 +29,17 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The contact and rotation loops gain 10-15 % from the machine's own vector
+# instructions and FMA (docs/performance.md). Turn off for a binary that must
+# run on other x86-64 machines (a package).
+option(OVOID_NATIVE "compile for the build machine's instruction set (-march=native)" ON)
+if(OVOID_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native OVOID_HAS_MARCH_NATIVE)
+  if(OVOID_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 if(OVOID_SANITIZE)
   add_compile_options(-fsanitize=${OVOID_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${OVOID_SANITIZE})

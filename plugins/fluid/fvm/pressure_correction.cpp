@@ -1,8 +1,14 @@
 #include "pressure_correction.hpp"
 
+// GCC 12 reports its own AVX-512 intrinsics (inlined by Eigen's packet code,
+// with OVOID_NATIVE on such a machine) as maybe uninitialized: a known false
+// positive of that compiler, silenced for Eigen alone.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <string>
