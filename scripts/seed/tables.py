@@ -157,6 +157,68 @@ def fmt(v, spec):
     return "-" if v is None else format(v, spec)
 
 
+def fluidization_report(fl, figures, heading, plots):
+    """Table row per run and the Figure 2/6/7 plots. fl: (name, folder, bed
+    weight per particle per area (Pa), time the inlet opens (s), d_v, rho_p,
+    sphericity, colour); plots: file name and title per figure key."""
+    print(heading)
+    print("| run | status, t (s) | packed porosity | U_mf ovoid up ramp (dP = W) | U_mf ovoid down ramp | peak dP/W (at U) | plateau dP/W (mean, 1.3-2 U_mf, up ramp) | U_mf Ergun (eps, phi) | U_mf Wen-Yu | wall (s) | phases (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    plots_dp, plots_c = [], []
+    for name, d, w1, t0, dv, rho, phi, col in fl:
+        s, rows = load(d)
+        if not rows:
+            continue
+        if not any(r["time"] >= t0 + 0.1 for r in rows):
+            continue
+        n = rows[-1]["particles"]
+        w = n * w1
+        pk = packed_row(rows, t0 - 0.01)
+        eps = pk["porosity"]
+        umf = umf_from_curve(rows, w, t0)
+        upr = []
+        for r in rows:
+            if r["time"] < t0:
+                continue
+            if upr and r["superficial_velocity"] < upr[-1]["superficial_velocity"]:
+                break
+            upr.append(r)
+        peak = max((r for r in rows if r["time"] >= t0), key=lambda r: r["pressure_drop"])
+        plat = [r["pressure_drop"] / w for r in upr if umf and 1.3 * umf < r["superficial_velocity"] < 2 * umf]
+        # down ramp: first fall of dP below W at U below 2 U_mf (up)
+        umf_down = None
+        down = [r for r in rows if r["time"] > (upr[-1]["time"] if upr else 1e9)]
+        for r0, r1 in zip(down, down[1:]):
+            if umf and r1["superficial_velocity"] < 2 * umf and r0["pressure_drop"] >= w > r1["pressure_drop"]:
+                umf_down = r1["superficial_velocity"]
+                break
+        status = f"{s['status']}, {s['time']:.2f}" if s else f"running, {rows[-1]['time']:.2f}"
+        phases = ", ".join(f"{k} {v:.0f}" for k, v in s["phases"].items()) if s else "-"
+        print(f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | {fmt(umf_down, '.2f')} | "
+              f"{peak['pressure_drop'] / w:.2f} ({peak['superficial_velocity']:.2f}) | "
+              f"{(sum(plat) / len(plat)) if plat else float('nan'):.3f} | {umf_ergun(dv, rho, eps, phi):.2f} | "
+              f"{umf_wen_yu(dv, rho):.2f} | {s['wall_seconds']:.0f} | {phases} |" if s else
+              f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | - | - | - | - | - | - | - |")
+        after = [r for r in rows if r["time"] >= t0]
+        plots_dp.append((name, col, [(r["superficial_velocity"], r["pressure_drop"] / w) for r in after], "dot"))
+        if name.startswith("case"):
+            plots_c.append((name + " up", col, [(r["superficial_velocity"], r["contacts"]) for r in upr], "line"))
+    print()
+    pl = [p for p in plots_dp if p[0].startswith("plastic")]
+    ch = [p for p in plots_dp if p[0].startswith("case")]
+    if pl:
+        svg_plot(os.path.join(figures, plots["fig2"][0]), plots["fig2"][1], "U (m/s)",
+                 "dP / (bed weight / area)", pl, 2.6, 2.0, hline=1.0)
+    if ch:
+        svg_plot(os.path.join(figures, plots["fig6"][0]), plots["fig6"][1], "U (m/s)",
+                 "dP / (bed weight / area)", ch, 4.0, 2.0, hline=1.0)
+    if plots_c:
+        cmax = max(max(y for _, y in p[2]) for p in plots_c if p[2])
+        svg_plot(os.path.join(figures, plots["fig7"][0]), plots["fig7"][1], "U (m/s)",
+                 "pair contacts", plots_c, 4.0, math.ceil(cmax / 1000) * 1000)
+
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--packs", required=True)
@@ -164,6 +226,7 @@ def main():
     ap.add_argument("--sweep")
     ap.add_argument("--packs-full", help="folder holding chocolate-case<N>-pack/ runs at 10,000 particles")
     ap.add_argument("--fluid", help="folder holding chocolate-case<N>-2000/ fluidization runs")
+    ap.add_argument("--full-fluid", help="folder holding plastic-<law>/ and chocolate-case<N>/ runs at the paper's counts")
     ap.add_argument("--figures", default="docs/figures")
     a = ap.parse_args()
     os.makedirs(a.figures, exist_ok=True)
@@ -317,65 +380,31 @@ def main():
             fl.append((f"case {c} {TABLE3[c][0]}", d, vp * (RHO_CHOC - RHO_F) * G / (0.06 * 0.05),
                        {5: 1.6, 1: 2.0}.get(c, 3.0), DV_CHOC,
                        RHO_CHOC, TABLE3[c][2], col))
-    if fl:
-        print("### Fluidization runs (reduced counts): ramp up then down\n")
-        print("| run | status, t (s) | packed porosity | U_mf ovoid up ramp (dP = W) | U_mf ovoid down ramp | peak dP/W (at U) | plateau dP/W (mean, 1.3-2 U_mf, up ramp) | U_mf Ergun (eps, phi) | U_mf Wen-Yu | wall (s) | phases (s) |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
-        plots_dp, plots_c = [], []
-        for name, d, w1, t0, dv, rho, phi, col in fl:
-            s, rows = load(d)
-            if not rows:
-                continue
-            if not any(r["time"] >= t0 + 0.1 for r in rows):
-                continue
-            n = rows[-1]["particles"]
-            w = n * w1
-            pk = packed_row(rows, t0 - 0.01)
-            eps = pk["porosity"]
-            umf = umf_from_curve(rows, w, t0)
-            upr = []
-            for r in rows:
-                if r["time"] < t0:
-                    continue
-                if upr and r["superficial_velocity"] < upr[-1]["superficial_velocity"]:
-                    break
-                upr.append(r)
-            peak = max((r for r in rows if r["time"] >= t0), key=lambda r: r["pressure_drop"])
-            plat = [r["pressure_drop"] / w for r in upr if umf and 1.3 * umf < r["superficial_velocity"] < 2 * umf]
-            # down ramp: first fall of dP below W at U below 2 U_mf (up)
-            umf_down = None
-            down = [r for r in rows if r["time"] > (upr[-1]["time"] if upr else 1e9)]
-            for r0, r1 in zip(down, down[1:]):
-                if umf and r1["superficial_velocity"] < 2 * umf and r0["pressure_drop"] >= w > r1["pressure_drop"]:
-                    umf_down = r1["superficial_velocity"]
-                    break
-            status = f"{s['status']}, {s['time']:.2f}" if s else f"running, {rows[-1]['time']:.2f}"
-            phases = ", ".join(f"{k} {v:.0f}" for k, v in s["phases"].items()) if s else "-"
-            print(f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | {fmt(umf_down, '.2f')} | "
-                  f"{peak['pressure_drop'] / w:.2f} ({peak['superficial_velocity']:.2f}) | "
-                  f"{(sum(plat) / len(plat)) if plat else float('nan'):.3f} | {umf_ergun(dv, rho, eps, phi):.2f} | "
-                  f"{umf_wen_yu(dv, rho):.2f} | {s['wall_seconds']:.0f} | {phases} |" if s else
-                  f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | - | - | - | - | - | - | - |")
-            after = [r for r in rows if r["time"] >= t0]
-            plots_dp.append((name, col, [(r["superficial_velocity"], r["pressure_drop"] / w) for r in after], "dot"))
-            if name.startswith("case"):
-                plots_c.append((name + " up", col, [(r["superficial_velocity"], r["contacts"]) for r in upr], "line"))
-        print()
-        pl = [p for p in plots_dp if p[0].startswith("plastic")]
-        ch = [p for p in plots_dp if p[0].startswith("case")]
-        if pl:
-            svg_plot(os.path.join(a.figures, "seed-fig2-sweep-dp-u.svg"),
-                     "Fig. 2: plastic, 3,600, 36 x 33 mm, up and down (ovoid); off scale: bed at the lid", "U (m/s)",
-                     "dP / (bed weight / area)", pl, 2.6, 2.0, hline=1.0)
-        if ch:
-            svg_plot(os.path.join(a.figures, "seed-fig6-dp-u.svg"),
-                     "Fig. 6: candies, 2,000 particles, 60 x 50 mm, up ramp (ovoid)", "U (m/s)",
-                     "dP / (bed weight / area)", ch, 4.0, 2.0, hline=1.0)
-        if plots_c:
-            cmax = max(max(y for _, y in p[2]) for p in plots_c if p[2])
-            svg_plot(os.path.join(a.figures, "seed-fig7-contacts-u.svg"),
-                     "Fig. 7: particle-particle contacts, 2,000 candies, up ramp (ovoid)", "U (m/s)",
-                     "pair contacts", plots_c, 4.0, math.ceil(cmax / 1000) * 1000)
+    fluidization_report(fl, a.figures, "### Fluidization runs (reduced counts): ramp up then down\n", {
+        "fig2": ("seed-fig2-sweep-dp-u.svg",
+                 "Fig. 2: plastic, 3,600, 36 x 33 mm, up and down (ovoid); off scale: bed at the lid"),
+        "fig6": ("seed-fig6-dp-u.svg", "Fig. 6: candies, 2,000 particles, 60 x 50 mm, up ramp (ovoid)"),
+        "fig7": ("seed-fig7-contacts-u.svg", "Fig. 7: particle-particle contacts, 2,000 candies, up ramp (ovoid)")})
+
+    # ------------------------------------------------------------ fluidization runs at the paper's counts
+    if a.full_fluid:
+        full_fl = []
+        for law, col in (("ergun", "#1f77b4"), ("ergun-wu", "#ff7f0e"), ("haider-levenspiel", "#2ca02c"),
+                         ("ganser", "#9467bd"), ("holzer-sommerfeld", "#d62728")):
+            d = os.path.join(a.full_fluid, f"plastic-{law}")
+            if os.path.isdir(d):
+                full_fl.append((f"plastic {law}", d, vpl * (RHO_PLASTIC - RHO_F) * G / (0.12 * 0.033), 2.3,
+                                dvl, RHO_PLASTIC, PHI_PLASTIC, col))
+        for c, col in ((1, "#d62728"), (2, "#ff7f0e"), (3, "#2ca02c"), (4, "#9467bd"), (5, "#1f77b4")):
+            d = os.path.join(a.full_fluid, f"chocolate-case{c}")
+            if os.path.isdir(d):
+                full_fl.append((f"case {c} {TABLE3[c][0]}", d, vp * (RHO_CHOC - RHO_F) * G / (0.3 * 0.05), 3.0,
+                                DV_CHOC, RHO_CHOC, TABLE3[c][2], col))
+        fluidization_report(full_fl, a.figures, "### Fluidization runs at the paper's counts\n", {
+            "fig2": ("seed-fig2-full-dp-u.svg", "Fig. 2: 12,000 plastic, 120 x 33 mm, up and down (ovoid)"),
+            "fig6": ("seed-fig6-full-dp-u.svg", "Fig. 6: 10,000 candies, 300 x 50 mm (ovoid)"),
+            "fig7": ("seed-fig7-full-contacts-u.svg", "Fig. 7: pair contacts, 10,000 candies, up ramp (ovoid)")})
+
 
 if __name__ == "__main__":
     main()
