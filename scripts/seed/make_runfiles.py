@@ -105,7 +105,8 @@ def plastic_file(drag_key, n, width, name_note, height=0.65, height_note=None):
         "Gas: fvm, standard k-epsilon as in the seed; coupling every 10 DEM steps (not in the seed).",
     ] + (height_note or [
         "650 mm: the 3,600-particle run in a 325 mm column (reduced/) lifted its bed against the",
-        "lid above U = 1.5 m/s (bed height 139 mm at rest); this height is not yet tested.",
+        "lid above U = 1.5 m/s (bed height 139 mm at rest). At 650 mm the Ergun run reached a bed",
+        "height (2 x mean centre height) of 372 mm at 2.5 m/s, clear of the lid.",
     ]))
     txt += f"""[run]
 dt = {DT}            # Table 2
