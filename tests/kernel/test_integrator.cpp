@@ -1,9 +1,10 @@
 // The drift turns ellipsoids eight at a time (vector lanes). Reference: the
-// one-body free_rotation() applied to each particle on its own, which the
-// torque-free verification tests check against analytic solutions. Every
-// lane path is covered: a count that is not a multiple of the lane width,
-// spheres and bodies at rest between the ellipsoids, spins fast enough for
-// the exact cos/sin branch, and one and two threads.
+// one-body free_rotation() applied to each particle on its own (alone in its
+// block), whose physics the torque-free verification tests check against
+// analytic solutions. So the drift must not mix, lose or misplace lanes: a
+// count that is not a multiple of the lane width, spheres and bodies at rest
+// between the ellipsoids, spins fast enough for the exact cos/sin branch in
+// some lanes only, and one and two threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 

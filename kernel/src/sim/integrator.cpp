@@ -6,19 +6,29 @@
 namespace ovoid {
 
 namespace {
-// Exact rotation about body axis k by angle theta = dt L_k / I_k: the
-// quaternion turns by theta, and the body-frame L turns by -theta.
-// cos and sin of x; for |x| < 0.01 (the usual DEM step) by Taylor series,
-// exact to round-off and without a sincos call.
+// cos and sin of x for |x| < 0.01 (the usual DEM step) by Taylor series:
+// exact to round-off, no sincos call, and branch-free for vector lanes.
+inline void half_angle_series(double x, double& c, double& s) {
+  const double x2 = x * x;
+  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
+  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+}
+bool series_holds(double x) { return std::fabs(x) < 1e-2; }
+
 void half_angle(double x, double& c, double& s) {
-  if (std::fabs(x) < 1e-2) {
-    const double x2 = x * x;
-    s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
-    c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+  if (series_holds(x)) {
+    half_angle_series(x, c, s);
   } else {
     c = std::cos(x);
     s = std::sin(x);
   }
+}
+
+// Rotation by angle about a unit axis, with the Taylor series for small angles.
+Quat small_rotation(Vec3 axis, double angle) {
+  double c, s;
+  half_angle(0.5 * angle, c, s);
+  return {c, s * axis.x, s * axis.y, s * axis.z};
 }
 
 // q <- q (c, s e_k), written out per axis: the generic product would spend
@@ -33,46 +43,27 @@ Quat turn_about(Quat q, double c, double s) {
     return {c * q.w - s * q.z, c * q.x + s * q.y, c * q.y - s * q.x, c * q.z + s * q.w};
 }
 
-template <int k>
-void rotate_about_body_axis(Quat& q, Vec3& L, Vec3 inverse_inertia, double dt) {
-  constexpr int a = (k + 1) % 3, b = (k + 2) % 3;
-  const double theta = dt * L[k] * inverse_inertia[k];
-  double c, s;
-  half_angle(0.5 * theta, c, s);
-  q = turn_about<k>(q, c, s);
-  const double ct = 1 - 2 * s * s, st = 2 * s * c;  // double-angle: no second sincos
-  const double La = L[a], Lb = L[b];
-  L[a] = ct * La + st * Lb;
-  L[b] = -st * La + ct * Lb;
-}
-// Rotation by angle about a unit axis, with the Taylor series for small angles.
-Quat small_rotation(Vec3 axis, double angle) {
-  double c, s;
-  half_angle(0.5 * angle, c, s);
-  return {c, s * axis.x, s * axis.y, s * axis.z};
-}
-
-// free_rotation with the inverse moments, as the particle types carry them.
-void turn_freely(Quat& q, Vec3& L, Vec3 inverse_inertia, double dt) {
-  rotate_about_body_axis<0>(q, L, inverse_inertia, 0.5 * dt);
-  rotate_about_body_axis<1>(q, L, inverse_inertia, 0.5 * dt);
-  rotate_about_body_axis<2>(q, L, inverse_inertia, dt);
-  rotate_about_body_axis<1>(q, L, inverse_inertia, 0.5 * dt);
-  rotate_about_body_axis<0>(q, L, inverse_inertia, 0.5 * dt);
-  q = normalized(q);
-}
-
 // The five body-axis turns are the integrator's longest dependency chain.
-// Particles are turned kLanes at a time, one array per component, so that
-// the compiler runs the lanes side by side in vector registers; the
-// arithmetic per lane is that of rotate_about_body_axis.
+// Bodies are turned kLanes at a time, one array per component, so that the
+// compiler runs the lanes side by side in vector registers.
 constexpr int kLanes = 8;
 struct RotationLanes {
   double w[kLanes], x[kLanes], y[kLanes], z[kLanes];  // orientation quaternion
   double L[3][kLanes];                                 // body-frame angular momentum, kg m^2/s
   double inverse_inertia[3][kLanes];                   // 1/(kg m^2)
+
+  // Lanes from `used` on: a body at rest, which the turns leave as it is.
+  void idle_from(int used) {
+    for (int l = used; l < kLanes; ++l) {
+      w[l] = 1;
+      x[l] = y[l] = z[l] = 0;
+      for (int d = 0; d < 3; ++d) L[d][l] = inverse_inertia[d][l] = 0;
+    }
+  }
 };
 
+// Exact rotation about body axis k by theta = dt L_k / I_k in every lane: the
+// quaternion turns by theta, and the body-frame L turns by -theta.
 template <int k>
 void turn_lanes(RotationLanes& r, double dt) {
   constexpr int a = (k + 1) % 3, b = (k + 2) % 3;
@@ -81,24 +72,23 @@ void turn_lanes(RotationLanes& r, double dt) {
   #pragma omp simd reduction(|| : large)
   for (int l = 0; l < kLanes; ++l) {
     const double x = 0.5 * dt * r.L[k][l] * r.inverse_inertia[k][l];
-    const double x2 = x * x;  // Taylor series as in half_angle(), for every lane
-    s[l] = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
-    c[l] = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
-    large = large || !(std::fabs(x) < 1e-2);
+    half_angle_series(x, c[l], s[l]);
+    large = large || !series_holds(x);
   }
-  if (large)  // rare: a lane spinning faster than 0.02 rad per step
+  if (large)  // rare: a lane turning by more than 0.02 rad in this step
     for (int l = 0; l < kLanes; ++l) half_angle(0.5 * dt * r.L[k][l] * r.inverse_inertia[k][l], c[l], s[l]);
   #pragma omp simd
   for (int l = 0; l < kLanes; ++l) {
     const Quat q = turn_about<k>(Quat{r.w[l], r.x[l], r.y[l], r.z[l]}, c[l], s[l]);
     r.w[l] = q.w; r.x[l] = q.x; r.y[l] = q.y; r.z[l] = q.z;
-    const double ct = 1 - 2 * s[l] * s[l], st = 2 * s[l] * c[l];
+    const double ct = 1 - 2 * s[l] * s[l], st = 2 * s[l] * c[l];  // double angle: no second sincos
     const double La = r.L[a][l], Lb = r.L[b][l];
     r.L[a][l] = ct * La + st * Lb;
     r.L[b][l] = -st * La + ct * Lb;
   }
 }
 
+// x' half, y' half, z' full, y' half, x' half.
 void turn_lanes_freely(RotationLanes& r, double dt) {
   turn_lanes<0>(r, 0.5 * dt);
   turn_lanes<1>(r, 0.5 * dt);
@@ -109,7 +99,15 @@ void turn_lanes_freely(RotationLanes& r, double dt) {
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
-  turn_freely(q, L, {1 / inertia.x, 1 / inertia.y, 1 / inertia.z}, dt);
+  RotationLanes r;  // one body in lane 0: the same code path as the drift
+  r.w[0] = q.w; r.x[0] = q.x; r.y[0] = q.y; r.z[0] = q.z;
+  r.L[0][0] = L.x; r.L[1][0] = L.y; r.L[2][0] = L.z;
+  r.inverse_inertia[0][0] = 1 / inertia.x; r.inverse_inertia[1][0] = 1 / inertia.y;
+  r.inverse_inertia[2][0] = 1 / inertia.z;
+  r.idle_from(1);
+  turn_lanes_freely(r, dt);
+  q = normalized(Quat{r.w[0], r.x[0], r.y[0], r.z[0]});
+  L = {r.L[0][0], r.L[1][0], r.L[2][0]};
 }
 
 void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
@@ -166,10 +164,7 @@ void Integrator::drift(ParticleStore& p, double dt) {
       index[used++] = i;
     }
     if (used == 0) continue;
-    for (int l = used; l < kLanes; ++l) {  // idle lanes: a body at rest
-      r.w[l] = 1; r.x[l] = r.y[l] = r.z[l] = 0;
-      for (int d = 0; d < 3; ++d) r.L[d][l] = r.inverse_inertia[d][l] = 0;
-    }
+    r.idle_from(used);
     turn_lanes_freely(r, dt);
     for (int l = 0; l < used; ++l) {
       const std::size_t i = index[l];
