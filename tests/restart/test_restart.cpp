@@ -4,6 +4,7 @@
 // restart can use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <thread>
@@ -62,6 +63,25 @@ std::string checkpoint_at(const std::string& out, int step) {
   std::snprintf(name, sizeof name, "/checkpoint-%09d.ovoid", step);
   return out + name;
 }
+
+// Starts `ovoid run FILE --out OUT --quiet` in a child process.
+pid_t start_run(const std::string& file, const std::string& out) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string bin = ovoid_binary();
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(127);
+    execl(bin.c_str(), bin.c_str(), "run", file.c_str(), "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+std::size_t lines_in(const std::string& path) {
+  boost::system::error_code ec;
+  if (!fs::exists(path, ec)) return 0;
+  const std::string text = read_file(path);
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 }  // namespace
 
 TEST(Restart, ContinuedRunMatchesUninterruptedBitForBit) {
@@ -107,13 +127,7 @@ TEST(Restart, KilledRunLeavesALoadableCheckpoint) {
   const std::string dir = temp_dir("killed");
   const std::string file = scene(dir, "400000", "50");
   const std::string out = dir + "/run";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string bin = ovoid_binary();
-    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(127);
-    execl(bin.c_str(), bin.c_str(), "run", file.c_str(), "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = start_run(file, out);
   // Wait until a few checkpoints exist, then kill without warning.
   for (int k = 0; k < 600; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -136,4 +150,41 @@ TEST(Restart, KilledRunLeavesALoadableCheckpoint) {
   const auto refused = run_ovoid({"run", file, "--out", dir + "/refused", "--quiet", "--restart", torn});
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("truncated"), std::string::npos) << refused.err;
+}
+
+
+// SIGINT and SIGTERM end a run cleanly after the current step: exit status
+// 128 + signal (the shell's convention), summary.json with status
+// "interrupted", and a checkpoint of exactly that step: byte-for-byte the one
+// a run told to stop at that step writes, so --restart loses nothing.
+TEST(Restart, SignalEndsTheRunWithSummaryAndCheckpointOfItsLastStep) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const std::string dir = temp_dir("signal");
+    // checkpoints only at the end: the one found must come from the interruption
+    std::string text = read_file(scene(dir, "400000", "1000000"));
+    const std::string file = write_file(dir + "/long.ini", text + "[output.series]\ninterval = 20\n");
+    const std::string out = dir + "/run";
+    const pid_t pid = start_run(file, out);
+    for (int k = 0; k < 600 && lines_in(out + "/series.csv") < 10; ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_GE(lines_in(out + "/series.csv"), 10u) << "the run did not start";
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "signal " << sig << " killed the process instead of ending the run";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    const std::string summary = read_file(out + "/summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    const std::string last = newest_checkpoint(out);
+    ASSERT_FALSE(last.empty()) << "no checkpoint at the interruption";
+    const int step = std::stoi(fs::path(last).stem().string().substr(11));
+    EXPECT_GT(step, 180);  // at least the ~10 series rows waited for
+    EXPECT_LT(step, 400000);
+    EXPECT_NE(summary.find("\"steps\": " + std::to_string(step)), std::string::npos) << summary;
+    const auto straight =
+        run_ovoid({"run", scene(dir, std::to_string(step), "1000000"), "--out", dir + "/straight", "--quiet"});
+    ASSERT_EQ(straight.status, 0) << straight.err;
+    EXPECT_TRUE(read_file(checkpoint_at(dir + "/straight", step)) == read_file(last))
+        << "the interrupted run's checkpoint is not the state of its step " << step;
+  }
 }

@@ -3,7 +3,9 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 
 #include <boost/filesystem.hpp>
 #include <omp.h>
@@ -70,6 +72,19 @@ void restore_checkpoint(Simulation& sim, const std::string& path) {
     throw InputError("--restart " + file + ": " + e.what());
   }
 }
+
+// SIGINT / SIGTERM: the first ends the run after the current step, with its
+// final frame, checkpoint and summary; the handler then steps aside, so a
+// second signal stops the process at once.
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler may only touch lock-free atomics");
+
+extern "C" void on_stop_signal(int sig) {
+  stop_signal.store(sig);
+  std::signal(sig, SIG_DFL);
+}
+
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 std::string human_seconds(double s) {
   std::ostringstream o;
@@ -169,6 +184,10 @@ int cmd_run(const Args& args) {
   };
   std::string status;
   int code = 0;
+  stop_signal.store(0);
+  sim->stop_requested = [] { return stop_signal.load(std::memory_order_relaxed) != 0; };
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   try {
     status = sim->run(progress);
   } catch (const InputError& e) {
@@ -178,8 +197,17 @@ int cmd_run(const Args& args) {
     status = std::string("error: ") + e.what();
     code = 1;
   }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
   write_atomically(dir / "summary.json", summary_json(*sim, status, options));
+  if (status == "interrupted") {  // the shell's convention: 128 + the signal
+    const int sig = stop_signal.load();
+    std::cerr << "ovoid run: interrupted by " << signal_name(sig) << " at step " << sim->step << ", t = " << sim->time
+              << " s\n(summary, final frame and, with [output.checkpoint], a checkpoint to --restart from are in "
+              << dir.string() << ")\n";
+    return 128 + sig;
+  }
   if (code != 0) {
     std::cerr << "ovoid run: " << status << "\n(summary and the files written so far are in " << dir.string() << ")\n";
     return code;

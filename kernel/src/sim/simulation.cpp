@@ -211,12 +211,15 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     const std::uint64_t total = max_steps > 0 ? max_steps : static_cast<std::uint64_t>(std::ceil(end_time / dt));
     while (!done()) {
       advance();
-      if (!writers.empty()) {
+      const bool stopping = stop_requested && stop_requested();
+      if (stopping) status = "interrupted";  // the final frame below is this step's
+      if (!writers.empty() && !stopping) {
         bool due = false;
         for (const auto& w : writers) due = due || step % w.interval == 0;
         if (due) write_frame(false);
       }
       if (average_from >= 0 && time >= average_from - 0.5 * dt && step % average_interval == 0) accumulate_means();
+      if (stopping) break;
       if (step % 200 == 0) {
         progress(total ? static_cast<double>(step) / total : 0);
         if (settle_speed > 0) {

@@ -70,8 +70,13 @@ class Simulation : public StateSource {
   // The phase plan and what the scene leaves out (for `ovoid check`).
   std::string plan() const;
   // Runs to the end time (or settling). Calls progress(fraction, this) now and then.
-  // Returns "completed", "settled" or throws RunError after calling writers' finish.
+  // Returns "completed", "settled", "interrupted" (stop_requested() turned
+  // true: the run ends after the current step, with its final frame, as a
+  // completed one does) or throws RunError after calling writers' finish.
   std::string run(const std::function<void(double)>& progress);
+  // Polled once per step; empty: never stop early (set by `ovoid run` for
+  // SIGINT and SIGTERM).
+  std::function<bool()> stop_requested;
   // Checkpoints: the whole state, binary (StateSource::save), and restoring it
   // into a scene built from the same run file. After restore(), run()
   // continues from the checkpoint's step.

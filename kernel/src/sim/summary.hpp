@@ -5,6 +5,6 @@
 namespace ovoid {
 class Simulation;
 struct RunOptions;
-// Returns the JSON text. status: "completed", "settled", or the error message.
+// Returns the JSON text. status: "completed", "settled", "interrupted", or the error message.
 std::string summary_json(const Simulation& sim, const std::string& status, const RunOptions& options);
 }  // namespace ovoid

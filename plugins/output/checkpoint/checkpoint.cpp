@@ -40,9 +40,9 @@ class CheckpointWriter : public ovoid::Writer {
   }
 
   void finish(const ovoid::Frame& last, const std::string& status) override {
-    // A completed run ends with a checkpoint to extend it from; a failed one
-    // keeps the last good state instead of the failed one.
-    if (status == "completed" || status == "settled") write(last);
+    // A completed or interrupted run ends with a checkpoint to extend it
+    // from; a failed one keeps the last good state instead of the failed one.
+    if (status == "completed" || status == "settled" || status == "interrupted") write(last);
   }
 
   void report(ovoid::Figures& f) const override { f.set("checkpoints_written", static_cast<double>(count_), "-"); }

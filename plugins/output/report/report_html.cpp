@@ -19,6 +19,7 @@ const char* const css =
     "h1{font-size:22px;margin:4px 0}h2{font-size:17px;margin:18px 0 8px;border-bottom:1px solid #ccc}"
     ".status{display:inline-block;padding:3px 10px;border-radius:4px;color:white;font-weight:bold}"
     ".status-running{background:#1f77b4}.status-ok{background:#2ca02c}.status-failed{background:#d62728}"
+    ".status-stopped{background:#ff7f0e}"
     ".message{white-space:pre-wrap;color:#a00;font-family:monospace}"
     "table{border-collapse:collapse;background:white;margin:4px 0}"
     "td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}td.num{text-align:right;"
@@ -43,9 +44,11 @@ std::string utc_now() {
   return buf;
 }
 
-// "running", "ok" (completed, settled) or "failed" (the status is the error).
+// "running", "ok" (completed, settled), "stopped" (interrupted by a signal:
+// its last state is good) or "failed" (the status is the error).
 const char* status_class(const ReportPage& p) {
   if (!p.final) return "running";
+  if (p.status == "interrupted") return "stopped";
   return p.status == "completed" || p.status == "settled" ? "ok" : "failed";
 }
 

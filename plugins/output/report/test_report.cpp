@@ -271,6 +271,17 @@ TEST(OutputReport, FrameWithoutParticlesOrMonitorsStillGivesAPage) {
   EXPECT_EQ(find_id(doc.get_child("html.body"), "side-view"), nullptr);
 }
 
+TEST(OutputReport, InterruptedRunIsShownStoppedNotFailed) {
+  const std::string dir = ovoid::testing::temp_dir("ovoid-report");
+  auto w = make_writer<ReportWriter>({}, context_in(dir));
+  Figures m = bed_monitors(0, 1);
+  w->finish(frame_at(1, 0.5, nullptr, &m), "interrupted");
+  const ptree doc = parse_page(ovoid::testing::read_file(dir + "/report.html"));
+  const auto& span = *find_tag(doc.get_child("html.body"), "span").front();
+  EXPECT_EQ(attr(span, "class"), "status status-stopped");
+  EXPECT_EQ(span.get_value<std::string>(), "interrupted");
+}
+
 TEST(OutputReport, LoadsByNameAndRefusesAPathPrefix) {
   const std::string dir = ovoid::testing::temp_dir("ovoid-report");
   auto w = ovoid::testing::make_plugin<ovoid::Writer>("output", "report", {{"max_points", "100"}}, context_in(dir));
