@@ -29,6 +29,10 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# ovoid never reads errno after a math call; without this, every std::sqrt is
+# a branch to the library for negative input, which keeps the contact laws'
+# batch loops from running in vector lanes.
+add_compile_options(-fno-math-errno)
 # The contact and rotation loops gain 10-15 % from the machine's own vector
 # instructions and FMA (docs/performance.md). Turn off for a binary that must
 # run on other x86-64 machines (a package).

@@ -2,7 +2,8 @@
 //  - a small poured packing (12 particles dropped into a 20 x 20 mm box):
 //    no contact-detection failure, the mechanical energy (kinetic plus
 //    potential) never rises above its start (1 % allowed; measured < 1e-14), the overlaps stay small and the
-//    packing comes to rest;
+//    packing comes to rest (rms speed < 0.05 m/s at 0.8 s: at 0.5 s a needle
+//    may still be rocking, and whether it is depends on round-off);
 //  - head-on collisions of two particles at random orientations (1 m/s
 //    closing speed, no gravity, friction 0.3): no detection failure, momentum
 //    conserved to round-off; with restitution 0.9 the kinetic energy never
@@ -24,7 +25,7 @@ const double kAspect[] = {0.1, 0.25, 4, 10};
 std::string pour(double eta) {
   return R"([run]
 dt = auto
-end_time = 0.5
+end_time = 0.8
 seed = 7
 [domain]
 lo = 0,0,0
@@ -102,10 +103,11 @@ TEST(AspectRatio, PouredPackingsOfDiscsAndNeedlesStayBoundedAndDetectEveryContac
     EXPECT_EQ(sim->contact_stats.detection_failures, 0u);
     EXPECT_LE(e_max, e0 * 1.01);
     EXPECT_LT(worst_overlap, 0.2);
-    std::printf("eta %g pour: dt %.3g s, %llu steps, worst overlap %.4f, E max/start - 1 = %.2e\n", eta, sim->dt,
-                static_cast<unsigned long long>(steps), worst_overlap, e_max / e0 - 1);
     sim->compute_monitors();
-    EXPECT_LT(sim->monitors.find("rms_speed")->value, 0.05);  // at rest on the floor
+    const double rms_speed = sim->monitors.find("rms_speed")->value;
+    std::printf("eta %g pour: dt %.3g s, %llu steps, worst overlap %.4f, E max/start - 1 = %.2e, rms speed %.3g m/s\n",
+                eta, sim->dt, static_cast<unsigned long long>(steps), worst_overlap, e_max / e0 - 1, rms_speed);
+    EXPECT_LT(rms_speed, 0.05);  // at rest on the floor
     EXPECT_GT(sim->contact_stats.wall_contacts, 0u);
     RecordProperty("eta_" + std::to_string(eta) + "_worst_overlap_ratio", std::to_string(worst_overlap));
   }

@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+
+#include <omp.h>
 
 #include "ovoid/contact.hpp"
 #include "ovoid/vec3.hpp"
@@ -28,6 +31,22 @@ struct ContactKinematics {
   Vec3 relative_spin;   // w_i - w_j, rad/s
 };
 
+// The laws below are written without branches (a ? b : c of values that are
+// all computed): the batch loop then runs several contacts at once in vector
+// lanes. Every select keeps the value the branching form would give.
+// A division is computed before the select, never inside it (a division in a
+// branch stays a branch), with a denominator kept positive.
+inline Vec3 select(bool c, Vec3 a, Vec3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
+inline double positive(double x) { return std::max(x, std::numeric_limits<double>::min()); }
+inline void store(Vec3* out, Vec3 v) {  // component-wise: a struct copy is not vectorised
+  out->x = v.x;
+  out->y = v.y;
+  out->z = v.z;
+}
+
+// Wall: j is a fixed plane (no velocity, spin or centre). Shifted: j's
+// periodic image next to i is x_j + shift_j.
+template <bool Wall, bool Shifted>
 inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& b, std::size_t k) {
   ContactKinematics c;
   const std::uint32_t i = b.i[k];
@@ -37,10 +56,10 @@ inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& 
   c.arm_i = b.contact_point[k] - p.position[i];
   Vec3 g = p.velocity[i] + cross(p.angular_velocity[i], c.arm_i);
   c.relative_spin = p.angular_velocity[i];
-  if (!b.is_wall) {  // a wall is fixed: no velocity, no spin, no centre
+  if constexpr (!Wall) {
     const std::uint32_t j = b.j[k];
     c.arm_j = b.contact_point[k] - p.position[j];
-    if (b.shift_j) c.arm_j -= b.shift_j[k];  // j's periodic image next to i
+    if constexpr (Shifted) c.arm_j -= b.shift_j[k];
     g -= p.velocity[j] + cross(p.angular_velocity[j], c.arm_j);
     c.relative_spin -= p.angular_velocity[j];
   }
@@ -54,14 +73,13 @@ inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& 
 // spring when the normal rotates), then advanced by g_t dt.
 inline Vec3 advance_tangential_displacement(const double* history, Vec3 normal, Vec3 slip,
                                             double dt) {
-  Vec3 d{history[0], history[1], history[2]};
-  const double length2 = norm2(d);
-  if (length2 > 0) {
-    const Vec3 in_plane = d - dot(d, normal) * normal;
-    const double in_plane2 = norm2(in_plane);
-    d = in_plane2 > 0 ? std::sqrt(length2 / in_plane2) * in_plane : Vec3{};
-  }
-  return d + dt * slip;
+  const Vec3 d{history[0], history[1], history[2]};
+  const Vec3 in_plane = d - dot(d, normal) * normal;
+  const double in_plane2 = norm2(in_plane);
+  // zero history, or a displacement along n: no spring left to turn
+  const double ratio = norm2(d) / positive(in_plane2);
+  const double stretch2 = in_plane2 > 0 ? ratio : 0.0;
+  return std::sqrt(stretch2) * in_plane + dt * slip;
 }
 
 inline void store_history(double* history, Vec3 d) {
@@ -70,22 +88,30 @@ inline void store_history(double* history, Vec3 d) {
   history[2] = d.z;
 }
 
-// Caps |d| at max_length (slip); returns true when it was capped. The unit
-// direction (zero for a zero displacement) and the length after capping are
-// returned too.
-inline bool cap_length(Vec3& d, double max_length, Vec3& direction, double& length) {
-  length = norm(d);
-  direction = length > 0 ? (1.0 / length) * d : Vec3{};
-  if (length < max_length) return false;
-  length = max_length;
-  d = max_length * direction;
-  return true;
+// A tangential displacement capped at max_length: `sliding` when it was
+// capped (always when max_length <= 0: no spring to keep, displacement 0).
+struct CappedDisplacement {
+  Vec3 displacement;  // after capping, m
+  Vec3 direction;     // unit, zero for a zero displacement
+  double length = 0;  // |displacement|, m
+  bool sliding = false;
+};
+
+inline CappedDisplacement cap_length(Vec3 d, double max_length) {
+  CappedDisplacement c;
+  const double length = norm(d);
+  c.direction = (1.0 / positive(length)) * d;  // zero for d = 0
+  c.sliding = !(length < max_length);
+  c.length = c.sliding ? std::max(max_length, 0.0) : length;
+  c.displacement = select(c.sliding, c.length * c.direction, d);
+  return c;
 }
 
 // Coulomb bound on the whole tangential force: |F_t| <= limit (N).
 inline Vec3 cap_force(Vec3 f, double limit) {
   const double f2 = norm2(f);
-  return f2 > limit * limit ? (limit / std::sqrt(f2)) * f : f;
+  const double scale = limit / std::sqrt(positive(f2));
+  return (f2 > limit * limit ? scale : 1.0) * f;
 }
 
 // Rolling-friction torque on i (j receives the opposite): magnitude
@@ -95,10 +121,9 @@ inline Vec3 cap_force(Vec3 f, double limit) {
 inline Vec3 rolling_torque_on_i(Vec3 relative_spin, double normal_force, double rolling_friction,
                                 double inverse_inertia_sum, double dt) {
   const double spin = norm(relative_spin);
-  if (!(spin > 0) || !(rolling_friction > 0)) return {};
-  double magnitude = rolling_friction * normal_force;
+  double magnitude = std::max(rolling_friction, 0.0) * normal_force;
   if (dt > 0) magnitude = std::min(magnitude, spin / (dt * inverse_inertia_sum));
-  return (-magnitude / spin) * relative_spin;
+  return (-magnitude / positive(spin)) * relative_spin;  // zero for no spin
 }
 
 // What a law returns for one contact.
@@ -108,30 +133,50 @@ struct ContactForce {
 };
 
 // Runs law(pair, kinematics, history_of_this_contact, dt) -> ContactForce over
-// the batch and writes force and torques: R_c x F on both bodies (the normal
-// force does not pass through an ellipsoid's centre) plus rolling friction.
-// Pair must have a member `base` (PairBase). Outputs are per contact, so the
-// loop is threaded without races.
+// the contacts and writes force and torques: R_c x F on both bodies (the
+// normal force does not pass through an ellipsoid's centre) plus rolling
+// friction. Outputs are per contact, so the loop is threaded without races,
+// and vectorised (a law without branches runs in vector lanes).
+template <bool Wall, bool Shifted, class Table, class Law>
+void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Table& table,
+                      int history_width, const Law& law) {
+  const ParticleStore& p = *ctx.particles;
+  const std::size_t n = b.count;
+  const double dt = ctx.dt;
+#pragma omp parallel if (n > 512)
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
+    // Each contact reads its own history and writes its own outputs.
+#pragma GCC ivdep
+    for (std::size_t k = begin; k < end; ++k) {
+      const ContactKinematics kin = kinematics<Wall, Shifted>(p, b, k);
+      const std::uint32_t ti = p.type[b.i[k]];
+      const auto& pair = Wall ? table.wall(ti) : table.pair(ti, p.type[b.j[k]]);
+      double* history = b.history + k * static_cast<std::size_t>(history_width);
+      const ContactForce f = law(pair, kin, history, dt);
+      const Vec3 roll = rolling_torque_on_i(kin.relative_spin, f.normal_force, pair.base.rolling_friction,
+                                            pair.base.inverse_inertia_sum, dt);
+      store(b.force_on_i + k, f.on_i);
+      store(b.torque_on_i + k, cross(kin.arm_i, f.on_i) + roll);
+      if constexpr (!Wall) store(b.torque_on_j + k, cross(kin.arm_j, -f.on_i) - roll);
+    }
+  }
+}
+
+// The batch loop of every law: picks the wall, pair or periodic-pair loop.
+// Pair must have a member `base` (PairBase).
 template <class Table, class Law>
 void compute_batch(const ContactContext& ctx, const ContactBatch& b, const Table& table,
                    int history_width, const Law& law) {
-  const ParticleStore& p = *ctx.particles;
-  const long n = static_cast<long>(b.count);
-#pragma omp parallel for schedule(static) if (n > 512)
-  for (long kk = 0; kk < n; ++kk) {
-    const std::size_t k = static_cast<std::size_t>(kk);
-    const ContactKinematics kin = kinematics(p, b, k);
-    const std::uint32_t ti = p.type[b.i[k]];
-    const auto& pair = b.is_wall ? table.wall(ti) : table.pair(ti, p.type[b.j[k]]);
-    double* history = b.history + k * static_cast<std::size_t>(history_width);
-    const ContactForce f = law(pair, kin, history, ctx.dt);
-    const Vec3 roll = rolling_torque_on_i(kin.relative_spin, f.normal_force,
-                                          pair.base.rolling_friction,
-                                          pair.base.inverse_inertia_sum, ctx.dt);
-    b.force_on_i[k] = f.on_i;
-    b.torque_on_i[k] = cross(kin.arm_i, f.on_i) + roll;
-    if (!b.is_wall) b.torque_on_j[k] = cross(kin.arm_j, -f.on_i) - roll;
-    else if (b.torque_on_j) b.torque_on_j[k] = Vec3{};
+  if (b.is_wall) {
+    compute_contacts<true, false>(ctx, b, table, history_width, law);
+    if (b.torque_on_j) std::fill_n(b.torque_on_j, b.count, Vec3{});
+  } else if (b.shift_j) {
+    compute_contacts<false, true>(ctx, b, table, history_width, law);
+  } else {
+    compute_contacts<false, false>(ctx, b, table, history_width, law);
   }
 }
 

@@ -49,22 +49,18 @@ inline HertzPair make_pair(const PairBase& base, double normal_damping, double t
 inline Vec3 tangential_force(const HertzPair& c, const ContactKinematics& k, double f_cn,
                              double contact_radius, double* history, double dt) {
   const double max_displacement = c.slip_ratio * k.overlap;  // delta_t,max, m
-  if (!(max_displacement > 0)) {  // frictionless: no spring to keep
-    store_history(history, Vec3{});
-    return {};
-  }
-  Vec3 d = advance_tangential_displacement(history, k.normal, k.slip, dt);
-  Vec3 dir;
-  double length = 0;
-  const bool sliding = cap_length(d, max_displacement, dir, length);
-  store_history(history, d);
+  const CappedDisplacement t =
+      cap_length(advance_tangential_displacement(history, k.normal, k.slip, dt), max_displacement);
+  store_history(history, t.displacement);
   const double coulomb = c.base.friction * f_cn;
-  if (sliding) return (-coulomb) * dir;
-  const double s = 1 - length / max_displacement;  // 1 - delta_t/delta_t,max in (0, 1]
+  // 1 - delta_t/delta_t,max in (0, 1]; 0 when sliding or frictionless
+  const double stuck = 1 - t.length / positive(max_displacement);
+  const double s = t.sliding ? 0.0 : stuck;
   const double root = std::sqrt(s);
   const double elastic = coulomb * (1 - s * root);
   const double eta_t = c.tangential_damping_scale * std::sqrt(contact_radius * root);
-  return cap_force((-elastic) * dir - eta_t * k.slip, coulomb);
+  return select(t.sliding, (-coulomb) * t.direction,
+                cap_force((-elastic) * t.direction - eta_t * k.slip, coulomb));
 }
 
 // Force on i of one contact. The normal force is elastic + damping and is

@@ -42,14 +42,12 @@ inline LinearPair make_pair(const PairBase& base, double k_n, double k_t) {
 // length that carries exactly that force.
 inline Vec3 tangential_force(const LinearPair& c, const ContactKinematics& k, double f_cn,
                              double* history, double dt) {
-  Vec3 d = advance_tangential_displacement(history, k.normal, k.slip, dt);
   const double coulomb = c.base.friction * f_cn;
-  Vec3 dir;
-  double length = 0;
-  const bool sliding = cap_length(d, coulomb / c.tangential_stiffness, dir, length);
-  store_history(history, d);
-  if (sliding) return (-coulomb) * dir;
-  return cap_force((-c.tangential_stiffness) * d - c.tangential_damping * k.slip, coulomb);
+  const CappedDisplacement t = cap_length(advance_tangential_displacement(history, k.normal, k.slip, dt),
+                                          coulomb / c.tangential_stiffness);
+  store_history(history, t.displacement);
+  return select(t.sliding, (-coulomb) * t.direction,
+                cap_force((-c.tangential_stiffness) * t.displacement - c.tangential_damping * k.slip, coulomb));
 }
 
 // Force on i of one contact; the normal force is not clamped to be repulsive.
