@@ -14,6 +14,9 @@ function(ovoid_add_plugin name)
   endif()
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME "ovoid-${name}"
                         CXX_VISIBILITY_PRESET hidden)
+  # as ovoid's own code: std::sqrt without errno, so a branch-free force law
+  # runs its contacts in vector lanes
+  target_compile_options(${target} PRIVATE -fno-math-errno)
   if(DEFINED OVOID_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${OVOID_PLUGIN_OUTPUT_DIR}")
   endif()
