@@ -2,7 +2,9 @@
 // (normal, overlap, contact point, effective radius R*) for spheres and
 // ellipsoids alike; a contact model turns each contact into forces and
 // torques. One virtual call per batch; the model writes the force law once
-// and loops over the batch itself (vectorise or thread as it likes).
+// and loops over the batch itself (vectorise as it likes). A batch is a chunk
+// of at most a few hundred contacts, so the kernel's working memory does not
+// grow with the contact count and stays in cache.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -52,6 +54,13 @@ class ContactModel : public Plugin {
   // Doubles of history the model keeps per contact (tangential spring...).
   // The kernel keys it by the pair's ids and keeps it across neighbour rebuilds.
   virtual int history_width() const = 0;
+  // Called once per step from one thread, before that step's compute() calls:
+  // refresh here whatever depends on the particle types (tables of pair
+  // constants).
+  virtual void begin_step(const ContactContext& /*ctx*/) {}
+  // Forces of one batch. The kernel's threads call it concurrently, each with
+  // its own batches: it must not change state shared between calls (do that
+  // in begin_step).
   virtual void compute(const ContactContext& ctx, const ContactBatch& batch) = 0;
   // Time-step limits (s) this model sets for the particle types in the store at
   // the given impact speed (m/s): used by run.dt = auto (recommended) and to

@@ -15,34 +15,40 @@ struct Touch {
   double overlap, r_star;
 };
 
-void ContactPhase::Batch::clear() {
-  i.clear(); j.clear(); slot.clear(); normal.clear(); point.clear(); shift.clear();
-  overlap.clear(); r_star.clear(); history.clear();
+void ContactPhase::Batch::grow(int width, bool shifted) {
+  const std::size_t n = std::max<std::size_t>(64, 2 * i.size());
+  for (auto* v : {&i, &j, &slot}) v->resize(n);
+  for (auto* v : {&normal, &point, &force, &torque_i, &torque_j}) v->resize(n);
+  if (shifted) shift.resize(n);
+  overlap.resize(n); r_star.resize(n);
+  history.resize(n * static_cast<std::size_t>(width));
 }
 
+// shift_b: j's periodic image shift, null when no axis is periodic.
 void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
-                              int width, const double* hist, Vec3 shift_b) {
-  i.push_back(a); j.push_back(b); slot.push_back(where);
-  shift.push_back(shift_b);
-  normal.push_back(t.normal); point.push_back(t.point);
-  overlap.push_back(t.overlap); r_star.push_back(t.r_star);
-  history.insert(history.end(), hist, hist + width);
+                              int width, const double* hist, const Vec3* shift_b) {
+  if (count == i.size() || (shift_b && shift.size() < i.size())) grow(width, shift_b != nullptr);
+  const std::size_t c = count++;
+  i[c] = a; j[c] = b; slot[c] = where;
+  if (shift_b) shift[c] = *shift_b;
+  normal[c] = t.normal; point[c] = t.point;
+  overlap[c] = t.overlap; r_star[c] = t.r_star;
+  std::copy_n(hist, width, history.data() + c * static_cast<std::size_t>(width));
 }
 
-std::size_t ContactPhase::Batches::count() const {
-  std::size_t n = 0;
-  for (int t = 0; t < used; ++t) n += part[static_cast<std::size_t>(t)].i.size();
-  return n;
+std::size_t ContactPhase::Batch::bytes() const {
+  return (i.capacity() + j.capacity() + slot.capacity()) * sizeof(std::uint32_t) +
+         (normal.capacity() + point.capacity() + shift.capacity() + force.capacity() + torque_i.capacity() +
+          torque_j.capacity()) * sizeof(Vec3) +
+         (overlap.capacity() + r_star.capacity() + history.capacity()) * sizeof(double);
 }
 
 ContactBatch ContactPhase::Batch::view(bool is_wall) {
-  const std::size_t n = i.size();
-  force.resize(n); torque_i.resize(n); torque_j.resize(n);
   ContactBatch v;
-  v.count = n; v.is_wall = is_wall;
+  v.count = count; v.is_wall = is_wall;
   v.i = i.data(); v.j = j.data(); v.normal = normal.data(); v.overlap = overlap.data();
   v.contact_point = point.data(); v.r_star = r_star.data(); v.history = history.data();
-  v.shift_j = is_wall ? nullptr : shift.data();
+  v.shift_j = is_wall || shift.empty() ? nullptr : shift.data();
   v.force_on_i = force.data(); v.torque_on_i = torque_i.data(); v.torque_on_j = torque_j.data();
   return v;
 }
@@ -54,8 +60,12 @@ void ContactPhase::configure(ContactModel* model, std::size_t walls) {
 }
 
 std::size_t ContactPhase::bytes() const {
+  std::size_t batches = 0;
+  for (const Batch& b : batch_) batches += b.bytes();
+  for (const Spill& s : spill_) batches += s.bytes();
   return wall_history.capacity() * sizeof(double) + wall_active.capacity() +
-         travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid);
+         travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid) +
+         batches;
 }
 
 namespace {
@@ -102,8 +112,10 @@ void ContactPhase::update_travel(const ParticleStore& p, double dt) {
 }
 
 void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
-                              Batch& b, ContactStats& stats) {
+                              Sink& sink, ContactStats& stats, double dt) {
+  Batch& b = sink.batch;
   for (std::size_t i = begin; i < end; ++i) {
+    if (b.count >= kChunk) flush(p, sink, dt);
     const ParticleType& ti = p.types[p.type[i]];
     for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
@@ -135,30 +147,41 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
       const double ratio = g.overlap / std::min(smallest_semi_axis(ti), smallest_semi_axis(tj));
       stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, ratio);
       stats.max_overlap = std::max(stats.max_overlap, g.overlap);
-      b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist, sh);
+      b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist,
+            nl.shift.empty() ? nullptr : &nl.shift[k]);
     }
   }
 }
 
 template <class RangeFn>
-void ContactPhase::detect(std::size_t n, const std::uint32_t* work_prefix, Batches& out, ContactStats& stats,
-                          RangeFn&& range) {
-  // Each thread detects over its own contiguous range of particles into its
-  // own batch; the batches go to the model in thread order, so the contact
-  // order (and the result) does not depend on where the ranges are cut. They
-  // are cut at equal shares of work_prefix (the neighbour list's first[]: a
-  // half list by index gives low indices most of the pairs), or of particles
-  // if null.
+std::uint64_t ContactPhase::sweep(ParticleStore& p, std::size_t n, const std::uint32_t* work_prefix, bool is_wall,
+                                  double* home, double dt, ContactStats& stats, RangeFn&& range) {
+  // Each thread sweeps its own contiguous range of particles, chunk by
+  // chunk. The ranges are cut at equal shares of work_prefix (the neighbour
+  // list's first[]: a half list by index gives low indices most of the
+  // pairs), or of particles if null.
   const int threads = omp_get_max_threads();
-  if (static_cast<int>(out.part.size()) < threads) out.part.resize(static_cast<std::size_t>(threads));
+  if (static_cast<int>(batch_.size()) < threads) batch_.resize(static_cast<std::size_t>(threads));
+  const bool spills = !is_wall && threads > 1;
+  if (spills && static_cast<int>(spill_.size()) < threads) spill_.resize(static_cast<std::size_t>(threads));
   std::vector<ContactStats> part(static_cast<std::size_t>(threads));
+  std::vector<std::uint64_t> contacts(static_cast<std::size_t>(threads), 0);
   int used = 1;
   #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     if (t == 0) used = nt;  // the runtime may give fewer threads than asked
-    Batch& mine = out.part[static_cast<std::size_t>(t)];
-    mine.clear();
+    Spill* spill = nullptr;
+    if (spills && nt > 1) {
+      spill = &spill_[static_cast<std::size_t>(t)];
+      if (spill->force.size() != n) {  // all zero after add_spills
+        spill->force.assign(n, Vec3{});
+        spill->torque.assign(n, Vec3{});
+        spill->contacts.assign(n, 0);
+      }
+    }
+    Sink sink{batch_[static_cast<std::size_t>(t)], spill, home, is_wall};
+    sink.batch.clear();
     ContactStats local;  // on this thread's stack: part[] share cache lines
     auto cut = [&](int k) -> std::size_t {
       if (k == nt) return n;
@@ -167,50 +190,85 @@ void ContactPhase::detect(std::size_t n, const std::uint32_t* work_prefix, Batch
                                   static_cast<std::uint64_t>(nt);
       return static_cast<std::size_t>(std::lower_bound(work_prefix, work_prefix + n, share) - work_prefix);
     };
-    range(cut(t), cut(t + 1), mine, local);
+    range(cut(t), cut(t + 1), sink, local);
+    flush(p, sink, dt);
     part[static_cast<std::size_t>(t)] = local;
+    contacts[static_cast<std::size_t>(t)] = sink.contacts;
   }
-  out.used = used;
+  if (spills && used > 1) add_spills(p, used);
+  std::uint64_t total = 0;
   for (int t = 0; t < used; ++t) {
     const ContactStats& st = part[static_cast<std::size_t>(t)];
     stats.detection_failures += st.detection_failures;
     stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, st.max_overlap_ratio);
     stats.max_overlap = std::max(stats.max_overlap, st.max_overlap);
+    total += contacts[static_cast<std::size_t>(t)];
   }
+  return total;
 }
 
-void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats) {
+void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, ContactStats& stats) {
   const std::size_t n = p.size();
   // Shape matrices once per particle and step, not once per pair (a scene of
   // spheres needs none).
   bool ellipsoids = false;
   for (const auto& t : p.types) ellipsoids = ellipsoids || !t.is_sphere;
   prepared_.resize(ellipsoids ? n : 0);
-  if (ellipsoids) {
+  if (ellipsoids) {  // travel: for the proven-gap skip of ellipsoid pairs only
+    update_travel(p, dt);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
   }
-  detect(n, nl.first.data(), pair_batches_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
-    pair_range(p, nl, b, e, batch, st);
-  });
+  stats.pair_contacts = sweep(p, n, nl.first.data(), false, nl.history.data(), dt, stats,
+                              [&](std::size_t b, std::size_t e, Sink& sink, ContactStats& st) {
+                                pair_range(p, nl, b, e, sink, st, dt);
+                              });
 }
 
-void ContactPhase::walls(ParticleStore& p, const Box& box, ContactStats& stats) {
+void ContactPhase::walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats) {
   const std::size_t n = p.size();
   // New particles come last: resizing keeps every existing wall contact's history.
   wall_history.resize(n * nwalls_ * width_, 0.0);
   wall_active.resize(n * nwalls_, 0);
-  detect(n, nullptr, wall_batches_, stats, [&](std::size_t b, std::size_t e, Batch& batch, ContactStats& st) {
-    wall_range(p, box, b, e, batch, st);
-  });
+  if (nl.builds != wall_candidates_build_ || wall_first_.size() != n + 1) {
+    find_wall_candidates(p, box, nl.skin);
+    wall_candidates_build_ = nl.builds;
+  }
+  stats.wall_contacts = sweep(p, n, wall_first_.data(), true, wall_history.data(), dt, stats,
+                              [&](std::size_t b, std::size_t e, Sink& sink, ContactStats& st) {
+                                wall_range(p, box, b, e, sink, st, dt);
+                              });
 }
 
-void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Batch& b,
-                              ContactStats& stats) {
-  for (std::size_t i = begin; i < end; ++i) {
-    const ParticleType& t = p.types[p.type[i]];
+void ContactPhase::find_wall_candidates(const ParticleStore& p, const Box& box, double skin) {
+  const std::size_t n = p.size();
+  wall_first_.assign(n + 1, 0);
+  wall_candidate_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    wall_first_[i] = static_cast<std::uint32_t>(wall_candidate_.size());
+    const double reach = p.types[p.type[i]].bounding_radius + skin;
     for (std::size_t w = 0; w < nwalls_; ++w) {
+      const Wall& wall = box.walls[w];
+      if (dot(p.position[i] - wall.point, wall.normal) < reach) {
+        wall_candidate_.push_back(static_cast<std::uint32_t>(w));
+      } else if (wall_active[i * nwalls_ + w]) {  // cannot happen while nobody outruns the skin
+        std::fill_n(wall_history.data() + (i * nwalls_ + w) * width_, width_, 0.0);
+        wall_active[i * nwalls_ + w] = 0;
+      }
+    }
+  }
+  wall_first_[n] = static_cast<std::uint32_t>(wall_candidate_.size());
+}
+
+void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
+                              ContactStats& stats, double dt) {
+  Batch& b = sink.batch;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (b.count >= kChunk) flush(p, sink, dt);
+    const ParticleType& t = p.types[p.type[i]];
+    for (std::uint32_t k = wall_first_[i]; k < wall_first_[i + 1]; ++k) {
+      const std::size_t w = wall_candidate_[k];
       const Wall& wall = box.walls[w];
       const std::size_t slot = i * nwalls_ + w;
       const double gap = dot(p.position[i] - wall.point, wall.normal);
@@ -235,65 +293,79 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
       stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, g.overlap / smallest_semi_axis(t));
       stats.max_overlap = std::max(stats.max_overlap, g.overlap);
       b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(slot),
-            Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist);
+            Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist, nullptr);
     }
   }
 }
 
-// Forces and torques onto the particles. Contacts in a part come in order of
-// i and parts cover disjoint ranges of i, so the i sides of all parts are
-// added in parallel; the j sides (any index above i) then one part after
-// the other. Each particle's sum runs in the same order for any thread count.
-void ContactPhase::scatter(ParticleStore& p, const Batches& all, bool is_wall) {
-  #pragma omp parallel for schedule(static, 1)
-  for (int t = 0; t < all.used; ++t) {
-    const Batch& b = all.part[static_cast<std::size_t>(t)];
-    for (std::size_t c = 0; c < b.i.size(); ++c) {
-      const std::uint32_t i = b.i[c];
-      p.force[i] += b.force[c];
-      p.contact_force[i] += b.force[c];
-      p.torque[i] += b.torque_i[c];
-      ++p.contacts[i];
-    }
+// The model computes one thread's chunk; its history goes home and its
+// forces onto the particles. The i sides are in this thread's range (no other
+// thread writes them); the j sides may be anywhere, so with several threads
+// they go to this thread's spill. Each particle's sum runs in the same order
+// in every run with the same thread count.
+void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
+  Batch& b = sink.batch;
+  if (b.count == 0) return;
+  model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall));
+  for (std::size_t c = 0; c < b.count; ++c)
+    std::copy_n(b.history.data() + c * width_, width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_);
+  for (std::size_t c = 0; c < b.count; ++c) {
+    const std::uint32_t i = b.i[c];
+    p.force[i] += b.force[c];
+    p.contact_force[i] += b.force[c];
+    p.torque[i] += b.torque_i[c];
+    ++p.contacts[i];
   }
-  if (is_wall) return;
-  for (int t = 0; t < all.used; ++t) {
-    const Batch& b = all.part[static_cast<std::size_t>(t)];
-    for (std::size_t c = 0; c < b.i.size(); ++c) {
+  if (!sink.is_wall) {
+    Vec3* force = sink.spill ? sink.spill->force.data() : p.force.data();
+    Vec3* torque = sink.spill ? sink.spill->torque.data() : p.torque.data();
+    for (std::size_t c = 0; c < b.count; ++c) {
       const std::uint32_t j = b.j[c];
-      p.force[j] -= b.force[c];
-      p.contact_force[j] -= b.force[c];
-      p.torque[j] += b.torque_j[c];
-      ++p.contacts[j];
+      force[j] -= b.force[c];
+      torque[j] += b.torque_j[c];
+      if (sink.spill) {
+        ++sink.spill->contacts[j];
+      } else {
+        p.contact_force[j] -= b.force[c];
+        ++p.contacts[j];
+      }
     }
   }
+  sink.contacts += b.count;
+  b.clear();
+}
+
+// The threads' j sides onto the particles, in thread order; the spills are
+// left zero for the next step.
+void ContactPhase::add_spills(ParticleStore& p, int used) {
+  const long n = static_cast<long>(p.size());
+  #pragma omp parallel for schedule(static)
+  for (long jj = 0; jj < n; ++jj) {
+    const std::size_t j = static_cast<std::size_t>(jj);
+    for (int t = 0; t < used; ++t) {
+      Spill& s = spill_[static_cast<std::size_t>(t)];
+      p.force[j] += s.force[j];
+      p.contact_force[j] += s.force[j];
+      p.torque[j] += s.torque[j];
+      p.contacts[j] += s.contacts[j];
+      s.force[j] = Vec3{};
+      s.torque[j] = Vec3{};
+      s.contacts[j] = 0;
+    }
+  }
+}
+
+std::size_t ContactPhase::Spill::bytes() const {
+  return (force.capacity() + torque.capacity()) * sizeof(Vec3) + contacts.capacity() * sizeof(std::uint32_t);
 }
 
 void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt,
                        ContactStats& stats) {
   stats.max_overlap_ratio = 0;
   stats.max_overlap = 0;
-  update_travel(p, dt);
-  pairs(p, nl, stats);
-  walls(p, box, stats);
-  ContactContext ctx{&p, dt};
-  for (bool is_wall : {false, true}) {
-    Batches& all = is_wall ? wall_batches_ : pair_batches_;
-    double* home = is_wall ? wall_history.data() : nl.history.data();  // where history lives between steps
-    for (int t = 0; t < all.used; ++t) {
-      Batch& b = all.part[static_cast<std::size_t>(t)];
-      if (!b.i.empty()) model_->compute(ctx, b.view(is_wall));
-    }
-    #pragma omp parallel for schedule(static, 1)
-    for (int t = 0; t < all.used; ++t) {  // distinct slots: no two parts write the same
-      const Batch& b = all.part[static_cast<std::size_t>(t)];
-      for (std::size_t c = 0; c < b.i.size(); ++c)
-        std::copy_n(b.history.data() + c * width_, width_, home + static_cast<std::size_t>(b.slot[c]) * width_);
-    }
-    scatter(p, all, is_wall);
-  }
-  stats.pair_contacts = pair_batches_.count();
-  stats.wall_contacts = wall_batches_.count();
+  model_->begin_step(ContactContext{&p, dt});
+  pairs(p, nl, dt, stats);
+  walls(p, box, nl, dt, stats);
 }
 
 }  // namespace ovoid

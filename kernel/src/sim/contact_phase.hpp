@@ -1,8 +1,10 @@
 // The contact phase: for every candidate pair of the neighbour list and every
 // particle near a wall, the kernel computes the contact geometry (sphere fast
-// path, ellipsoids by Perram-Wertheim), gathers the touching ones into one
-// batch with their history, lets the contact model compute forces, then
-// scatters forces and torques onto the particles.
+// path, ellipsoids by Perram-Wertheim), gathers the touching ones into a
+// chunk with their history, lets the contact model compute the chunk's
+// forces, and adds them onto the particles. Each thread sweeps its own range
+// of particles chunk by chunk, so the working memory is a few chunks however
+// many contacts there are.
 #pragma once
 #include <cstdint>
 #include <iosfwd>
@@ -36,35 +38,60 @@ class ContactPhase {
 
  private:
   struct alignas(64) Batch {  // one per thread, filled at once: no shared cache lines
+    // Arrays only grow (doubling); `count` of their entries are this step's.
+    std::size_t count = 0;
     std::vector<std::uint32_t> i, j, slot;
-    std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;
+    std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;  // shift: periodic scenes only
     std::vector<double> overlap, r_star, history;
-    void clear();
+    void clear() { count = 0; }
     void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
-             const double* hist, Vec3 shift_b = {});
+             const double* hist, const Vec3* shift_b);
     ContactBatch view(bool is_wall);
+    std::size_t bytes() const;
+
+   private:
+    void grow(int width, bool shifted);
   };
-  // One batch per thread's range of particles, in particle order: handed to
-  // the model one after the other, never copied into one.
-  struct Batches {
-    std::vector<Batch> part;
-    int used = 0;  // parts filled this step
-    std::size_t count() const;
+  // The j sides of one thread's pair contacts, added to the particles after
+  // the sweep in thread order (j may be in another thread's range). With one
+  // thread they go to the particles at once, and these stay empty.
+  struct alignas(64) Spill {
+    std::vector<Vec3> force, torque;
+    std::vector<std::uint32_t> contacts;
+    std::size_t bytes() const;
   };
-  void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Batch& b,
-                  ContactStats& stats);
-  void pairs(ParticleStore& p, NeighbourList& nl, ContactStats& stats);
+  // Where one thread's chunk goes when it is full.
+  struct Sink {
+    Batch& batch;
+    Spill* spill;        // null: add j sides to the particles directly
+    double* home;        // where the history lives between steps
+    bool is_wall;
+    std::uint64_t contacts = 0;  // flushed so far
+  };
+  static constexpr std::size_t kChunk = 256;  // contacts per model call
+  void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
+                  ContactStats& stats, double dt);
+  void pairs(ParticleStore& p, NeighbourList& nl, double dt, ContactStats& stats);
   void update_travel(const ParticleStore& p, double dt);
-  void walls(ParticleStore& p, const Box& box, ContactStats& stats);
-  void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Batch& b,
-                  ContactStats& stats);
+  void walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats);
+  void find_wall_candidates(const ParticleStore& p, const Box& box, double skin);
+  void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
+                  ContactStats& stats, double dt);
   template <class RangeFn>
-  void detect(std::size_t n, const std::uint32_t* work_prefix, Batches& out, ContactStats& stats, RangeFn&& range);
-  void scatter(ParticleStore& p, const Batches& all, bool is_wall);
+  std::uint64_t sweep(ParticleStore& p, std::size_t n, const std::uint32_t* work_prefix, bool is_wall, double* home,
+                      double dt, ContactStats& stats, RangeFn&& range);
+  void flush(ParticleStore& p, Sink& sink, double dt);
+  void add_spills(ParticleStore& p, int used);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
-  Batches pair_batches_, wall_batches_;
+  std::vector<Batch> batch_;  // one per thread
+  std::vector<Spill> spill_;  // one per thread, with more than one thread
+  // Walls each particle may touch before the next list rebuild (within its
+  // bounding radius + skin at the last rebuild; nobody moves skin/2 before
+  // the next), CSR by particle; rebuilt with the neighbour list.
+  std::vector<std::uint32_t> wall_first_, wall_candidate_;
+  std::uint64_t wall_candidates_build_ = UINT64_MAX;
   std::vector<double> travel_;  // path of each particle's surface since the start, m
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };

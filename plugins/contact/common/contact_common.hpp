@@ -38,7 +38,9 @@ struct ContactKinematics {
 // branch stays a branch), with a denominator kept positive.
 inline Vec3 select(bool c, Vec3 a, Vec3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
 inline double positive(double x) { return std::max(x, std::numeric_limits<double>::min()); }
-inline void store(Vec3* out, Vec3 v) {  // component-wise: a struct copy is not vectorised
+// Component-wise loads and stores: the vectoriser gives up on struct copies.
+inline Vec3 load(const Vec3* in) { return {in->x, in->y, in->z}; }
+inline void store(Vec3* out, Vec3 v) {
   out->x = v.x;
   out->y = v.y;
   out->z = v.z;
@@ -50,18 +52,20 @@ template <bool Wall, bool Shifted>
 inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& b, std::size_t k) {
   ContactKinematics c;
   const std::uint32_t i = b.i[k];
-  c.normal = b.normal[k];
+  c.normal = load(b.normal + k);
   c.overlap = std::max(b.overlap[k], 0.0);  // a pair reported apart gets no force
   c.r_star = b.r_star[k];
-  c.arm_i = b.contact_point[k] - p.position[i];
-  Vec3 g = p.velocity[i] + cross(p.angular_velocity[i], c.arm_i);
-  c.relative_spin = p.angular_velocity[i];
+  const Vec3 point = load(b.contact_point + k);
+  c.arm_i = point - load(&p.position[i]);
+  c.relative_spin = load(&p.angular_velocity[i]);
+  Vec3 g = load(&p.velocity[i]) + cross(c.relative_spin, c.arm_i);
   if constexpr (!Wall) {
     const std::uint32_t j = b.j[k];
-    c.arm_j = b.contact_point[k] - p.position[j];
-    if constexpr (Shifted) c.arm_j -= b.shift_j[k];
-    g -= p.velocity[j] + cross(p.angular_velocity[j], c.arm_j);
-    c.relative_spin -= p.angular_velocity[j];
+    c.arm_j = point - load(&p.position[j]);
+    if constexpr (Shifted) c.arm_j -= load(b.shift_j + k);
+    const Vec3 spin_j = load(&p.angular_velocity[j]);
+    g -= load(&p.velocity[j]) + cross(spin_j, c.arm_j);
+    c.relative_spin -= spin_j;
   }
   c.approach = dot(g, c.normal);
   c.slip = g - c.approach * c.normal;
@@ -141,14 +145,9 @@ template <bool Wall, bool Shifted, class Table, class Law>
 void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Table& table,
                       int history_width, const Law& law) {
   const ParticleStore& p = *ctx.particles;
-  const std::size_t n = b.count;
   const double dt = ctx.dt;
-#pragma omp parallel if (n > 512)
-  {
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
-    // Each contact reads its own history and writes its own outputs.
+  // Each contact reads its own history and writes its own outputs.
+  auto contacts = [&](std::size_t begin, std::size_t end) {
 #pragma GCC ivdep
     for (std::size_t k = begin; k < end; ++k) {
       const ContactKinematics kin = kinematics<Wall, Shifted>(p, b, k);
@@ -162,6 +161,17 @@ void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Ta
       store(b.torque_on_i + k, cross(kin.arm_i, f.on_i) + roll);
       if constexpr (!Wall) store(b.torque_on_j + k, cross(kin.arm_j, -f.on_i) - roll);
     }
+  };
+  const std::size_t n = b.count;
+  if (n <= 512 || omp_in_parallel()) {  // the kernel's chunks, from its threads
+    contacts(0, n);
+    return;
+  }
+#pragma omp parallel
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    contacts(n * t / threads, n * (t + 1) / threads);
   }
 }
 

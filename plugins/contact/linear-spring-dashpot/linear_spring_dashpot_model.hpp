@@ -40,11 +40,13 @@ class LinearSpringDashpot final : public ContactModel {
 
   int history_width() const override { return 3; }
 
+  // The pair table is filled here, once per step, so that the concurrent
+  // compute() calls only read it (compute() refreshes too, for a caller that
+  // skips begin_step: then the table is already current and is only read).
+  void begin_step(const ContactContext& ctx) override { refresh(ctx); }
+
   void compute(const ContactContext& ctx, const ContactBatch& b) override {
-    refresh_table("linear-spring-dashpot", ctx.particles, table_,
-                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
-                    return make_pair(mix_pair(i, j, wall), normal_stiffness_, tangential_stiffness_);
-                  });
+    refresh(ctx);
     compute_batch(ctx, b, table_, history_width(),
                   [](const LinearPair& c, const ContactKinematics& k, double* h, double dt) {
                     return force(c, k, h, dt);
@@ -81,6 +83,13 @@ class LinearSpringDashpot final : public ContactModel {
   }
 
  private:
+  void refresh(const ContactContext& ctx) {
+    refresh_table("linear-spring-dashpot", ctx.particles, table_,
+                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
+                    return make_pair(mix_pair(i, j, wall), normal_stiffness_, tangential_stiffness_);
+                  });
+  }
+
   static void check_stiffness(const char* name, double v) {
     if (!(v > 0) || !std::isfinite(v))
       throw std::invalid_argument(std::string("linear-spring-dashpot: ") + name + " = " +
