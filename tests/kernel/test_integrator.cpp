@@ -70,3 +70,42 @@ TEST(Integrator, DriftTurnsEachEllipsoidAsTheOneBodyRotation) {
   }
   omp_set_num_threads(1);
 }
+
+// A scene of spheres only takes its own vector loop. Reference: the exact
+// steady spin, q(t) = (cos(|w| t / 2), sin(|w| t / 2) w/|w|) q0, after 1000
+// drifts, for spins from rest to beyond the series (the cos/sin pass), on
+// one and two threads.
+TEST(Integrator, SpheresOnlySpinSteadilyAboutOmega) {
+  const double dt = 1e-4;
+  const int steps = 1000;
+  for (int threads : {1, 2}) {
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    ParticleStore p;
+    p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500, Material{}));
+    for (int i = 0; i < 21; ++i) {
+      p.add(0, {0.01 * i, 0, 0}, normalized(Quat{gauss(rng), gauss(rng), gauss(rng), gauss(rng)}),
+            {gauss(rng), gauss(rng), gauss(rng)});
+      const double scale = i % 5 == 2 ? 600.0 : 30.0;  // 600 rad/s: |w| dt / 2 > 0.01 for most draws
+      p.angular_velocity[i] = i % 7 == 4 ? Vec3{} : scale * Vec3{gauss(rng), gauss(rng), gauss(rng)};
+    }
+    const ParticleStore before = p;
+    omp_set_num_threads(threads);
+    for (int s = 0; s < steps; ++s) Integrator::drift(p, dt);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 w = before.angular_velocity[i];
+      const double rate = norm(w), t = steps * dt;
+      const Quat q = rate > 0 ? normalized(axis_angle((1.0 / rate) * w, rate * t) * before.orientation[i])
+                              : before.orientation[i];
+      const double sign = q.w * p.orientation[i].w + q.x * p.orientation[i].x + q.y * p.orientation[i].y +
+                                      q.z * p.orientation[i].z < 0 ? -1.0 : 1.0;  // q and -q are one turn
+      // 1000 steps of round-off: 1e-11 of a unit quaternion
+      EXPECT_NEAR(sign * p.orientation[i].w, q.w, 1e-11) << i;
+      EXPECT_NEAR(sign * p.orientation[i].x, q.x, 1e-11) << i;
+      EXPECT_NEAR(sign * p.orientation[i].y, q.y, 1e-11) << i;
+      EXPECT_NEAR(sign * p.orientation[i].z, q.z, 1e-11) << i;
+      EXPECT_NEAR(p.position[i].x, before.position[i].x + t * before.velocity[i].x, 1e-12) << i;
+    }
+  }
+  omp_set_num_threads(1);
+}

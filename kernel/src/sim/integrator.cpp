@@ -15,6 +15,12 @@ inline void half_angle_series(double x, double& c, double& s) {
 }
 bool series_holds(double x) { return std::fabs(x) < 1e-2; }
 
+// sin(x)/x by the same series, so that a spin needs no division by its rate.
+inline double sinc_series(double x) {
+  const double x2 = x * x;
+  return 1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42));
+}
+
 void half_angle(double x, double& c, double& s) {
   if (series_holds(x)) {
     half_angle_series(x, c, s);
@@ -136,8 +142,48 @@ void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
   }
 }
 
+// A scene of spheres only: each turns steadily about its omega,
+// q <- (cos x, (sin x / x) (dt/2) omega) q with x = |omega| dt / 2, in vector
+// lanes. A spin beyond the series (|x| >= 0.01, rare) is left for a second
+// pass with cos and sin.
+void drift_spheres(ParticleStore& p, double dt) {
+  const long n = static_cast<long>(p.owned());
+  Vec3* x = p.position.data();
+  const Vec3* v = p.velocity.data();
+  const Vec3* w = p.angular_velocity.data();
+  Quat* q = p.orientation.data();
+  bool large = false;
+  #pragma omp parallel for simd schedule(static) reduction(|| : large)
+  for (long i = 0; i < n; ++i) {
+    x[i].x += dt * v[i].x; x[i].y += dt * v[i].y; x[i].z += dt * v[i].z;
+    const double half = 0.5 * dt * std::sqrt(w[i].x * w[i].x + w[i].y * w[i].y + w[i].z * w[i].z);
+    const bool exact = !series_holds(half);
+    large = large || exact;
+    double c, unused;
+    half_angle_series(half, c, unused);
+    const double k = 0.5 * dt * sinc_series(half);
+    const double tw = c, tx = k * w[i].x, ty = k * w[i].y, tz = k * w[i].z;
+    const double ow = q[i].w, ox = q[i].x, oy = q[i].y, oz = q[i].z;
+    const double rw = tw * ow - tx * ox - ty * oy - tz * oz, rx = tw * ox + tx * ow + ty * oz - tz * oy,
+                 ry = tw * oy - tx * oz + ty * ow + tz * ox, rz = tw * oz + tx * oy - ty * ox + tz * ow;
+    const double inv = 1 / std::sqrt(rw * rw + rx * rx + ry * ry + rz * rz);
+    q[i].w = exact ? ow : inv * rw;
+    q[i].x = exact ? ox : inv * rx;
+    q[i].y = exact ? oy : inv * ry;
+    q[i].z = exact ? oz : inv * rz;
+  }
+  if (!large) return;
+  for (long i = 0; i < n; ++i) {
+    const double rate = norm(w[i]);
+    if (!series_holds(0.5 * dt * rate)) q[i] = normalized(small_rotation((1.0 / rate) * w[i], rate * dt) * q[i]);
+  }
+}
+
 void Integrator::drift(ParticleStore& p, double dt) {
   const std::size_t n = p.owned();
+  bool spheres_only = true;
+  for (const auto& t : p.types) spheres_only = spheres_only && t.is_sphere;
+  if (spheres_only) return drift_spheres(p, dt);
   #pragma omp parallel for schedule(static)
   for (std::size_t first = 0; first < n; first += kLanes) {
     RotationLanes r;

@@ -91,7 +91,19 @@ void Simulation::insert_due() {
   }
 }
 
-void Simulation::check_finite() { check_finite_state(*this); }
+// Every force, torque and gas quantity of the step ends in the kick's
+// velocities, so screening those (a sum of the six: inf - inf is NaN too)
+// finds any non-finite state; the full check then names where it began.
+void Simulation::check_finite() {
+  const std::size_t n = particles.owned();
+  const Vec3* v = particles.velocity.data();
+  const Vec3* w = particles.angular_velocity.data();
+  bool finite = true;
+  #pragma omp simd reduction(&& : finite)
+  for (std::size_t i = 0; i < n; ++i)
+    finite = finite && std::isfinite(v[i].x + v[i].y + v[i].z + w[i].x + w[i].y + w[i].z);
+  if (!finite) check_finite_state(*this);
+}
 
 void Simulation::couple_and_solve() {
   FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
