@@ -33,7 +33,8 @@ void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t wh
   if (shift_b) shift[c] = *shift_b;
   normal[c] = t.normal; point[c] = t.point;
   overlap[c] = t.overlap; r_star[c] = t.r_star;
-  std::copy_n(hist, width, history.data() + c * static_cast<std::size_t>(width));
+  double* to = history.data() + c * static_cast<std::size_t>(width);
+  for (int w = 0; w < width; ++w) to[w] = hist[w];  // a few doubles: no library call
 }
 
 std::size_t ContactPhase::Batch::bytes() const {
@@ -98,7 +99,7 @@ inline void sphere_pair(Vec3 xi, double ri, Vec3 d, double rj, geometry::Contact
   g.overlap = ri + rj - dist;
   g.touching = g.overlap > 0;
   if (!g.touching) return;
-  g.normal = dist > 0 ? d / dist : Vec3{0, 0, 1};
+  g.normal = dist > 0 ? (1 / dist) * d : Vec3{0, 0, 1};
   g.point = xi + (ri - 0.5 * g.overlap) * g.normal;
   g.r_star = ri * rj / (ri + rj);
 }
@@ -114,20 +115,26 @@ void ContactPhase::update_travel(const ParticleStore& p, double dt) {
 void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
                               Sink& sink, ContactStats& stats, double dt) {
   Batch& b = sink.batch;
+  // The running maxima stay in registers, not in `stats` (a store and a load
+  // per contact on the loop's critical path).
+  double max_ratio = stats.max_overlap_ratio, max_overlap = stats.max_overlap;
+  const double* inverse_smallest = inverse_smallest_.data();
   for (std::size_t i = begin; i < end; ++i) {
     if (b.count >= kChunk) flush(p, sink, dt);
-    const ParticleType& ti = p.types[p.type[i]];
+    const std::uint32_t type_i = p.type[i];
+    const ParticleType& ti = p.types[type_i];
+    const Vec3 xi = p.position[i];
     for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
-      const ParticleType& tj = p.types[p.type[j]];
+      const std::uint32_t type_j = p.type[j];
+      const ParticleType& tj = p.types[type_j];
       const Vec3 sh = nl.shift_of(k);
-      const Vec3 xj = p.position[j] + sh;
-      const Vec3 d = xj - p.position[i];
+      const Vec3 d = p.position[j] + sh - xi;
       const double reach = ti.bounding_radius + tj.bounding_radius;
       geometry::ContactGeometry g;
       if (norm2(d) < reach * reach) {
         if (ti.is_sphere && tj.is_sphere) {
-          sphere_pair(p.position[i], ti.a, d, tj.a, g);
+          sphere_pair(xi, ti.a, d, tj.a, g);
         } else if (nl.gap[k] > travel_[i] + travel_[j] - nl.travel_at_gap[k]) {
           // Still apart: they cannot have closed the last proven gap yet.
           g.touching = false;
@@ -144,13 +151,14 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
         continue;
       }
       nl.active[k] = 1;
-      const double ratio = g.overlap / std::min(smallest_semi_axis(ti), smallest_semi_axis(tj));
-      stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, ratio);
-      stats.max_overlap = std::max(stats.max_overlap, g.overlap);
+      max_ratio = std::max(max_ratio, g.overlap * std::max(inverse_smallest[type_i], inverse_smallest[type_j]));
+      max_overlap = std::max(max_overlap, g.overlap);
       b.add(static_cast<std::uint32_t>(i), j, k, Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist,
             nl.shift.empty() ? nullptr : &nl.shift[k]);
     }
   }
+  stats.max_overlap_ratio = max_ratio;
+  stats.max_overlap = max_overlap;
 }
 
 template <class RangeFn>
@@ -212,7 +220,11 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, Contact
   // Shape matrices once per particle and step, not once per pair (a scene of
   // spheres needs none).
   bool ellipsoids = false;
-  for (const auto& t : p.types) ellipsoids = ellipsoids || !t.is_sphere;
+  inverse_smallest_.clear();
+  for (const auto& t : p.types) {
+    ellipsoids = ellipsoids || !t.is_sphere;
+    inverse_smallest_.push_back(1 / smallest_semi_axis(t));
+  }
   prepared_.resize(ellipsoids ? n : 0);
   if (ellipsoids) {  // travel: for the proven-gap skip of ellipsoid pairs only
     update_travel(p, dt);
@@ -264,6 +276,7 @@ void ContactPhase::find_wall_candidates(const ParticleStore& p, const Box& box, 
 void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                               ContactStats& stats, double dt) {
   Batch& b = sink.batch;
+  double max_ratio = stats.max_overlap_ratio, max_overlap = stats.max_overlap;  // in registers
   for (std::size_t i = begin; i < end; ++i) {
     if (b.count >= kChunk) flush(p, sink, dt);
     const ParticleType& t = p.types[p.type[i]];
@@ -290,12 +303,14 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
         continue;
       }
       wall_active[slot] = 1;
-      stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, g.overlap / smallest_semi_axis(t));
-      stats.max_overlap = std::max(stats.max_overlap, g.overlap);
+      max_ratio = std::max(max_ratio, g.overlap * inverse_smallest_[p.type[i]]);
+      max_overlap = std::max(max_overlap, g.overlap);
       b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(slot),
             Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist, nullptr);
     }
   }
+  stats.max_overlap_ratio = max_ratio;
+  stats.max_overlap = max_overlap;
 }
 
 // The model computes one thread's chunk; its history goes home and its
@@ -307,8 +322,11 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;
   model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall));
-  for (std::size_t c = 0; c < b.count; ++c)
-    std::copy_n(b.history.data() + c * width_, width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_);
+  for (std::size_t c = 0; c < b.count; ++c) {
+    const double* from = b.history.data() + c * width_;
+    double* to = sink.home + static_cast<std::size_t>(b.slot[c]) * width_;
+    for (int w = 0; w < width_; ++w) to[w] = from[w];
+  }
   for (std::size_t c = 0; c < b.count; ++c) {
     const std::uint32_t i = b.i[c];
     p.force[i] += b.force[c];

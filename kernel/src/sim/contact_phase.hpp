@@ -92,6 +92,7 @@ class ContactPhase {
   // the next), CSR by particle; rebuilt with the neighbour list.
   std::vector<std::uint32_t> wall_first_, wall_candidate_;
   std::uint64_t wall_candidates_build_ = UINT64_MAX;
+  std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
   std::vector<double> travel_;  // path of each particle's surface since the start, m
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };
