@@ -179,18 +179,6 @@ std::uint64_t ContactPhase::sweep(ParticleStore& p, std::size_t n, const std::ui
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     if (t == 0) used = nt;  // the runtime may give fewer threads than asked
-    Spill* spill = nullptr;
-    if (spills && nt > 1) {
-      spill = &spill_[static_cast<std::size_t>(t)];
-      if (spill->force.size() != n) {  // all zero after add_spills
-        spill->force.assign(n, Vec3{});
-        spill->torque.assign(n, Vec3{});
-        spill->contacts.assign(n, 0);
-      }
-    }
-    Sink sink{batch_[static_cast<std::size_t>(t)], spill, home, is_wall};
-    sink.batch.clear();
-    ContactStats local;  // on this thread's stack: part[] share cache lines
     auto cut = [&](int k) -> std::size_t {
       if (k == nt) return n;
       if (!work_prefix) return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(nt);
@@ -198,7 +186,21 @@ std::uint64_t ContactPhase::sweep(ParticleStore& p, std::size_t n, const std::ui
                                   static_cast<std::uint64_t>(nt);
       return static_cast<std::size_t>(std::lower_bound(work_prefix, work_prefix + n, share) - work_prefix);
     };
-    range(cut(t), cut(t + 1), sink, local);
+    const std::size_t begin = cut(t), end = cut(t + 1);
+    Spill* spill = nullptr;
+    if (spills && nt > 1) {
+      spill = &spill_[static_cast<std::size_t>(t)];
+      if (spill->first != end || spill->force.size() != n - end) {  // all zero after add_spills
+        spill->first = end;
+        spill->force.assign(n - end, Vec3{});
+        spill->torque.assign(n - end, Vec3{});
+        spill->contacts.assign(n - end, 0);
+      }
+    }
+    Sink sink{batch_[static_cast<std::size_t>(t)], spill, home, is_wall};
+    sink.batch.clear();
+    ContactStats local;  // on this thread's stack: part[] share cache lines
+    range(begin, end, sink, local);
     flush(p, sink, dt);
     part[static_cast<std::size_t>(t)] = local;
     contacts[static_cast<std::size_t>(t)] = sink.contacts;
@@ -335,17 +337,20 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
     ++p.contacts[i];
   }
   if (!sink.is_wall) {
-    Vec3* force = sink.spill ? sink.spill->force.data() : p.force.data();
-    Vec3* torque = sink.spill ? sink.spill->torque.data() : p.torque.data();
+    Spill* spill = sink.spill;
+    const std::size_t beyond = spill ? spill->first : p.size();  // j from here on: spill
     for (std::size_t c = 0; c < b.count; ++c) {
       const std::uint32_t j = b.j[c];
-      force[j] -= b.force[c];
-      torque[j] += b.torque_j[c];
-      if (sink.spill) {
-        ++sink.spill->contacts[j];
-      } else {
+      if (j < beyond) {
+        p.force[j] -= b.force[c];
         p.contact_force[j] -= b.force[c];
+        p.torque[j] += b.torque_j[c];
         ++p.contacts[j];
+      } else {
+        const std::size_t k = j - beyond;
+        spill->force[k] -= b.force[c];
+        spill->torque[k] += b.torque_j[c];
+        ++spill->contacts[k];
       }
     }
   }
@@ -362,13 +367,15 @@ void ContactPhase::add_spills(ParticleStore& p, int used) {
     const std::size_t j = static_cast<std::size_t>(jj);
     for (int t = 0; t < used; ++t) {
       Spill& s = spill_[static_cast<std::size_t>(t)];
-      p.force[j] += s.force[j];
-      p.contact_force[j] += s.force[j];
-      p.torque[j] += s.torque[j];
-      p.contacts[j] += s.contacts[j];
-      s.force[j] = Vec3{};
-      s.torque[j] = Vec3{};
-      s.contacts[j] = 0;
+      if (j < s.first || s.force.empty()) continue;
+      const std::size_t k = j - s.first;
+      p.force[j] += s.force[k];
+      p.contact_force[j] += s.force[k];
+      p.torque[j] += s.torque[k];
+      p.contacts[j] += s.contacts[k];
+      s.force[k] = Vec3{};
+      s.torque[k] = Vec3{};
+      s.contacts[k] = 0;
     }
   }
 }

@@ -52,10 +52,13 @@ class ContactPhase {
    private:
     void grow(int width, bool shifted);
   };
-  // The j sides of one thread's pair contacts, added to the particles after
-  // the sweep in thread order (j may be in another thread's range). With one
-  // thread they go to the particles at once, and these stay empty.
+  // The j sides of one thread's pair contacts that fall beyond its range of
+  // particles (j > i: the half list), added to the particles after the sweep
+  // in thread order; j sides within the range go to the particles at once.
+  // Entry k is particle `first + k`. The last thread's is empty, and so is
+  // everything with one thread.
   struct alignas(64) Spill {
+    std::size_t first = 0;
     std::vector<Vec3> force, torque;
     std::vector<std::uint32_t> contacts;
     std::size_t bytes() const;

@@ -1,0 +1,82 @@
+// One and two threads give the same contact forces: the contact phase cuts
+// the particles into thread ranges, and each thread adds the j sides beyond
+// its range through a spill. Reference: the one-thread step from the same
+// state (restored from one checkpoint); per particle the contact count must
+// be equal and force and torque equal to round-off (1e-12 of the largest), in
+// a poured bed of ellipsoids and spheres with a periodic axis and walls.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "stability_support.hpp"
+
+using namespace ovoid;
+
+namespace {
+const char* kBed = R"([run]
+dt = 2e-5
+end_time = 1
+seed = 3
+[domain]
+lo = 0,0,0
+hi = 0.04,0.02,0.1
+periodic = x
+walls = y-, y+, z-
+[type.grain]
+semi_axes = 0.0025,0.0012,0.0012
+density = 1000
+youngs_modulus = 1e7
+rolling_friction_dv = 0.01
+[type.ball]
+semi_axes = 0.0015,0.0015,0.0015
+density = 1000
+youngs_modulus = 1e7
+[insert.grains]
+type = grain
+count = 180
+region_lo = 0,0,0
+region_hi = 0.04,0.02,0.07
+velocity_spread = 0.2
+[insert.balls]
+type = ball
+count = 120
+region_lo = 0,0,0
+region_hi = 0.04,0.02,0.07
+velocity_spread = 0.2
+[contact]
+model = hertz-mindlin
+)";
+}  // namespace
+
+TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
+  omp_set_num_threads(1);
+  auto one = stability::build_scene(kBed);
+  for (int s = 0; s < 12000; ++s) one->advance();  // settling: many contacts, walls, periodic pairs
+  std::stringstream state;
+  one->save(state);
+  auto two = stability::build_scene(kBed);
+  two->restore(state);
+  one->advance();
+  omp_set_num_threads(2);
+  two->advance();
+  omp_set_num_threads(1);
+  const ParticleStore& a = one->particles;
+  const ParticleStore& b = two->particles;
+  ASSERT_EQ(a.size(), b.size());
+  double largest_force = 0, largest_torque = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    largest_force = std::max(largest_force, norm(a.contact_force[i]));
+    largest_torque = std::max(largest_torque, norm(a.torque[i]));
+  }
+  ASSERT_GT(one->contact_stats.pair_contacts, 300u);
+  EXPECT_EQ(one->contact_stats.pair_contacts, two->contact_stats.pair_contacts);
+  EXPECT_EQ(one->contact_stats.wall_contacts, two->contact_stats.wall_contacts);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.contacts[i], b.contacts[i]) << i;
+    EXPECT_LE(norm(a.contact_force[i] - b.contact_force[i]), 1e-12 * largest_force) << i;
+    EXPECT_LE(norm(a.force[i] - b.force[i]), 1e-12 * largest_force) << i;
+    EXPECT_LE(norm(a.torque[i] - b.torque[i]), 1e-12 * largest_torque) << i;
+  }
+}
