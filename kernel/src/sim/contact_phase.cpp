@@ -64,7 +64,7 @@ std::size_t ContactPhase::bytes() const {
   std::size_t batches = 0;
   for (const Batch& b : batch_) batches += b.bytes();
   for (const Spill& s : spill_) batches += s.bytes();
-  return wall_history.capacity() * sizeof(double) + wall_active.capacity() +
+  return wall_list_.bytes() +
          travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid) +
          batches;
 }
@@ -241,38 +241,11 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, Contact
 }
 
 void ContactPhase::walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats) {
-  const std::size_t n = p.size();
-  // New particles come last: resizing keeps every existing wall contact's history.
-  wall_history.resize(n * nwalls_ * width_, 0.0);
-  wall_active.resize(n * nwalls_, 0);
-  if (nl.builds != wall_candidates_build_ || wall_first_.size() != n + 1) {
-    find_wall_candidates(p, box, nl.skin);
-    wall_candidates_build_ = nl.builds;
-  }
-  stats.wall_contacts = sweep(p, n, wall_first_.data(), true, wall_history.data(), dt, stats,
+  wall_list_.update(p, box, nl.skin, nl.builds, width_);
+  stats.wall_contacts = sweep(p, p.size(), wall_list_.first.data(), true, wall_list_.history.data(), dt, stats,
                               [&](std::size_t b, std::size_t e, Sink& sink, ContactStats& st) {
                                 wall_range(p, box, b, e, sink, st, dt);
                               });
-}
-
-void ContactPhase::find_wall_candidates(const ParticleStore& p, const Box& box, double skin) {
-  const std::size_t n = p.size();
-  wall_first_.assign(n + 1, 0);
-  wall_candidate_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    wall_first_[i] = static_cast<std::uint32_t>(wall_candidate_.size());
-    const double reach = p.types[p.type[i]].bounding_radius + skin;
-    for (std::size_t w = 0; w < nwalls_; ++w) {
-      const Wall& wall = box.walls[w];
-      if (dot(p.position[i] - wall.point, wall.normal) < reach) {
-        wall_candidate_.push_back(static_cast<std::uint32_t>(w));
-      } else if (wall_active[i * nwalls_ + w]) {  // cannot happen while nobody outruns the skin
-        std::fill_n(wall_history.data() + (i * nwalls_ + w) * width_, width_, 0.0);
-        wall_active[i * nwalls_ + w] = 0;
-      }
-    }
-  }
-  wall_first_[n] = static_cast<std::uint32_t>(wall_candidate_.size());
 }
 
 void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
@@ -282,10 +255,10 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
   for (std::size_t i = begin; i < end; ++i) {
     if (b.count >= kChunk) flush(p, sink, dt);
     const ParticleType& t = p.types[p.type[i]];
-    for (std::uint32_t k = wall_first_[i]; k < wall_first_[i + 1]; ++k) {
-      const std::size_t w = wall_candidate_[k];
+    for (std::uint32_t k = wall_list_.first[i]; k < wall_list_.first[i + 1]; ++k) {
+      const std::size_t w = wall_list_.wall[k];
       const Wall& wall = box.walls[w];
-      const std::size_t slot = i * nwalls_ + w;
+      const std::size_t slot = k;
       const double gap = dot(p.position[i] - wall.point, wall.normal);
       geometry::ContactGeometry g;
       if (gap < t.bounding_radius) {
@@ -299,12 +272,12 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
           g = geometry::ellipsoid_plane(body(p, i, {}), wall.point, wall.normal);
         }
       }
-      double* hist = wall_history.data() + slot * width_;
+      double* hist = wall_list_.history.data() + slot * width_;
       if (!g.touching) {
-        if (wall_active[slot]) { std::fill_n(hist, width_, 0.0); wall_active[slot] = 0; }
+        if (wall_list_.active[slot]) { std::fill_n(hist, width_, 0.0); wall_list_.active[slot] = 0; }
         continue;
       }
-      wall_active[slot] = 1;
+      wall_list_.active[slot] = 1;
       max_ratio = std::max(max_ratio, g.overlap * inverse_smallest_[p.type[i]]);
       max_overlap = std::max(max_overlap, g.overlap);
       b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(slot),
@@ -398,11 +371,13 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, doub
 namespace ovoid {
 
 void ContactPhase::save(std::ostream& out) const {
-  io::put(out, wall_history); io::put(out, wall_active); io::put(out, travel_);
+  wall_list_.save(out, nwalls_, width_);
+  io::put(out, travel_);
 }
 
 void ContactPhase::load(std::istream& in) {
-  io::get(in, wall_history); io::get(in, wall_active); io::get(in, travel_);
+  wall_list_.load(in);
+  io::get(in, travel_);
 }
 
 }  // namespace ovoid

@@ -14,6 +14,7 @@
 #include "ovoid/contact_geometry.hpp"
 #include "sim/box.hpp"
 #include "sim/neighbour.hpp"
+#include "sim/wall_candidates.hpp"
 
 namespace ovoid {
 
@@ -32,9 +33,6 @@ class ContactPhase {
   std::size_t bytes() const;
   void save(std::ostream& out) const;
   void load(std::istream& in);
-  // Wall history in particle order (for checkpoints): size() * walls * width.
-  std::vector<double> wall_history;
-  std::vector<std::uint8_t> wall_active;
 
  private:
   struct alignas(64) Batch {  // one per thread, filled at once: no shared cache lines
@@ -77,7 +75,6 @@ class ContactPhase {
   void pairs(ParticleStore& p, NeighbourList& nl, double dt, ContactStats& stats);
   void update_travel(const ParticleStore& p, double dt);
   void walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats);
-  void find_wall_candidates(const ParticleStore& p, const Box& box, double skin);
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   template <class RangeFn>
@@ -90,11 +87,7 @@ class ContactPhase {
   std::size_t nwalls_ = 0;
   std::vector<Batch> batch_;  // one per thread
   std::vector<Spill> spill_;  // one per thread, with more than one thread
-  // Walls each particle may touch before the next list rebuild (within its
-  // bounding radius + skin at the last rebuild; nobody moves skin/2 before
-  // the next), CSR by particle; rebuilt with the neighbour list.
-  std::vector<std::uint32_t> wall_first_, wall_candidate_;
-  std::uint64_t wall_candidates_build_ = UINT64_MAX;
+  WallCandidates wall_list_;  // walls each particle may touch, with their history
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
   std::vector<double> travel_;  // path of each particle's surface since the start, m
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle

@@ -1,0 +1,42 @@
+// The walls each particle may touch before the next neighbour-list rebuild
+// (its bounding sphere within the skin of the wall at the last rebuild;
+// nobody moves skin/2 before the next one), with the contact history of
+// each such (particle, wall) pair. A bed touches its walls along a few
+// layers only: history for every particle and wall would cost 24 B x walls
+// per particle.
+#pragma once
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "ovoid/particles.hpp"
+#include "sim/box.hpp"
+
+namespace ovoid {
+
+class WallCandidates {
+ public:
+  // Rebuilds the list when `build` (the neighbour list's build count) or the
+  // particle count changed; history carries over by (particle, wall).
+  void update(const ParticleStore& p, const Box& box, double skin, std::uint64_t build, int width);
+
+  std::vector<std::uint32_t> first;  // candidates of particle i: [first[i], first[i+1])
+  std::vector<std::uint32_t> wall;   // wall index of each candidate
+  std::vector<double> history;       // width doubles per candidate
+  std::vector<std::uint8_t> active;  // candidate touched last step
+
+  // Checkpoints hold the history dense, particle-major (n * walls slots), so
+  // the file does not depend on where the list was cut.
+  void save(std::ostream& out, std::size_t walls, int width) const;
+  void load(std::istream& in);
+  std::size_t bytes() const;
+
+ private:
+  std::uint64_t build_ = UINT64_MAX;
+  // Read from a checkpoint, taken over at the next update.
+  std::vector<double> loaded_history_;
+  std::vector<std::uint8_t> loaded_active_;
+  bool loaded_ = false;
+};
+
+}  // namespace ovoid
