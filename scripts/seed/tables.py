@@ -86,7 +86,7 @@ def packed_row(rows, t_end):
 # ---------------------------------------------------------------- SVG helpers
 def svg_plot(path, title, xlabel, ylabel, series, xmax, ymax, hline=None, w=560, h=380):
     """series: list of (label, colour, [(x, y)], marker 'line'|'dot')."""
-    L, R, T, B = 62, 150, 34, 48
+    L, R, T, B = 74, 150, 34, 48
     pw, ph = w - L - R, h - T - B
     X = lambda x: L + pw * x / xmax
     Y = lambda y: T + ph * (1 - y / ymax)
@@ -99,9 +99,10 @@ def svg_plot(path, title, xlabel, ylabel, series, xmax, ymax, hline=None, w=560,
         o.append(f'<line x1="{X(xv):.1f}" y1="{T+ph}" x2="{X(xv):.1f}" y2="{T+ph+4}" stroke="black"/>')
         o.append(f'<text x="{X(xv):.1f}" y="{T+ph+17}" text-anchor="middle">{xv:g}</text>')
         o.append(f'<line x1="{L-4}" y1="{Y(yv):.1f}" x2="{L}" y2="{Y(yv):.1f}" stroke="black"/>')
-        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{yv:.4g}</text>')
+        tick = f"{yv:,.0f}" if abs(yv) >= 1000 else f"{yv:.4g}"  # no 2.88e+04 over the axis title
+        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{tick}</text>')
     o.append(f'<text x="{L+pw/2}" y="{h-10}" text-anchor="middle">{xlabel}</text>')
-    o.append(f'<text x="16" y="{T+ph/2}" text-anchor="middle" transform="rotate(-90 16 {T+ph/2})">{ylabel}</text>')
+    o.append(f'<text x="14" y="{T+ph/2}" text-anchor="middle" transform="rotate(-90 14 {T+ph/2})">{ylabel}</text>')
     if hline is not None:
         o.append(f'<line x1="{L}" y1="{Y(hline):.1f}" x2="{L+pw}" y2="{Y(hline):.1f}" stroke="grey" stroke-dasharray="5,4"/>')
     for k, (label, col, pts, kind) in enumerate(series):
@@ -131,7 +132,8 @@ def svg_bars(path, title, groups, labels, colours, ymax, ylabel, w=560, h=340):
          f'<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="none" stroke="black"/>']
     for i in range(6):
         yv = ymax * i / 5
-        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{yv:.4g}</text>')
+        tick = f"{yv:,.0f}" if abs(yv) >= 1000 else f"{yv:.4g}"  # no 2.88e+04 over the axis title
+        o.append(f'<text x="{L-7}" y="{Y(yv)+4:.1f}" text-anchor="end">{tick}</text>')
         o.append(f'<line x1="{L}" y1="{Y(yv):.1f}" x2="{L+pw}" y2="{Y(yv):.1f}" stroke="#ddd"/>')
     gw = pw / len(groups)
     bw = gw * 0.8 / len(labels)
