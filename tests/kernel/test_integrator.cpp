@@ -71,7 +71,7 @@ TEST(Integrator, DriftTurnsEachEllipsoidAsTheOneBodyRotation) {
   omp_set_num_threads(1);
 }
 
-// A scene of spheres only takes its own vector loop. Reference: the exact
+// A scene of spheres only takes its own loop (no rotation lanes). Reference: the exact
 // steady spin, q(t) = (cos(|w| t / 2), sin(|w| t / 2) w/|w|) q0, after 1000
 // drifts, for spins from rest to beyond the series (the cos/sin pass), on
 // one and two threads.

@@ -15,6 +15,13 @@ struct Touch {
   double overlap, r_star;
 };
 
+namespace {
+// A contact's few doubles of history: a plain loop, no library call.
+inline void copy_history(const double* from, double* to, int width) {
+  for (int w = 0; w < width; ++w) to[w] = from[w];
+}
+}  // namespace
+
 void ContactPhase::Batch::grow(int width, bool shifted) {
   const std::size_t n = std::max<std::size_t>(64, 2 * i.size());
   for (auto* v : {&i, &j, &slot}) v->resize(n);
@@ -33,8 +40,7 @@ void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t wh
   if (shift_b) shift[c] = *shift_b;
   normal[c] = t.normal; point[c] = t.point;
   overlap[c] = t.overlap; r_star[c] = t.r_star;
-  double* to = history.data() + c * static_cast<std::size_t>(width);
-  for (int w = 0; w < width; ++w) to[w] = hist[w];  // a few doubles: no library call
+  copy_history(hist, history.data() + c * static_cast<std::size_t>(width), width);
 }
 
 std::size_t ContactPhase::Batch::bytes() const {
@@ -258,7 +264,6 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
     for (std::uint32_t k = wall_list_.first[i]; k < wall_list_.first[i + 1]; ++k) {
       const std::size_t w = wall_list_.wall[k];
       const Wall& wall = box.walls[w];
-      const std::size_t slot = k;
       const double gap = dot(p.position[i] - wall.point, wall.normal);
       geometry::ContactGeometry g;
       if (gap < t.bounding_radius) {
@@ -272,15 +277,15 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
           g = geometry::ellipsoid_plane(body(p, i, {}), wall.point, wall.normal);
         }
       }
-      double* hist = wall_list_.history.data() + slot * width_;
+      double* hist = wall_list_.history.data() + static_cast<std::size_t>(k) * width_;
       if (!g.touching) {
-        if (wall_list_.active[slot]) { std::fill_n(hist, width_, 0.0); wall_list_.active[slot] = 0; }
+        if (wall_list_.active[k]) { std::fill_n(hist, width_, 0.0); wall_list_.active[k] = 0; }
         continue;
       }
-      wall_list_.active[slot] = 1;
+      wall_list_.active[k] = 1;
       max_ratio = std::max(max_ratio, g.overlap * inverse_smallest_[p.type[i]]);
       max_overlap = std::max(max_overlap, g.overlap);
-      b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(slot),
+      b.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), k,
             Touch{g.normal, g.point, g.overlap, g.r_star}, width_, hist, nullptr);
     }
   }
@@ -297,11 +302,8 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;
   model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall));
-  for (std::size_t c = 0; c < b.count; ++c) {
-    const double* from = b.history.data() + c * width_;
-    double* to = sink.home + static_cast<std::size_t>(b.slot[c]) * width_;
-    for (int w = 0; w < width_; ++w) to[w] = from[w];
-  }
+  for (std::size_t c = 0; c < b.count; ++c)
+    copy_history(b.history.data() + c * width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_, width_);
   for (std::size_t c = 0; c < b.count; ++c) {
     const std::uint32_t i = b.i[c];
     p.force[i] += b.force[c];

@@ -8,18 +8,17 @@ namespace ovoid {
 namespace {
 // cos and sin of x for |x| < 0.01 (the usual DEM step) by Taylor series:
 // exact to round-off, no sincos call, and branch-free for vector lanes.
-inline void half_angle_series(double x, double& c, double& s) {
-  const double x2 = x * x;
-  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
-  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
-}
-bool series_holds(double x) { return std::fabs(x) < 1e-2; }
-
-// sin(x)/x by the same series, so that a spin needs no division by its rate.
+// sin(x)/x: a sphere's spin then needs no division by its rate.
 inline double sinc_series(double x) {
   const double x2 = x * x;
   return 1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42));
 }
+inline void half_angle_series(double x, double& c, double& s) {
+  const double x2 = x * x;
+  s = x * sinc_series(x);
+  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+}
+bool series_holds(double x) { return std::fabs(x) < 1e-2; }
 
 void half_angle(double x, double& c, double& s) {
   if (series_holds(x)) {
@@ -142,40 +141,31 @@ void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
   }
 }
 
-// A scene of spheres only: each turns steadily about its omega,
-// q <- (cos x, (sin x / x) (dt/2) omega) q with x = |omega| dt / 2, in vector
-// lanes. A spin beyond the series (|x| >= 0.01, rare) is left for a second
-// pass with cos and sin.
+// A sphere's free rotation is a steady spin about omega:
+// q <- (cos x, (sin x / x) (dt/2) omega) q with x = |omega| dt / 2.
+void spin_sphere(Quat& q, Vec3 w, double dt) {
+  const double rate2 = norm2(w);
+  if (rate2 == 0) return;
+  const double half = 0.5 * dt * std::sqrt(rate2);
+  Quat turn;
+  if (series_holds(half)) {
+    double c, s;
+    half_angle_series(half, c, s);
+    const double k = 0.5 * dt * sinc_series(half);
+    turn = {c, k * w.x, k * w.y, k * w.z};
+  } else {
+    turn = small_rotation((0.5 * dt / half) * w, 2 * half);
+  }
+  q = normalized(turn * q);
+}
+
+// A scene of spheres only needs none of the lanes below.
 void drift_spheres(ParticleStore& p, double dt) {
   const long n = static_cast<long>(p.owned());
-  Vec3* x = p.position.data();
-  const Vec3* v = p.velocity.data();
-  const Vec3* w = p.angular_velocity.data();
-  Quat* q = p.orientation.data();
-  bool large = false;
-  #pragma omp parallel for simd schedule(static) reduction(|| : large)
+  #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    x[i].x += dt * v[i].x; x[i].y += dt * v[i].y; x[i].z += dt * v[i].z;
-    const double half = 0.5 * dt * std::sqrt(w[i].x * w[i].x + w[i].y * w[i].y + w[i].z * w[i].z);
-    const bool exact = !series_holds(half);
-    large = large || exact;
-    double c, unused;
-    half_angle_series(half, c, unused);
-    const double k = 0.5 * dt * sinc_series(half);
-    const double tw = c, tx = k * w[i].x, ty = k * w[i].y, tz = k * w[i].z;
-    const double ow = q[i].w, ox = q[i].x, oy = q[i].y, oz = q[i].z;
-    const double rw = tw * ow - tx * ox - ty * oy - tz * oz, rx = tw * ox + tx * ow + ty * oz - tz * oy,
-                 ry = tw * oy - tx * oz + ty * ow + tz * ox, rz = tw * oz + tx * oy - ty * ox + tz * ow;
-    const double inv = 1 / std::sqrt(rw * rw + rx * rx + ry * ry + rz * rz);
-    q[i].w = exact ? ow : inv * rw;
-    q[i].x = exact ? ox : inv * rx;
-    q[i].y = exact ? oy : inv * ry;
-    q[i].z = exact ? oz : inv * rz;
-  }
-  if (!large) return;
-  for (long i = 0; i < n; ++i) {
-    const double rate = norm(w[i]);
-    if (!series_holds(0.5 * dt * rate)) q[i] = normalized(small_rotation((1.0 / rate) * w[i], rate * dt) * q[i]);
+    p.position[i] += dt * p.velocity[i];
+    spin_sphere(p.orientation[i], p.angular_velocity[i], dt);
   }
 }
 
@@ -192,12 +182,8 @@ void Integrator::drift(ParticleStore& p, double dt) {
     for (std::size_t i = first; i < std::min(first + kLanes, n); ++i) {
       const ParticleType& t = p.types[p.type[i]];
       p.position[i] += dt * p.velocity[i];
-      if (t.is_sphere) {  // a sphere's free rotation is a steady spin about omega
-        const Vec3 w = p.angular_velocity[i];
-        const double rate = norm(w);
-        if (rate == 0) continue;
-        const Quat q = small_rotation((1.0 / rate) * w, rate * dt);
-        p.orientation[i] = normalized(q * p.orientation[i]);
+      if (t.is_sphere) {
+        spin_sphere(p.orientation[i], p.angular_velocity[i], dt);
         continue;
       }
       const Quat q = p.orientation[i];

@@ -27,18 +27,18 @@ void WallCandidates::update(const ParticleStore& p, const Box& box, double skin,
   active.assign(wall.size(), 0);
   // A touching pair stays a candidate (it is within the bounding radius), so
   // only pairs that no longer touch can drop out of the list.
-  auto take = [&](std::size_t k, const double* h, std::uint8_t on) {
-    active[k] = on;
+  auto take = [&](std::size_t k, const double* h) {
+    active[k] = 1;
     std::copy_n(h, w_, history.begin() + static_cast<std::ptrdiff_t>(k * w_));
   };
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
       if (loaded_) {
         const std::size_t slot = i * walls + wall[k];
-        if (slot < loaded_active_.size() && loaded_active_[slot]) take(k, &loaded_history_[slot * w_], 1);
+        if (slot < loaded_active_.size() && loaded_active_[slot]) take(k, &loaded_history_[slot * w_]);
       } else if (i + 1 < old_first.size()) {
         for (std::uint32_t o = old_first[i]; o < old_first[i + 1]; ++o)
-          if (old_wall[o] == wall[k] && old_active[o]) take(k, &old_history[o * w_], 1);
+          if (old_wall[o] == wall[k] && old_active[o]) take(k, &old_history[o * w_]);
       }
     }
   loaded_ = false;
