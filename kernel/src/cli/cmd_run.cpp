@@ -62,6 +62,17 @@ std::string checkpoint_file(const std::string& path) {
   return best;
 }
 
+fs::path checkpoint_folder(const std::string& path) {
+  boost::system::error_code ec;
+  return fs::is_directory(path, ec) ? fs::path(path) : fs::path(path).parent_path();
+}
+
+bool same_folder(fs::path a, const fs::path& b) {
+  if (a.empty()) a = ".";
+  boost::system::error_code ec;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec) && !ec;
+}
+
 void restore_checkpoint(Simulation& sim, const std::string& path) {
   const std::string file = checkpoint_file(path);
   std::ifstream in(file, std::ios::binary);
@@ -156,16 +167,21 @@ int cmd_run(const Args& args) {
     boost::system::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + dir.string() + " exists and is not a folder");
-    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force)
-      throw InputError("output folder " + dir.string() + " exists and is not empty; choose another --out "
-                       "or add --force to write into it");
     // Validate fully before creating anything on disk.
-    { RunOptions probe; Simulation::build(file, registry, probe); }
+    {
+      RunOptions probe;
+      const auto checked = Simulation::build(file, registry, probe);
+      if (restart.empty()) restart = checked->restart_from;  // --restart wins over [run] restart
+    }
+    // Continuing a run in the folder its checkpoint is in is what --restart is for: no --force needed.
+    const bool continues_here = !restart.empty() && same_folder(checkpoint_folder(restart), dir);
+    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
+      throw InputError("output folder " + dir.string() + " exists and is not empty; choose another --out, "
+                       "add --force to write into it, or --restart " + dir.string() + " to continue its run");
     fs::create_directories(dir, ec);
     if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
-    if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
     if (!restart.empty()) restore_checkpoint(*sim, restart);
   } catch (const InputError& e) {
     std::cerr << "ovoid run: " << e.what() << "\n";
