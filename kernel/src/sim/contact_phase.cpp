@@ -22,7 +22,8 @@ inline void copy_history(const double* from, double* to, int width) {
 }
 }  // namespace
 
-void ContactPhase::Batch::grow(int width, bool shifted) {
+// Rare (the arrays only double): kept out of add(), which the pair loops inline.
+[[gnu::noinline, gnu::cold]] void ContactPhase::Batch::grow(int width, bool shifted) {
   const std::size_t n = std::max<std::size_t>(64, 2 * i.size());
   for (auto* v : {&i, &j, &slot}) v->resize(n);
   for (auto* v : {&normal, &point, &force, &torque_i, &torque_j}) v->resize(n);
@@ -32,7 +33,7 @@ void ContactPhase::Batch::grow(int width, bool shifted) {
 }
 
 // shift_b: j's periodic image shift, null when no axis is periodic.
-void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
+inline void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
                               int width, const double* hist, const Vec3* shift_b) {
   if (count == i.size() || (shift_b && shift.size() < i.size())) grow(width, shift_b != nullptr);
   const std::size_t c = count++;

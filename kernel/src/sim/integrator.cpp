@@ -6,17 +6,19 @@
 namespace ovoid {
 
 namespace {
-// cos and sin of x for |x| < 0.01 (the usual DEM step) by Taylor series:
-// exact to round-off, no sincos call, and branch-free for vector lanes.
-// sin(x)/x: a sphere's spin then needs no division by its rate.
-inline double sinc_series(double x) {
-  const double x2 = x * x;
-  return 1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42));
+// cos x and sin(x)/x for |x| < 0.01 (the usual DEM step) by Taylor series in
+// x^2: exact to round-off, no sincos call, and branch-free for vector lanes.
+// (Multiplications by the reciprocals: a division by a constant stays a division.)
+inline double cos_series(double x2) {
+  return 1 - x2 * (1.0 / 2) * (1 - x2 * (1.0 / 12) * (1 - x2 * (1.0 / 30)));
+}
+inline double sinc_series(double x2) {
+  return 1 - x2 * (1.0 / 6) * (1 - x2 * (1.0 / 20) * (1 - x2 * (1.0 / 42)));
 }
 inline void half_angle_series(double x, double& c, double& s) {
   const double x2 = x * x;
-  s = x * sinc_series(x);
-  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+  s = x * sinc_series(x2);
+  c = cos_series(x2);
 }
 bool series_holds(double x) { return std::fabs(x) < 1e-2; }
 
@@ -143,29 +145,48 @@ void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
 
 // A sphere's free rotation is a steady spin about omega:
 // q <- (cos x, (sin x / x) (dt/2) omega) q with x = |omega| dt / 2.
+// By the series both factors need only x^2: no square root, no division, no
+// branch, so a loop of these runs in vector lanes. Valid while |x| < 0.01.
+inline void spin_sphere_by_series(Quat& q, Vec3 w, double dt) {
+  const double x2 = 0.25 * dt * dt * norm2(w);
+  const double k = 0.5 * dt * sinc_series(x2);
+  const Quat t = Quat{cos_series(x2), k * w.x, k * w.y, k * w.z} * q;
+  // |t|^2 = 1 + e with e at round-off: one Newton step for 1/|t|, (3 - |t|^2)/2,
+  // leaves an error of order e^2 with no square root or division.
+  const double r = 0.5 * (3 - (t.w * t.w + t.x * t.x + t.y * t.y + t.z * t.z));
+  q = {r * t.w, r * t.x, r * t.y, r * t.z};
+}
+inline bool sphere_spin_is_small(Vec3 w, double dt) { return 0.25 * dt * dt * norm2(w) < 1e-4; }
+
 void spin_sphere(Quat& q, Vec3 w, double dt) {
-  const double rate2 = norm2(w);
-  if (rate2 == 0) return;
-  const double half = 0.5 * dt * std::sqrt(rate2);
-  Quat turn;
-  if (series_holds(half)) {
-    double c, s;
-    half_angle_series(half, c, s);
-    const double k = 0.5 * dt * sinc_series(half);
-    turn = {c, k * w.x, k * w.y, k * w.z};
-  } else {
-    turn = small_rotation((0.5 * dt / half) * w, 2 * half);
-  }
-  q = normalized(turn * q);
+  if (sphere_spin_is_small(w, dt)) return spin_sphere_by_series(q, w, dt);
+  const double half = 0.5 * dt * norm(w);  // > 0.01 here
+  q = normalized(small_rotation((0.5 * dt / half) * w, 2 * half) * q);
 }
 
-// A scene of spheres only needs none of the lanes below.
+// A scene of spheres only needs none of the lanes below. Blocks of kLanes
+// spheres take the vector series unless one of them spins fast (rare).
 void drift_spheres(ParticleStore& p, double dt) {
   const long n = static_cast<long>(p.owned());
+  Vec3* position = p.position.data();
+  Quat* orientation = p.orientation.data();
+  const Vec3* velocity = p.velocity.data();
+  const Vec3* spin = p.angular_velocity.data();
   #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    p.position[i] += dt * p.velocity[i];
-    spin_sphere(p.orientation[i], p.angular_velocity[i], dt);
+  for (long first = 0; first < n; first += kLanes) {
+    const long last = std::min<long>(first + kLanes, n);
+    bool small = true;
+    #pragma omp simd reduction(&& : small)
+    for (long i = first; i < last; ++i) {
+      position[i] += dt * velocity[i];
+      small = small && sphere_spin_is_small(spin[i], dt);
+    }
+    if (small) {
+      #pragma omp simd
+      for (long i = first; i < last; ++i) spin_sphere_by_series(orientation[i], spin[i], dt);
+    } else {
+      for (long i = first; i < last; ++i) spin_sphere(orientation[i], spin[i], dt);
+    }
   }
 }
 
