@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <omp.h>
 
@@ -22,9 +23,9 @@ inline void copy_history(const double* from, double* to, int width) {
 }
 }  // namespace
 
-// Rare (the arrays only double): kept out of add(), which the pair loops inline.
-[[gnu::noinline, gnu::cold]] void ContactPhase::Batch::grow(int width, bool shifted) {
-  const std::size_t n = std::max<std::size_t>(64, 2 * i.size());
+// Rare (the arrays only double): kept out of the pair loops.
+[[gnu::noinline, gnu::cold]] void ContactPhase::Batch::grow(std::size_t entries, int width, bool shifted) {
+  const std::size_t n = std::max<std::size_t>({64, 2 * i.size(), entries});
   for (auto* v : {&i, &j, &slot}) v->resize(n);
   for (auto* v : {&normal, &point, &force, &torque_i, &torque_j}) v->resize(n);
   if (shifted) shift.resize(n);
@@ -33,10 +34,8 @@ inline void copy_history(const double* from, double* to, int width) {
 }
 
 // shift_b: j's periodic image shift, null when no axis is periodic.
-inline void ContactPhase::Batch::add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
-                              int width, const double* hist, const Vec3* shift_b) {
-  if (count == i.size() || (shift_b && shift.size() < i.size())) grow(width, shift_b != nullptr);
-  const std::size_t c = count++;
+inline void ContactPhase::Batch::put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where,
+                                     const Touch& t, int width, const double* hist, const Vec3* shift_b) {
   i[c] = a; j[c] = b; slot[c] = where;
   if (shift_b) shift[c] = *shift_b;
   normal[c] = t.normal; point[c] = t.point;
@@ -48,7 +47,9 @@ std::size_t ContactPhase::Batch::bytes() const {
   return (i.capacity() + j.capacity() + slot.capacity()) * sizeof(std::uint32_t) +
          (normal.capacity() + point.capacity() + shift.capacity() + force.capacity() + torque_i.capacity() +
           torque_j.capacity()) * sizeof(Vec3) +
-         (overlap.capacity() + r_star.capacity() + history.capacity()) * sizeof(double);
+         (overlap.capacity() + r_star.capacity() + history.capacity() + candidate_overlap.capacity()) *
+             sizeof(double) +
+         (candidate_owner.capacity() + touching.capacity()) * sizeof(std::uint32_t);
 }
 
 ContactBatch ContactPhase::Batch::view(bool is_wall) {
@@ -168,6 +169,74 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
   stats.max_overlap = max_overlap;
 }
 
+// A scene of spheres only. About half of the candidate pairs touch: a branch
+// on it, taken after a square root, stalls the processor on every
+// mispredicted pair. So the overlaps of a block of candidates are computed
+// first, in vector lanes; then the touching ones are picked by index
+// (branch-free) and only they go to the chunk.
+void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
+                                     Sink& sink, ContactStats& stats, double dt) {
+  Batch& b = sink.batch;
+  double max_ratio = stats.max_overlap_ratio, max_overlap = stats.max_overlap;  // in registers
+  const bool shifted = !nl.shift.empty();
+  const std::size_t types = p.types.size();
+  const Vec3* x = p.position.data();
+  const std::uint32_t* type = p.type.data();
+  const double* radius = sphere_radius_.data();
+  for (std::size_t i = begin; i < end;) {
+    std::size_t last = i + 1;  // block [i, last): at most kChunk candidates, or one particle
+    while (last < end && nl.first[last + 1] - nl.first[i] <= kChunk) ++last;
+    const std::uint32_t k0 = nl.first[i];
+    const std::size_t m = nl.first[last] - k0;
+    if (b.count + m > kChunk) flush(p, sink, dt);
+    b.reserve(b.count + m, width_, shifted);
+    if (b.candidate_owner.size() < m) {
+      b.candidate_owner.resize(m); b.touching.resize(m); b.candidate_overlap.resize(m);
+    }
+    std::uint32_t* owner = b.candidate_owner.data();
+    for (std::size_t o = i; o < last; ++o)
+      for (std::uint32_t k = nl.first[o]; k < nl.first[o + 1]; ++k) owner[k - k0] = static_cast<std::uint32_t>(o);
+    double* overlap = b.candidate_overlap.data();
+    const std::uint32_t* partner = nl.partner.data() + k0;
+    const Vec3* shift = shifted ? nl.shift.data() + k0 : nullptr;
+    #pragma omp simd
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::uint32_t a = owner[q], j = partner[q];
+      const Vec3 d = x[j] + (shifted ? shift[q] : Vec3{}) - x[a];
+      overlap[q] = radius[type[a]] + radius[type[j]] - std::sqrt(norm2(d));
+    }
+    std::size_t touched = 0;
+    for (std::size_t q = 0; q < m; ++q) {
+      const bool touches = overlap[q] > 0;
+      double* hist = nl.history.data() + (k0 + q) * static_cast<std::size_t>(width_);
+      for (int w = 0; w < width_; ++w) hist[w] = touches ? hist[w] : 0.0;  // a parted pair forgets
+      nl.active[k0 + q] = touches;
+      b.touching[touched] = static_cast<std::uint32_t>(q);
+      touched += touches;
+    }
+    for (std::size_t c = 0; c < touched; ++c) {
+      const std::uint32_t q = b.touching[c], a = owner[q], j = partner[q], k = k0 + q;
+      const std::uint32_t ta = type[a], tj = type[j];
+      const Vec3 d = x[j] + (shifted ? shift[q] : Vec3{}) - x[a];
+      Touch t;
+      t.overlap = overlap[q];
+      const double dist = radius[ta] + radius[tj] - t.overlap;
+      // coincident centres take +z, as geometry::sphere_sphere does
+      t.normal = dist > 0 ? (1 / std::max(dist, std::numeric_limits<double>::min())) * d : Vec3{0, 0, 1};
+      t.point = x[a] + (radius[ta] - 0.5 * t.overlap) * t.normal;
+      t.r_star = sphere_r_star_[ta * types + tj];
+      b.put(b.count + c, a, j, k, t, width_, nl.history.data() + static_cast<std::size_t>(k) * width_,
+            shifted ? shift + q : nullptr);
+      max_ratio = std::max(max_ratio, t.overlap * std::max(inverse_smallest_[ta], inverse_smallest_[tj]));
+      max_overlap = std::max(max_overlap, t.overlap);
+    }
+    b.count += touched;
+    i = last;
+  }
+  stats.max_overlap_ratio = max_ratio;
+  stats.max_overlap = max_overlap;
+}
+
 template <class RangeFn>
 std::uint64_t ContactPhase::sweep(ParticleStore& p, std::size_t n, const std::uint32_t* work_prefix, bool is_wall,
                                   double* home, double dt, ContactStats& stats, RangeFn&& range) {
@@ -230,9 +299,13 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, Contact
   // spheres needs none).
   bool ellipsoids = false;
   inverse_smallest_.clear();
+  sphere_r_star_.clear();
+  sphere_radius_.clear();
   for (const auto& t : p.types) {
     ellipsoids = ellipsoids || !t.is_sphere;
     inverse_smallest_.push_back(1 / smallest_semi_axis(t));
+    sphere_radius_.push_back(t.a);
+    for (const auto& u : p.types) sphere_r_star_.push_back(t.a * u.a / (t.a + u.a));
   }
   prepared_.resize(ellipsoids ? n : 0);
   if (ellipsoids) {  // travel: for the proven-gap skip of ellipsoid pairs only
@@ -243,7 +316,8 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, Contact
   }
   stats.pair_contacts = sweep(p, n, nl.first.data(), false, nl.history.data(), dt, stats,
                               [&](std::size_t b, std::size_t e, Sink& sink, ContactStats& st) {
-                                pair_range(p, nl, b, e, sink, st, dt);
+                                if (ellipsoids) pair_range(p, nl, b, e, sink, st, dt);
+                                else sphere_pair_range(p, nl, b, e, sink, st, dt);
                               });
 }
 

@@ -41,14 +41,28 @@ class ContactPhase {
     std::vector<std::uint32_t> i, j, slot;
     std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;  // shift: periodic scenes only
     std::vector<double> overlap, r_star, history;
+    // Sphere scenes: one block of candidate pairs at a time (owner i, overlap,
+    // and which of them touch), at most kChunk long unless one particle has more.
+    std::vector<std::uint32_t> candidate_owner, touching;
+    std::vector<double> candidate_overlap;
     void clear() { count = 0; }
+    // Room for `entries` contacts (and their shifts, with periodic axes).
+    void reserve(std::size_t entries, int width, bool shifted) {
+      if (entries > i.size() || (shifted && shift.size() < entries)) grow(entries, width, shifted);
+    }
+    // Writes entry c (within the reserved room); `count` is the caller's.
+    void put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t,
+             int width, const double* hist, const Vec3* shift_b);
     void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
-             const double* hist, const Vec3* shift_b);
+             const double* hist, const Vec3* shift_b) {
+      reserve(count + 1, width, shift_b != nullptr);
+      put(count++, a, b, where, t, width, hist, shift_b);
+    }
     ContactBatch view(bool is_wall);
     std::size_t bytes() const;
 
    private:
-    void grow(int width, bool shifted);
+    void grow(std::size_t entries, int width, bool shifted);
   };
   // The j sides of one thread's pair contacts that fall beyond its range of
   // particles (j > i: the half list), added to the particles after the sweep
@@ -69,9 +83,11 @@ class ContactPhase {
     bool is_wall;
     std::uint64_t contacts = 0;  // flushed so far
   };
-  static constexpr std::size_t kChunk = 256;  // contacts per model call
+  static constexpr std::size_t kChunk = 128;  // contacts per model call
   void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
+  void sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
+                         ContactStats& stats, double dt);
   void pairs(ParticleStore& p, NeighbourList& nl, double dt, ContactStats& stats);
   void update_travel(const ParticleStore& p, double dt);
   void walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats);
@@ -89,6 +105,8 @@ class ContactPhase {
   std::vector<Spill> spill_;  // one per thread, with more than one thread
   WallCandidates wall_list_;  // walls each particle may touch, with their history
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
+  std::vector<double> sphere_r_star_;     // per type pair of a spheres-only scene: r_i r_j / (r_i + r_j), m
+  std::vector<double> sphere_radius_;     // per type of a spheres-only scene, m
   std::vector<double> travel_;  // path of each particle's surface since the start, m
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };

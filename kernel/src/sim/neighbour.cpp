@@ -35,28 +35,36 @@ bool NeighbourList::update(ParticleStore& p, const Box& box, bool force) {
   return true;
 }
 
-namespace {
-std::uint64_t pair_key(std::uint64_t a, std::uint64_t b) {
-  return a < b ? (a << 32) | b : (b << 32) | a;
+// Particles keep their index for good (a store only grows), and both lists
+// hold each particle's partners in ascending order: the history of a pair
+// still listed is found by walking the two lists side by side, as LAMMPS'
+// fix neigh/history carries it by tags.
+void NeighbourList::carry_history(const std::vector<std::uint32_t>& old_first,
+                                  const std::vector<std::uint32_t>& old_partner,
+                                  const std::vector<double>& old_history, const std::vector<double>& old_lambda,
+                                  const std::vector<std::uint8_t>& old_active) {
+  const std::size_t old_n = old_first.empty() ? 0 : std::min(old_first.size() - 1, first.size() - 1);
+  const std::size_t w = static_cast<std::size_t>(width);
+  for (std::size_t i = 0; i < old_n; ++i) {
+    std::uint32_t k = first[i];
+    for (std::uint32_t o = old_first[i]; o < old_first[i + 1]; ++o) {
+      if (!old_active[o]) continue;
+      while (k < first[i + 1] && partner[k] < old_partner[o]) ++k;
+      if (k == first[i + 1]) break;
+      if (partner[k] != old_partner[o]) continue;  // the pair left the list
+      active[k] = 1;
+      lambda[k] = old_lambda[o];
+      std::copy_n(old_history.begin() + o * w, w, history.begin() + k * w);
+    }
+  }
 }
-}  // namespace
 
 void NeighbourList::build(ParticleStore& p, const Box& box) {
   const std::size_t n = p.size();
-  // Keep the history of touching pairs, keyed by ids.
-  std::unordered_map<std::uint64_t, std::size_t> old;
-  std::vector<double> old_history;
-  std::vector<double> old_lambda;
-  if (!partner.empty() && width >= 0) {
-    for (std::size_t i = 0; i + 1 < first.size(); ++i)
-      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k)
-        if (active[k] && i < p.id.size() && partner[k] < p.id.size()) {
-          old[pair_key(p.id[i], p.id[partner[k]])] = old_lambda.size();
-          old_lambda.push_back(lambda[k]);
-          old_history.insert(old_history.end(), history.begin() + k * width,
-                             history.begin() + (k + 1) * width);
-        }
-  }
+  // The old list, for the history of its touching pairs.
+  const std::vector<std::uint32_t> old_first = std::move(first), old_partner = std::move(partner);
+  const std::vector<double> old_history = std::move(history), old_lambda = std::move(lambda);
+  const std::vector<std::uint8_t> old_active = std::move(active);
   double rmax = 0;
   for (const auto& t : p.types) rmax = std::max(rmax, t.bounding_radius);
   const double cell = 2 * rmax + skin;
@@ -135,16 +143,7 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   active.assign(partner.size(), 0);
   gap.assign(partner.size(), 0.0f);
   travel_at_gap.assign(partner.size(), 0.0);
-  if (!old.empty()) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
-        auto it = old.find(pair_key(p.id[i], p.id[partner[k]]));
-        if (it == old.end()) continue;
-        active[k] = 1;
-        lambda[k] = old_lambda[it->second];
-        std::copy_n(old_history.begin() + it->second * width, width, history.begin() + k * width);
-      }
-  }
+  carry_history(old_first, old_partner, old_history, old_lambda, old_active);
   reference_ = p.position;
   ++builds;
 }

@@ -1,12 +1,11 @@
 // Neighbour search: linked cells build a Verlet list of candidate pairs whose
 // bounding spheres (largest semi-axis: this covers any rotation) come within
 // a skin. The list is rebuilt when some particle moved more than skin / 2.
-// Per-pair contact history is keyed by the pair's global ids and carried over
-// across rebuilds (as LAMMPS' fix neigh/history does).
+// Per-pair contact history is carried over across rebuilds (as LAMMPS' fix
+// neigh/history does).
 #pragma once
 #include <cstdint>
 #include <iosfwd>
-#include <unordered_map>
 #include <vector>
 
 #include "ovoid/particles.hpp"
@@ -41,6 +40,9 @@ class NeighbourList {
 
  private:
   void build(ParticleStore& p, const Box& box);
+  void carry_history(const std::vector<std::uint32_t>& old_first, const std::vector<std::uint32_t>& old_partner,
+                     const std::vector<double>& old_history, const std::vector<double>& old_lambda,
+                     const std::vector<std::uint8_t>& old_active);
   std::vector<Vec3> reference_;  // positions at the last build
   std::vector<std::uint32_t> cell_head_, cell_next_;
 };
