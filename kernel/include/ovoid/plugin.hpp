@@ -19,7 +19,7 @@ namespace spdlog { class logger; }
 
 // Bumped whenever a header of kernel/include/ovoid changes a layout or a
 // virtual interface. A plugin built against another value is refused.
-#define OVOID_API_VERSION 3
+#define OVOID_API_VERSION 4
 
 namespace ovoid {
 
@@ -56,8 +56,10 @@ class Plugin {
   // Figures the plugin adds to summary.json under its own name.
   virtual void report(Figures&) const {}
   // Internal state that a restart needs to continue bit-for-bit (e.g. a fluid
-  // solver's face velocities, a law's counters). Binary, written and read by
-  // the same build; a stateless plugin keeps the defaults.
+  // solver's face velocities, a law's counters, a writer's collected history).
+  // Binary, written and read by the same build; a stateless plugin keeps the
+  // defaults. load_state may throw (std::exception) for a state it cannot
+  // read; the restart then stops with that message.
   virtual void save_state(std::ostream&) const {}
   virtual void load_state(std::istream&) {}
 };

@@ -2,7 +2,9 @@
 // into a scene built from the same run file continues the run bit-for-bit
 // (same build, same thread count): particle arrays, the neighbour list in its
 // exact order with contact history and warm starts, wall history, cells,
-// plugin internals, time, step, random state and which insertions are done.
+// plugin internals, time, step, random state, which insertions are done and
+// the writers' own states (format 4 on; an older checkpoint has none, and its
+// writers start empty).
 #include <sstream>
 
 #include "sim/binary_io.hpp"
@@ -12,7 +14,8 @@ namespace ovoid {
 
 namespace {
 const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
-const std::uint32_t kFormat = 3;  // 2: time averages of the monitors; 3: insertion pending for the gas
+// 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states
+const std::uint32_t kFormat = 4;
 const std::uint32_t kOldestFormat = 2;
 
 void put_types(std::ostream& out, const ParticleStore& p) {
@@ -59,14 +62,77 @@ void put_plugin(std::ostream& out, const Plugin* p) {
   io::put(out, s.str());
 }
 
-void get_plugin(std::istream& in, Plugin* p) {
-  std::string blob;
-  io::get(in, blob);
+// A plugin's state may outgrow io::get's limit for texts (a fine grid, a long
+// history); the layout is the same (size, then bytes).
+std::string get_blob(std::istream& in) {
+  std::vector<char> bytes;
+  io::get(in, bytes);
+  return std::string(bytes.begin(), bytes.end());
+}
+
+void get_plugin(std::istream& in, Plugin* p, const char* kind) {
+  const std::string blob = get_blob(in);
   if (!p) return;
   std::istringstream s(blob);
-  p->load_state(s);
+  try {
+    p->load_state(s);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(std::string("the ") + kind + " plugin's state cannot be restored: " + e.what());
+  }
 }
 }  // namespace
+
+void Simulation::keep_state_before_frame(WriterSlot& slot) {
+  if (slot.state_step == step) return;  // the first frame of this step is the one that counts
+  std::ostringstream s;
+  slot.writer->save_state(s);
+  slot.state_before_frame = s.str();
+  slot.state_step = step;
+}
+
+std::string Simulation::writer_state(const WriterSlot& slot) const {
+  if (slot.state_step == step) return slot.state_before_frame;
+  std::ostringstream s;  // no frame of this step has reached it yet
+  slot.writer->save_state(s);
+  return s.str();
+}
+
+// Writers with a state, each under its section label and plugin name: a run
+// file that renames, adds or drops writers still restores the others.
+void Simulation::save_writers(std::ostream& out) const {
+  std::vector<std::pair<const WriterSlot*, std::string>> saved;
+  for (const auto& w : writers)
+    if (w.writer) {
+      std::string blob = writer_state(w);
+      if (!blob.empty()) saved.emplace_back(&w, std::move(blob));
+    }
+  io::put(out, static_cast<std::uint64_t>(saved.size()));
+  for (const auto& [w, blob] : saved) {
+    io::put(out, w->label); io::put(out, w->name); io::put(out, blob);
+  }
+}
+
+void Simulation::load_writers(std::istream& in) {
+  std::uint64_t n = 0;
+  io::get(in, n);
+  if (n > 10000) throw InputError("checkpoint holds an implausible number of writer states: not a checkpoint");
+  for (std::uint64_t k = 0; k < n; ++k) {
+    std::string label, name;
+    io::get(in, label); io::get(in, name);
+    const std::string blob = get_blob(in);
+    for (auto& w : writers) {
+      if (w.label != label || w.name != name || !w.writer) continue;
+      std::istringstream s(blob);
+      try {
+        w.writer->load_state(s);
+      } catch (const std::exception& e) {
+        throw InputError("the state of [output." + label + "] (" + name + " writer) cannot be restored: " + e.what());
+      }
+    }
+  }
+}
 
 void Simulation::save(std::ostream& out) const {
   out.write(kMagic, sizeof kMagic);
@@ -97,6 +163,7 @@ void Simulation::save(std::ostream& out) const {
   for (const auto& m : means) {
     io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
   }
+  save_writers(out);  // last: format 3 is format 4 without it
 }
 
 void Simulation::restore(std::istream& in) {
@@ -142,9 +209,9 @@ void Simulation::restore(std::istream& in) {
     get_cells(in, *cells);
     coupling_.load(in);
   }
-  get_plugin(in, contact.get());
-  get_plugin(in, fluid.get());
-  get_plugin(in, drag.get());
+  get_plugin(in, contact.get(), "contact");
+  get_plugin(in, fluid.get(), "fluid");
+  get_plugin(in, drag.get(), "drag");
   std::uint64_t n_means = 0;
   io::get(in, n_means);
   if (n_means > 10000) throw InputError("checkpoint holds an implausible number of averages: not a checkpoint");
@@ -152,6 +219,7 @@ void Simulation::restore(std::istream& in) {
   for (auto& m : means) {
     io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
   }
+  if (format >= 4) load_writers(in);
   setup_phases();
   restored_ = true;
 }

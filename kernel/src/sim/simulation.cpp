@@ -199,24 +199,56 @@ void Simulation::advance() {
   check_overlap(*this);
 }
 
+Frame Simulation::frame(bool final) const {
+  return Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, final, this};
+}
+
 void Simulation::write_frame(bool final) {
   if (writers.empty()) return;
   timed(ph_output_, [&] {
     compute_monitors();
-    Frame f{step, time, &particles, cells ? &*cells : nullptr, &monitors, final, this};
+    const Frame f = frame(final);
     for (auto& w : writers)
-      if (w.writer && (final || step % w.interval == 0)) w.writer->write(f);
+      if (w.writer && (final || step % w.interval == 0)) {
+        keep_state_before_frame(w);
+        w.writer->write(f);
+      }
   });
+}
+
+void Simulation::resume_writers() {
+  compute_monitors();
+  const Frame at = frame(false);
+  for (auto& w : writers)
+    if (w.writer) w.writer->resume(at);
+}
+
+// After a failure (failed) a writer's own error must not hide the run's, nor
+// keep the other writers from saving what they hold.
+void Simulation::finish_writers(const std::string& status, bool failed) {
+  compute_monitors();
+  const Frame last = frame(true);
+  for (auto& w : writers) {
+    if (!w.writer) continue;
+    try {
+      keep_state_before_frame(w);
+      w.writer->finish(last, status);
+    } catch (...) {
+      if (!failed) throw;
+    }
+  }
 }
 
 std::string Simulation::run(const std::function<void(double)>& progress) {
   const auto t0 = Clock::now();
   std::string status = "completed";
   try {
-    if (!restored_) {
-      initial_forces();
-      write_frame(false);
-    }
+    if (restored_) resume_writers();
+    else initial_forces();
+    // After a restart this is the checkpoint's own step once more: the
+    // writers' restored states are from before its frame (writer.hpp), and a
+    // writer whose files already hold it skips it.
+    write_frame(false);
     auto done = [&] {
       return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
     };
@@ -245,18 +277,11 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     }
   } catch (const std::exception& e) {
     wall_seconds = seconds_since(t0);
-    compute_monitors();
-    for (auto& w : writers)
-      if (w.writer) {
-        try { w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true, this}, e.what()); }
-        catch (...) {}
-      }
+    finish_writers(e.what(), true);
     throw;
   }
   write_frame(true);
-  compute_monitors();
-  for (auto& w : writers)
-    if (w.writer) w.writer->finish(Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, true, this}, status);
+  finish_writers(status, false);
   wall_seconds = seconds_since(t0);
   progress(1.0);
   return status;

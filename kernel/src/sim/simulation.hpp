@@ -51,6 +51,10 @@ struct WriterSlot {
   std::string label, name;
   std::uint64_t interval = 1000;
   std::unique_ptr<Writer> writer;
+  // The writer's save_state from before it got the frame of step state_step:
+  // what a checkpoint of that step holds (writer.hpp).
+  std::string state_before_frame;
+  std::optional<std::uint64_t> state_step;
 };
 
 struct RunOptions {
@@ -79,7 +83,8 @@ class Simulation : public StateSource {
   std::function<bool()> stop_requested;
   // Checkpoints: the whole state, binary (StateSource::save), and restoring it
   // into a scene built from the same run file. After restore(), run()
-  // continues from the checkpoint's step.
+  // continues from the checkpoint's step: it calls the writers' resume and
+  // hands them that step's frame again (writer.hpp).
   void save(std::ostream& out) const override;
   void restore(std::istream& in);
 
@@ -144,7 +149,14 @@ class Simulation : public StateSource {
   Simulation() = default;
   void timed(std::size_t phase, const std::function<void()>& work);
   void check_finite();
+  Frame frame(bool final) const;
   void write_frame(bool final);
+  void resume_writers();
+  void finish_writers(const std::string& status, bool failed);
+  void keep_state_before_frame(WriterSlot& slot);
+  std::string writer_state(const WriterSlot& slot) const;
+  void save_writers(std::ostream& out) const;
+  void load_writers(std::istream& in);
   void couple_and_solve();
   ContactPhase contact_phase_;
   Coupling coupling_;
