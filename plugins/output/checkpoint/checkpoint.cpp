@@ -3,7 +3,10 @@
 // leaves the last complete checkpoint readable. `ovoid run FILE --restart
 // CHECKPOINT` (a file, or the folder: its newest checkpoint) continues the run.
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -12,6 +15,19 @@
 #include "output_common/atomic_file.hpp"
 
 namespace {
+
+// The step of "checkpoint-<step>.ovoid"; none for another name (a .tmp file).
+std::optional<std::uint64_t> checkpoint_step(const std::string& name) {
+  const std::string head = "checkpoint-", tail = ".ovoid";
+  if (name.size() <= head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
+      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+    return std::nullopt;
+  std::uint64_t step = 0;
+  const char* end = name.data() + name.size() - tail.size();
+  const auto r = std::from_chars(name.data() + head.size(), end, step);
+  if (r.ec != std::errc() || r.ptr != end) return std::nullopt;
+  return step;
+}
 
 class CheckpointWriter : public ovoid::Writer {
  public:
@@ -43,6 +59,20 @@ class CheckpointWriter : public ovoid::Writer {
     // A completed or interrupted run ends with a checkpoint to extend it
     // from; a failed one keeps the last good state instead of the failed one.
     if (status == "completed" || status == "settled" || status == "interrupted") write(last);
+  }
+
+  // A run continued in its folder takes over the checkpoints there up to its
+  // step, so `keep` counts them as the uninterrupted run would. Later ones (of
+  // a run that went on past the checkpoint restarted from) are left: they are
+  // replaced when this run reaches their steps.
+  void resume(const ovoid::Frame& at) override {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
+      const auto step = checkpoint_step(it->path().filename().string());
+      if (step && *step <= at.step) written_.emplace_back(*step, it->path().string());
+    }
+    std::sort(written_.begin(), written_.end());
   }
 
   void report(ovoid::Figures& f) const override { f.set("checkpoints_written", static_cast<double>(count_), "-"); }

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "output_common/state_io.hpp"
 #include "ovoid/errors.hpp"
 
 namespace ovoid::output {
 
 namespace {
+constexpr std::uint32_t state_layout = 1;
+
 double monitor(const Frame& f, const char* name) {
   const Figure* m = f.monitors ? f.monitors->find(name) : nullptr;
   return m ? m->value : 0.0;
@@ -72,6 +75,22 @@ void ImpactWriter::write(const Frame& f) {
 }
 
 void ImpactWriter::finish(const Frame& last, const std::string& /*status*/) { write(last); }
+
+void ImpactWriter::save_state(std::ostream& out) const {
+  using namespace state;
+  put_layout(out, state_layout);
+  put(out, last_step_); put(out, in_contact_); put(out, impacts_); put(out, first_start_); put(out, first_end_);
+  put(out, max_overlap_); put(out, max_contact_force_); put(out, seen_particle_);
+  put(out, velocity_); put(out, angular_velocity_); put(out, first_position_); put(out, position_);
+}
+
+void ImpactWriter::load_state(std::istream& in) {
+  using namespace state;
+  expect_layout(in, state_layout, "impact");
+  get(in, last_step_); get(in, in_contact_); get(in, impacts_); get(in, first_start_); get(in, first_end_);
+  get(in, max_overlap_); get(in, max_contact_force_); get(in, seen_particle_);
+  get(in, velocity_); get(in, angular_velocity_); get(in, first_position_); get(in, position_);
+}
 
 void ImpactWriter::report(Figures& out) const {
   out.set("impacts", static_cast<double>(impacts_), "-");

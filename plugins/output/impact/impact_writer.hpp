@@ -2,7 +2,9 @@
 // style): contact duration, largest overlap and contact force, and the rebound
 // velocity and spin of one chosen particle and how far it moved. Nothing is written to disk; the
 // figures go to summary.json under output.<label>.*. The contact is resolved
-// only as finely as the section's interval (use interval = 1).
+// only as finely as the section's interval (use interval = 1). What has been
+// seen so far is the writer's state in a checkpoint, so a collision that spans
+// a restart is still one.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -20,6 +22,8 @@ class ImpactWriter final : public Writer {
   void write(const Frame& frame) override;
   void finish(const Frame& last, const std::string& status) override;
   void report(Figures& figures) const override;
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
  private:
   void track_contact(const Frame& frame);

@@ -2,10 +2,13 @@
 // the span from the first frame with a contact to the first without; the
 // extremes are maxima over frames; the rebound figures are the watched
 // particle's last velocity and spin. References are the frames' own numbers
-// (exact arithmetic on them, tolerance 1e-12 relative).
+// (exact arithmetic on them, tolerance 1e-12 relative). The state saved for
+// a restart continues an open contact.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <utility>
 
 #include "impact_writer.hpp"
 #include "output_common/testing.hpp"
@@ -90,6 +93,35 @@ TEST(OutputImpact, ContactTimeIsTheFirstContactSpan) {
   EXPECT_NEAR(figure(r, "rebound_tangential_speed"), 0.3, 1e-15);
   // atan(0.3 / 0.4) from the default normal +z, in degrees.
   EXPECT_NEAR(figure(r, "rebound_angle"), std::atan(0.75) * 180 / std::acos(-1.0), 1e-12);
+}
+
+// A contact that spans a restart is one contact: the state saved while it is
+// open and loaded into a new writer gives the figures of one writer that saw
+// every frame (the reference), contact time and first position included.
+TEST(OutputImpact, ContactOpenAtARestartIsOneContact) {
+  const double dt = 1e-6;
+  auto straight = make_writer<ImpactWriter>({{"particle", "1"}}, context_in(""));
+  auto first = make_writer<ImpactWriter>({{"particle", "1"}}, context_in(""));
+  Scene a, b;
+  for (auto [w, s] : {std::pair{straight.get(), &a}, std::pair{first.get(), &b}}) {
+    w->write(s->frame(0, 0, 0, 0, 0, {}, {0, 0, -1}));
+    w->write(s->frame(1, dt, 0, 1, 2e-7, {0, 0, 3}, {0, 0, -0.5}));
+  }
+  std::stringstream state;
+  first->save_state(state);
+  auto resumed = make_writer<ImpactWriter>({{"particle", "1"}}, context_in(""));
+  resumed->load_state(state);
+  for (auto [w, s] : {std::pair{straight.get(), &a}, std::pair{resumed.get(), &b}}) {
+    w->write(s->frame(2, 2 * dt, 0, 1, 1e-7, {0, 0, 1}, {0, 0, 0.4}));
+    w->finish(s->frame(3, 3 * dt, 0, 0, 0, {}, {0.1, 0, 0.8}), "completed");
+  }
+  Figures want, got;
+  straight->report(want);
+  resumed->report(got);
+  EXPECT_NEAR(figure(got, "contact_time"), 2 * dt, 1e-12 * dt);
+  EXPECT_EQ(figure(got, "impacts"), 1);
+  ASSERT_EQ(got.all().size(), want.all().size());
+  for (const auto& f : want.all()) EXPECT_EQ(figure(got, f.name.c_str()), f.value) << f.name;
 }
 
 // A contact still open at the end has no contact time (it is not reported,

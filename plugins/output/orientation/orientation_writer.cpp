@@ -8,6 +8,7 @@
 #include "output_common/atomic_file.hpp"
 #include "output_common/number_text.hpp"
 #include "output_common/output_files.hpp"
+#include "output_common/state_io.hpp"
 
 namespace ovoid::output {
 
@@ -20,6 +21,7 @@ double checked_bin_degrees(const ParamSet& params) {
                                 " does not divide 180 deg into whole bins (e.g. 1, 1.5, 2, 3, 5, 10)");
   return w;
 }
+constexpr std::uint32_t state_layout = 1;
 std::string prefix_of(const ParamSet& params) {
   const std::string prefix = params.has("prefix") ? params.text("prefix") : "";
   check_prefix(prefix);
@@ -87,6 +89,18 @@ std::string OrientationWriter::caption() const {
 void OrientationWriter::save() const {
   replace_file_atomically(csv_path_, csv());
   replace_file_atomically(svg_path_, orientation_svg(stats_, caption()));
+}
+
+void OrientationWriter::save_state(std::ostream& out) const {
+  state::put_layout(out, state_layout);
+  state::put(out, last_step_); state::put(out, last_time_); state::put(out, frames_);
+  stats_.save(out);
+}
+
+void OrientationWriter::load_state(std::istream& in) {
+  state::expect_layout(in, state_layout, "orientation");
+  state::get(in, last_step_); state::get(in, last_time_); state::get(in, frames_);
+  stats_.load(in);
 }
 
 void OrientationWriter::report(Figures& figures) const {

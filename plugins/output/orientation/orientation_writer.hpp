@@ -3,7 +3,8 @@
 // <prefix>orientation.svg, and the orientation tensor's order parameter in
 // report(). Both files are rewritten (atomically) after every frame, so they
 // always hold the result so far; at the end they hold the final frame, or
-// every frame with accumulate = true.
+// every frame with accumulate = true. The counts are the writer's state in a
+// checkpoint, so an accumulating count goes on over a restart.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -22,6 +23,8 @@ class OrientationWriter final : public Writer {
   void write(const Frame& frame) override;
   void finish(const Frame& last, const std::string& status) override;
   void report(Figures& figures) const override;
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
   const OrientationStats& stats() const { return stats_; }
 

@@ -1,6 +1,7 @@
 // Unit tests of the orientation writer: bins of known axes on the three
 // planes (fold of a and -a, vanishing projections), the orientation tensor
-// for aligned and isotropic sets, accumulation over frames, the CSV and SVG.
+// for aligned and isotropic sets, accumulation over frames (and over a
+// restart), the CSV and SVG.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -160,6 +161,32 @@ TEST(OutputOrientation, AccumulateSumsFramesOtherwiseLatestOnly) {
     EXPECT_EQ(r.find("frames")->value, summed ? 2 : 1);
     EXPECT_EQ(r.find("samples")->value, summed ? 10 : 6);
   }
+}
+
+// An accumulating count goes on over a restart: the counts saved after two
+// frames and loaded into a new writer, then a third frame, give the files one
+// writer given all three writes (the reference). Other bins are refused.
+TEST(OutputOrientation, AccumulatedCountsContinueOverARestart) {
+  const auto along_x = store_of(std::vector<Quat>(4, Quat{}));
+  const auto along_y = store_of(std::vector<Quat>(6, axis_a_towards(90, 0)));
+  const std::string ref = ovoid::testing::temp_dir("ovoid-orient"), dir = ovoid::testing::temp_dir("ovoid-orient");
+  auto straight = make_writer<OrientationWriter>({{"accumulate", "true"}}, context_in(ref));
+  auto first = make_writer<OrientationWriter>({{"accumulate", "true"}}, context_in(dir));
+  for (auto* w : {straight.get(), first.get()}) {
+    w->write(frame_of(along_x, 10));
+    w->write(frame_of(along_y, 20));
+  }
+  std::stringstream state;
+  first->save_state(state);
+  auto resumed = make_writer<OrientationWriter>({{"accumulate", "true"}}, context_in(dir));
+  resumed->load_state(state);
+  for (auto* w : {straight.get(), resumed.get()}) w->finish(frame_of(along_x, 30), "completed");
+  EXPECT_EQ(resumed->stats().counts(Plane::xoy)[0], 8u);
+  EXPECT_EQ(ovoid::testing::read_file(dir + "/orientation.csv"), ovoid::testing::read_file(ref + "/orientation.csv"));
+  EXPECT_EQ(ovoid::testing::read_file(dir + "/orientation.svg"), ovoid::testing::read_file(ref + "/orientation.svg"));
+  state.seekg(0);
+  auto coarse = make_writer<OrientationWriter>({{"accumulate", "true"}, {"bin_degrees", "10"}}, context_in(dir));
+  EXPECT_THROW(coarse->load_state(state), std::runtime_error);
 }
 
 // The CSV has one row per bin (bin start in deg) and the three plane columns;

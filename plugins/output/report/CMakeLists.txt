@@ -2,7 +2,7 @@ set(OVOID_REPORT_SOURCES report_writer.cpp report_html.cpp report_plots.cpp side
 ovoid_add_plugin(report SOURCES report.cpp ${OVOID_REPORT_SOURCES} LIBRARIES ovoid_output_plots)
 
 if(OVOID_TESTS)
-  ovoid_add_test(test_output_report SOURCES test_report.cpp ${OVOID_REPORT_SOURCES}
+  ovoid_add_test(test_output_report SOURCES test_report.cpp test_report_state.cpp ${OVOID_REPORT_SOURCES}
                  LABELS unit PLUGINS report LIBRARIES ovoid_output_plots)
   # Renders report pages in headless Chromium (skipped when /usr/bin/chromium is
   # absent) and decodes the screenshots with libpng (Debian libpng-dev).

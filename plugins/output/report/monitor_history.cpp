@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "output_common/state_io.hpp"
+
 namespace ovoid::output {
 
 namespace {
@@ -100,6 +102,43 @@ std::vector<double> MonitorHistory::column(const std::string& name) const {
   if (pending_frames_ > 0)
     v.push_back(c.pending_count ? c.pending_sum / static_cast<double>(c.pending_count) : missing);
   return v;
+}
+
+void MonitorHistory::save(std::ostream& out) const {
+  using namespace state;
+  put(out, static_cast<std::uint64_t>(capacity_));
+  put(out, static_cast<std::uint64_t>(columns_.size()));
+  for (const Column& c : columns_) {
+    put(out, c.name); put(out, c.unit); put(out, c.rows);
+    put(out, c.pending_sum); put(out, static_cast<std::uint64_t>(c.pending_count));
+  }
+  put(out, times_); put(out, ignored_); put(out, pending_time_);
+  put(out, static_cast<std::uint64_t>(pending_frames_));
+  put(out, static_cast<std::uint64_t>(stride_));
+  put(out, static_cast<std::uint64_t>(frames_));
+}
+
+void MonitorHistory::load(std::istream& in) {
+  using namespace state;
+  std::uint64_t capacity = 0, n = 0, count = 0;
+  get(in, capacity);
+  if (capacity != capacity_)
+    throw std::runtime_error("the saved history keeps " + std::to_string(capacity) + " points per series, the run file " +
+                             std::to_string(capacity_) + " (max_points): restart with the same max_points");
+  n = get_size(in, 1);
+  std::vector<Column> columns(n);
+  for (Column& c : columns) {
+    get(in, c.name); get(in, c.unit); get(in, c.rows); get(in, c.pending_sum); get(in, count);
+    c.pending_count = count;
+  }
+  get(in, times_); get(in, ignored_); get(in, pending_time_);
+  get(in, count); pending_frames_ = count;
+  get(in, count); stride_ = count;
+  get(in, count); frames_ = count;
+  for (const Column& c : columns)
+    if (c.rows.size() != times_.size()) throw std::runtime_error("the saved history is damaged (rows of unequal length)");
+  if (stride_ == 0 || times_.size() >= capacity_) throw std::runtime_error("the saved history is damaged");
+  columns_ = std::move(columns);
 }
 
 }  // namespace ovoid::output

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,12 @@ class MonitorHistory {
   // row to fill, their mean as the last point. NaN where a monitor was absent.
   std::vector<double> times() const;
   std::vector<double> column(const std::string& name) const;
+
+  // The whole history, binary, for a checkpoint; load replaces this history
+  // with a saved one of the same capacity (throws std::runtime_error otherwise:
+  // its rows could not be merged to another capacity exactly).
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
  private:
   struct Column {

@@ -58,6 +58,15 @@ bool spans_decades(const std::vector<double>& v) {
 }
 }  // namespace
 
+bool plotted_monitor(const std::string& name) {
+  for (const PlotSpec& spec : specs()) {
+    if (spec.x && name == spec.x) return true;
+    for (const char* y : spec.y)
+      if (name == y) return true;
+  }
+  return false;
+}
+
 std::vector<std::string> report_plots(const MonitorHistory& h, double bed_weight_per_area) {
   std::vector<std::string> out;
   const std::vector<double> time = h.times();

@@ -15,4 +15,7 @@ namespace ovoid::output {
 // plots: the frictional pressure drop of a fluidized bed.
 std::vector<std::string> report_plots(const MonitorHistory& history, double bed_weight_per_area);
 
+// Whether a monitor is drawn in one of those plots.
+bool plotted_monitor(const std::string& name);
+
 }  // namespace ovoid::output

@@ -5,7 +5,9 @@
 
 #include "output_common/atomic_file.hpp"
 #include "output_common/output_files.hpp"
+#include "output_common/state_io.hpp"
 #include "report_html.hpp"
+#include "report_plots.hpp"
 
 namespace ovoid::output {
 
@@ -25,6 +27,17 @@ std::size_t even_capacity(const ParamSet& params) {
   const auto n = static_cast<std::size_t>(params.integer("max_points"));
   return n - n % 2;  // merging pairs needs an even count; rounding down keeps "at most"
 }
+// The monitors the page plots. The others are not collected: among them are
+// the wall-clock costs (wall_<phase>), which differ between any two runs, and
+// the history goes into checkpoints, which a continued run must reproduce.
+Figures plotted_only(const Figures* monitors) {
+  Figures kept;
+  if (monitors)
+    for (const Figure& f : monitors->all())
+      if (plotted_monitor(f.name)) kept.set(f.name, f.value, f.unit);
+  return kept;
+}
+constexpr std::uint32_t state_layout = 1;
 }  // namespace
 
 void ReportWriter::declare(ParamSpecs& specs) {
@@ -56,7 +69,8 @@ ReportWriter::ReportWriter(const ParamSet& params, const PluginContext& ctx)
 
 bool ReportWriter::record(const Frame& frame) {
   if (last_step_ && *last_step_ == frame.step) return false;
-  history_.add(frame.time, frame.monitors);
+  const Figures plotted = plotted_only(frame.monitors);
+  history_.add(frame.time, frame.monitors ? &plotted : nullptr);
   last_step_ = frame.step;
   return true;
 }
@@ -105,6 +119,18 @@ void ReportWriter::render(const Frame& frame, const std::string& status, bool fi
   replace_file_atomically(path_, report_html(page));
   last_render_ = Clock::now();
   ++rewrites_;
+}
+
+void ReportWriter::save_state(std::ostream& out) const {
+  state::put_layout(out, state_layout);
+  state::put(out, last_step_);
+  history_.save(out);
+}
+
+void ReportWriter::load_state(std::istream& in) {
+  state::expect_layout(in, state_layout, "report");
+  state::get(in, last_step_);
+  history_.load(in);
 }
 
 void ReportWriter::report(Figures& figures) const {

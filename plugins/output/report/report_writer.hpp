@@ -5,7 +5,9 @@
 // coloured by speed and the orientation roses of axis a. Every frame's
 // monitors are collected (in bounded memory, MonitorHistory); the page is
 // rewritten atomically at most every `refresh` s of wall time while the run
-// goes, and always at finish() with the final status.
+// goes, and always at finish() with the final status. The history is the
+// writer's state in a checkpoint, so a continued run's page (in the same
+// folder or another) shows the whole run.
 #pragma once
 #include <chrono>
 #include <cstdint>
@@ -25,6 +27,8 @@ class ReportWriter final : public Writer {
   void write(const Frame& frame) override;
   void finish(const Frame& last, const std::string& status) override;
   void report(Figures& figures) const override;
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
   const MonitorHistory& history() const { return history_; }
   const std::string& path() const { return path_; }

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
+#include "output_common/atomic_file.hpp"
 #include "output_common/number_text.hpp"
 #include "output_common/output_files.hpp"
 #include "ovoid/errors.hpp"
@@ -28,6 +32,48 @@ std::string column_title(const Figure& f) {
 bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
+
+// The fields of one CSV line, RFC 4180 quoting undone.
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
+    else if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
+// The monitor a column title names: the frame's monitor of that title, else
+// (a monitor the frame lacks) the title without its " [unit]".
+std::string monitor_of_title(const std::string& title, const Figures* monitors) {
+  if (monitors)
+    for (const Figure& f : monitors->all())
+      if (column_title(f) == title) return f.name;
+  const auto unit = title.rfind(" [");
+  return unit != std::string::npos && title.back() == ']' ? title.substr(0, unit) : title;
+}
+
+// The step a row starts with; none for a line that is not a row.
+std::optional<std::uint64_t> row_step(const std::string& line) {
+  std::uint64_t step = 0;
+  const char* end = line.data() + line.size();
+  const auto r = std::from_chars(line.data(), end, step);
+  if (r.ec != std::errc() || r.ptr == end || *r.ptr != ',') return std::nullopt;
+  return step;
+}
+
+bool read_text(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return true;
+}
 }  // namespace
 
 void SeriesWriter::declare(ParamSpecs& specs) {
@@ -38,8 +84,13 @@ SeriesWriter::SeriesWriter(const ParamSet& params, const PluginContext& ctx) : l
   const std::string prefix = params.has("prefix") ? params.text("prefix") : "";
   check_prefix(prefix);
   path_ = in_folder(output_folder(ctx, "series"), prefix + "series.csv");
-  file_.reset(std::fopen(path_.c_str(), "w"));
-  if (!file_) throw RunError("cannot create " + path_ + ": " + std::strerror(errno));
+}
+
+void SeriesWriter::open(const char* mode) {
+  file_.reset(std::fopen(path_.c_str(), mode));
+  if (!file_)
+    throw RunError(std::string(*mode == 'a' ? "cannot append to " : "cannot create ") + path_ + ": " +
+                   std::strerror(errno));
 }
 
 void SeriesWriter::put(const std::string& text) {
@@ -72,6 +123,10 @@ void SeriesWriter::note_ignored(const Frame& frame) {
 }
 
 void SeriesWriter::append_row(const Frame& frame) {
+  // A file of an earlier run of that name is replaced here, at the first row,
+  // not when the writer is made: until resume() it is not known whether this
+  // run continues that file.
+  if (!file_) open("w");
   if (!header_written_) write_header(frame);
   note_ignored(frame);
   std::string line;
@@ -90,16 +145,50 @@ void SeriesWriter::append_row(const Frame& frame) {
 }
 
 void SeriesWriter::write(const Frame& frame) {
-  if (!file_) return;  // after finish()
+  if (finished_) return;
   if (last_step_ && *last_step_ == frame.step) return;  // the same frame twice
   append_row(frame);
 }
 
 void SeriesWriter::finish(const Frame& last, const std::string& /*status*/) {
-  if (!file_) return;
+  if (finished_) return;
   // The final state always ends the series, also when the interval skipped it.
   if (!last_step_ || *last_step_ != last.step) append_row(last);
   file_.reset();
+  finished_ = true;
+}
+
+void SeriesWriter::adopt_header(const std::string& line, const Figures* monitors) {
+  const std::vector<std::string> titles = csv_fields(line);
+  for (std::size_t k = 2; k < titles.size(); ++k) columns_.push_back(monitor_of_title(titles[k], monitors));
+  header_written_ = true;
+}
+
+void SeriesWriter::adopt_row(const std::string& line) {
+  const std::vector<std::string> fields = csv_fields(line);
+  for (std::size_t k = 2; k < fields.size(); ++k) empty_fields_ += fields[k].empty();
+  ++rows_;
+}
+
+void SeriesWriter::resume(const Frame& at) {
+  std::string text;
+  if (!read_text(path_, text)) return;  // no rows yet: the first one starts the file
+  std::size_t end = text.find('\n');
+  if (end == std::string::npos) return;  // not even a whole header: started afresh
+  adopt_header(text.substr(0, end), at.monitors);
+  std::string kept = text.substr(0, end + 1);
+  // Rows are in step order; a row past at.step (the earlier run went on after
+  // its checkpoint) or a torn last line ends what is kept.
+  for (std::size_t begin = end + 1; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1) {
+    const std::string line = text.substr(begin, end - begin);
+    const auto step = row_step(line);
+    if (!step || *step > at.step) break;
+    adopt_row(line);
+    last_step_ = *step;
+    kept += line + '\n';
+  }
+  replace_file_atomically(path_, kept);  // a reader or a killed run sees the old file or this one
+  open("a");
 }
 
 void SeriesWriter::report(Figures& figures) const {

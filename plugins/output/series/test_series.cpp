@@ -1,6 +1,6 @@
 // Unit tests of the series writer: header and units from the first frame,
 // exact values, empty fields, ignored late monitors, per-row flushing, the
-// final row, and loading by name.
+// final row, loading by name, and continuing a file after a restart.
 #include <gtest/gtest.h>
 
 #include "output_common/testing.hpp"
@@ -152,4 +152,74 @@ TEST(OutputSeries, LoadsByName) {
   w->write(frame(1, 0.001, &m));
   w->finish(frame(1, 0.001, &m), "ok");
   EXPECT_EQ(read_csv(dir + "/series.csv").size(), 2u);
+}
+
+// (c) A run continued from step 30 in the folder of a run that got to step 50
+// before it died: the file keeps exactly the header and the rows up to 30 (a
+// torn last line included in what is dropped), then the continuation's rows
+// follow. Reference: one writer given the same frames without a restart.
+TEST(OutputSeries, ResumeKeepsTheRowsUpToTheRestartStepThenAppends) {
+  const std::string dir = ovoid::testing::temp_dir("ovoid-series");
+  const std::string ref = ovoid::testing::temp_dir("ovoid-series");
+  const Figures m = bed_monitors(1, 2, 3), later = bed_monitors(4, 5, 6);
+  {
+    auto dead = make_writer<SeriesWriter>({}, context_in(dir));
+    for (std::uint64_t s = 0; s <= 50; s += 10) dead->write(frame(s, 1e-3 * double(s), &m));
+  }  // no finish: killed
+  const std::string left = ovoid::testing::read_file(dir + "/series.csv") + "60,0.0";  // torn by the kill
+  ovoid::testing::write_file(dir + "/series.csv", left);
+  auto straight = make_writer<SeriesWriter>({}, context_in(ref));
+  for (std::uint64_t s = 0; s <= 30; s += 10) straight->write(frame(s, 1e-3 * double(s), &m));
+  const std::string up_to_30 = ovoid::testing::read_file(ref + "/series.csv");
+
+  auto resumed = make_writer<SeriesWriter>({}, context_in(dir));
+  EXPECT_EQ(ovoid::testing::read_file(dir + "/series.csv"), left) << "making the writer truncates nothing";
+  resumed->resume(frame(30, 0.03, &later));
+  EXPECT_EQ(ovoid::testing::read_file(dir + "/series.csv"), up_to_30) << "header and rows 0 to 30, nothing past";
+  resumed->write(frame(30, 0.03, &later));  // the restart step again: already there
+  for (auto* w : {resumed.get(), straight.get()}) {
+    w->write(frame(40, 0.04, &later));
+    w->finish(frame(45, 0.045, &later), "completed");
+  }
+  EXPECT_EQ(ovoid::testing::read_file(dir + "/series.csv"), ovoid::testing::read_file(ref + "/series.csv"));
+  Figures r;
+  resumed->report(r);
+  EXPECT_EQ(r.find("rows")->value, 6) << "0, 10, 20, 30 kept; 40 and 45 added";
+  EXPECT_EQ(r.find("columns")->value, 5);
+}
+
+// Continuing in a folder without the file (another --out): a new file.
+TEST(OutputSeries, ResumeWithoutAFileStartsOne) {
+  const std::string dir = ovoid::testing::temp_dir("ovoid-series");
+  auto w = make_writer<SeriesWriter>({}, context_in(dir));
+  const Figures m = bed_monitors(1, 2, 3);
+  w->resume(frame(30, 0.03, &m));
+  w->write(frame(30, 0.03, &m));
+  w->finish(frame(40, 0.04, &m), "completed");
+  const auto rows = read_csv(dir + "/series.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][2], "kinetic_energy [J]");
+  EXPECT_EQ(rows[1][0], "30");
+}
+
+// A monitor the restart frame lacks keeps its column (named from the header),
+// and one with a quoted name is found again.
+TEST(OutputSeries, ResumeKeepsTheColumnsOfTheHeader) {
+  const std::string dir = ovoid::testing::temp_dir("ovoid-series");
+  Figures first = bed_monitors(1, 2, 3);
+  first.set("force x,y", 7, "N");
+  {
+    auto dead = make_writer<SeriesWriter>({}, context_in(dir));
+    dead->write(frame(0, 0, &first));
+  }
+  Figures at;
+  at.set("force x,y", 8, "N");
+  at.set("kinetic_energy", 9, "J");
+  auto w = make_writer<SeriesWriter>({}, context_in(dir));
+  w->resume(frame(0, 0, &at));
+  w->write(frame(10, 0.01, &at));
+  w->finish(frame(10, 0.01, &at), "completed");
+  const auto lines = split(ovoid::testing::read_file(dir + "/series.csv"), '\n');
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[2], "10,0.01,9,,,8") << "contacts and pressure_drop empty, the quoted column found";
 }

@@ -1,7 +1,8 @@
 // Unit tests of the vtk writer: the .vtp/.vti files are well-formed XML with
 // every array of the right type, component count and length; decoded binary
 // and parsed ascii values equal the stores' values exactly; the shape tensor
-// and axis a match known rotations; the .pvd collections list every frame.
+// and axis a match known rotations; the .pvd collections list every frame,
+// also continued after a restart.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -255,6 +256,37 @@ TEST(OutputVtk, CollectionsListEveryFrameAfterEachWrite) {
   EXPECT_EQ(attr(pvd.get_child("VTKFile.Collection").back().second, "file"), "bed.particles_000000250.vtp");
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
+// A run continued from step 100 in the folder of one that got to step 300:
+// both collections keep the frames up to 100 and then list the
+// continuation's, as one writer given the same frames without a restart
+// (the reference) lists them; the same step is not listed twice.
+TEST(OutputVtk, ResumedCollectionsKeepTheFramesUpToTheRestartStep) {
+  const std::string dir = ovoid::testing::temp_dir("ovoid-vtk");
+  const std::string ref = ovoid::testing::temp_dir("ovoid-vtk");
+  const auto p = three_particles(true);
+  const auto c = grid();
+  {
+    auto dead = make_writer<VtkWriter>({}, context_in(dir));
+    for (int s = 0; s <= 300; s += 100) dead->write(frame_of(&p, &c, s, 1e-6 * s));
+  }  // no finish: killed
+  auto straight = make_writer<VtkWriter>({}, context_in(ref));
+  auto resumed = make_writer<VtkWriter>({}, context_in(dir));
+  for (int s = 0; s <= 100; s += 100) straight->write(frame_of(&p, &c, s, 1e-6 * s));
+  resumed->resume(frame_of(&p, &c, 100, 1e-4));
+  for (const char* kind : {"/particles.pvd", "/cells.pvd"})
+    EXPECT_EQ(ovoid::testing::read_file(dir + kind), ovoid::testing::read_file(ref + kind)) << kind << ": 0 and 100";
+  resumed->write(frame_of(&p, &c, 100, 1e-4));  // the restart step again
+  for (auto* w : {resumed.get(), straight.get()}) {
+    w->write(frame_of(&p, &c, 200, 2.5e-4));
+    w->finish(frame_of(&p, &c, 250, 3e-4), "completed");
+  }
+  for (const char* kind : {"/particles.pvd", "/cells.pvd"})
+    EXPECT_EQ(ovoid::testing::read_file(dir + kind), ovoid::testing::read_file(ref + kind)) << kind;
+  ovoid::Figures r;
+  resumed->report(r);
+  EXPECT_EQ(r.find("particle_frames")->value, 4) << "0, 100, 200, 250";
 }
 
 TEST(OutputVtk, ParticlesOrCellsCanBeSwitchedOff) {

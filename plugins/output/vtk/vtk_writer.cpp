@@ -1,5 +1,7 @@
 #include "vtk_writer.hpp"
 
+#include <algorithm>
+
 #include "output_common/atomic_file.hpp"
 #include "output_common/output_files.hpp"
 #include "vtk_frames.hpp"
@@ -55,6 +57,18 @@ void VtkWriter::finish(const Frame& last, const std::string& /*status*/) {
   // The final state is always in the collections (after a failure too: it is
   // the state to look at), also when the interval skipped it.
   write(last);
+}
+
+void VtkWriter::resume(const Frame& at) {
+  std::optional<std::uint64_t> last;  // the newest step every kept collection has
+  auto resume_one = [&](PvdCollection& collection) {
+    collection.resume(at.step);
+    const auto step = collection.last_step();
+    if (step) last = last ? std::min(*last, *step) : *step;
+  };
+  if (write_particles_) resume_one(particle_series_);
+  if (write_cells_) resume_one(cell_series_);
+  if (last == at.step) last_step_ = last;  // frame at.step is on disk: not written again
 }
 
 void VtkWriter::report(Figures& figures) const {

@@ -20,6 +20,8 @@ class VtkWriter final : public Writer {
 
   void write(const Frame& frame) override;
   void finish(const Frame& last, const std::string& status) override;
+  // Continues the collections the folder holds (PvdCollection::resume).
+  void resume(const Frame& at) override;
   void report(Figures& figures) const override;
 
  private:

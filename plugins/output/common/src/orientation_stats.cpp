@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "output_common/state_io.hpp"
+
 namespace ovoid::output {
 
 namespace {
@@ -83,6 +85,26 @@ std::array<double, 3> OrientationStats::q_eigenvalues() const {
 
 Vec3 OrientationStats::mean_abs_axis() const {
   return samples_ == 0 ? Vec3{} : abs_sum_ / static_cast<double>(samples_);
+}
+
+void OrientationStats::save(std::ostream& out) const {
+  state::put(out, bin_degrees_);
+  for (const auto& c : counts_) state::put(out, c);
+  state::put(out, normal_); state::put(out, aa_sum_); state::put(out, abs_sum_); state::put(out, samples_);
+}
+
+void OrientationStats::load(std::istream& in) {
+  double width = 0;
+  state::get(in, width);
+  if (width != bin_degrees_)
+    throw std::runtime_error("the saved counts have bins of " + std::to_string(width) + " deg, the run file " +
+                             std::to_string(bin_degrees_) + " deg (bin_degrees): restart with the same bins");
+  for (auto& c : counts_) {
+    const std::size_t n = c.size();
+    state::get(in, c);
+    if (c.size() != n) throw std::runtime_error("the saved orientation counts are damaged");
+  }
+  state::get(in, normal_); state::get(in, aa_sum_); state::get(in, abs_sum_); state::get(in, samples_);
 }
 
 }  // namespace ovoid::output

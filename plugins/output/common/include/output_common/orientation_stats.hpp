@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iosfwd>
 #include <vector>
 
 #include "ovoid/vec3.hpp"
@@ -49,6 +50,11 @@ class OrientationStats {
   // parameter S: 1 all parallel, 0 isotropic, 1/4 spread evenly in one plane.
   std::array<double, 3> q_eigenvalues() const;
   Vec3 mean_abs_axis() const;  // <|a_x|>, <|a_y|>, <|a_z|>
+
+  // Binary, for a checkpoint; load throws std::runtime_error for counts of
+  // another bin width.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
  private:
   double bin_degrees_;

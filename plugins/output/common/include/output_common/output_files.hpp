@@ -1,8 +1,10 @@
 // File names of the writers: every file sits directly in the run's output
 // folder, named "<prefix><stem>.<ext>" or "<prefix><stem>_<step, 9 digits>.<ext>".
 #pragma once
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +45,19 @@ inline std::string step_file_name(const std::string& prefix, const std::string& 
   char digits[32];
   std::snprintf(digits, sizeof digits, "%09llu", static_cast<unsigned long long>(step));
   return prefix + stem + "_" + digits + "." + ext;
+}
+
+// The step of a name made by step_file_name (the digits between its last '_'
+// and its last '.'); none for another name.
+inline std::optional<std::uint64_t> step_of_file_name(const std::string& name) {
+  const auto dot = name.rfind('.');
+  const auto underscore = name.rfind('_', dot);
+  if (dot == std::string::npos || underscore == std::string::npos || underscore + 1 >= dot) return std::nullopt;
+  std::uint64_t step = 0;
+  const char* end = name.data() + dot;
+  const auto r = std::from_chars(name.data() + underscore + 1, end, step);
+  if (r.ec != std::errc() || r.ptr != end) return std::nullopt;
+  return step;
 }
 
 }  // namespace ovoid::output
