@@ -83,7 +83,7 @@ class ContactPhase {
     bool is_wall;
     std::uint64_t contacts = 0;  // flushed so far
   };
-  static constexpr std::size_t kChunk = 128;  // contacts per model call
+  static constexpr std::size_t kChunk = 256;  // contacts per model call
   void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
