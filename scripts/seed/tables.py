@@ -86,7 +86,10 @@ def packed_row(rows, t_end):
 # ---------------------------------------------------------------- SVG helpers
 def svg_plot(path, title, xlabel, ylabel, series, xmax, ymax, hline=None, w=560, h=380):
     """series: list of (label, colour, [(x, y)], marker 'line'|'dot')."""
-    L, R, T, B = 74, 150, 34, 48
+    # the legend sits right of the plot: room for the longest label, plot kept as wide
+    R = max(150, 40 + 7 * max((len(s[0]) for s in series), default=0))
+    w += R - 150
+    L, T, B = 74, 34, 48
     pw, ph = w - L - R, h - T - B
     X = lambda x: L + pw * x / xmax
     Y = lambda y: T + ph * (1 - y / ymax)
