@@ -56,11 +56,26 @@ void get_cells(std::istream& in, CellStore& c) {
   if (c.porosity.size() != n) throw InputError("checkpoint cell grid differs from the run file's");
 }
 
-void put_plugin(std::ostream& out, const Plugin* p) {
+std::string saved_state(const Plugin& p) {
   std::ostringstream s;
-  if (p) p->save_state(s);
-  io::put(out, s.str());
+  p.save_state(s);
+  return s.str();
 }
+
+// A state the plugin cannot read stops the restart with `what` named; a
+// plugin's own InputError already says what is wrong.
+void restore_state(Plugin& p, const std::string& blob, const std::string& what) {
+  std::istringstream s(blob);
+  try {
+    p.load_state(s);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(what + " cannot be restored: " + e.what());
+  }
+}
+
+void put_plugin(std::ostream& out, const Plugin* p) { io::put(out, p ? saved_state(*p) : std::string()); }
 
 // A plugin's state may outgrow io::get's limit for texts (a fine grid, a long
 // history); the layout is the same (size, then bytes).
@@ -72,31 +87,19 @@ std::string get_blob(std::istream& in) {
 
 void get_plugin(std::istream& in, Plugin* p, const char* kind) {
   const std::string blob = get_blob(in);
-  if (!p) return;
-  std::istringstream s(blob);
-  try {
-    p->load_state(s);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(std::string("the ") + kind + " plugin's state cannot be restored: " + e.what());
-  }
+  if (p) restore_state(*p, blob, std::string("the ") + kind + " plugin's state");
 }
 }  // namespace
 
 void Simulation::keep_state_before_frame(WriterSlot& slot) {
   if (slot.state_step == step) return;  // the first frame of this step is the one that counts
-  std::ostringstream s;
-  slot.writer->save_state(s);
-  slot.state_before_frame = s.str();
+  slot.state_before_frame = saved_state(*slot.writer);
   slot.state_step = step;
 }
 
 std::string Simulation::writer_state(const WriterSlot& slot) const {
-  if (slot.state_step == step) return slot.state_before_frame;
-  std::ostringstream s;  // no frame of this step has reached it yet
-  slot.writer->save_state(s);
-  return s.str();
+  // otherwise no frame of this step has reached it yet
+  return slot.state_step == step ? slot.state_before_frame : saved_state(*slot.writer);
 }
 
 // Writers with a state, each under its section label and plugin name: a run
@@ -123,13 +126,8 @@ void Simulation::load_writers(std::istream& in) {
     io::get(in, label); io::get(in, name);
     const std::string blob = get_blob(in);
     for (auto& w : writers) {
-      if (w.label != label || w.name != name || !w.writer) continue;
-      std::istringstream s(blob);
-      try {
-        w.writer->load_state(s);
-      } catch (const std::exception& e) {
-        throw InputError("the state of [output." + label + "] (" + name + " writer) cannot be restored: " + e.what());
-      }
+      if (w.label == label && w.name == name && w.writer)
+        restore_state(*w.writer, blob, "the state of [output." + label + "] (" + name + " writer)");
     }
   }
 }

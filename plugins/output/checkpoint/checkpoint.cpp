@@ -3,7 +3,6 @@
 // leaves the last complete checkpoint readable. `ovoid run FILE --restart
 // CHECKPOINT` (a file, or the folder: its newest checkpoint) continues the run.
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "ovoid/errors.hpp"
 #include "ovoid/writer.hpp"
 #include "output_common/atomic_file.hpp"
+#include "output_common/output_files.hpp"
 
 namespace {
 
@@ -22,11 +22,7 @@ std::optional<std::uint64_t> checkpoint_step(const std::string& name) {
   if (name.size() <= head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
       name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
     return std::nullopt;
-  std::uint64_t step = 0;
-  const char* end = name.data() + name.size() - tail.size();
-  const auto r = std::from_chars(name.data() + head.size(), end, step);
-  if (r.ec != std::errc() || r.ptr != end) return std::nullopt;
-  return step;
+  return ovoid::output::whole_number(name.data() + head.size(), name.data() + name.size() - tail.size());
 }
 
 class CheckpointWriter : public ovoid::Writer {

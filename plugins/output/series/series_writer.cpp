@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -59,11 +58,9 @@ std::string monitor_of_title(const std::string& title, const Figures* monitors) 
 
 // The step a row starts with; none for a line that is not a row.
 std::optional<std::uint64_t> row_step(const std::string& line) {
-  std::uint64_t step = 0;
-  const char* end = line.data() + line.size();
-  const auto r = std::from_chars(line.data(), end, step);
-  if (r.ec != std::errc() || r.ptr == end || *r.ptr != ',') return std::nullopt;
-  return step;
+  const auto comma = line.find(',');
+  if (comma == std::string::npos) return std::nullopt;
+  return whole_number(line.data(), line.data() + comma);
 }
 
 bool read_text(const std::string& path, std::string& text) {

@@ -47,17 +47,21 @@ inline std::string step_file_name(const std::string& prefix, const std::string& 
   return prefix + stem + "_" + digits + "." + ext;
 }
 
+// The whole number that is all of [begin, end); none for anything else.
+inline std::optional<std::uint64_t> whole_number(const char* begin, const char* end) {
+  std::uint64_t n = 0;
+  const auto r = std::from_chars(begin, end, n);
+  if (begin == end || r.ec != std::errc() || r.ptr != end) return std::nullopt;
+  return n;
+}
+
 // The step of a name made by step_file_name (the digits between its last '_'
 // and its last '.'); none for another name.
 inline std::optional<std::uint64_t> step_of_file_name(const std::string& name) {
   const auto dot = name.rfind('.');
   const auto underscore = name.rfind('_', dot);
-  if (dot == std::string::npos || underscore == std::string::npos || underscore + 1 >= dot) return std::nullopt;
-  std::uint64_t step = 0;
-  const char* end = name.data() + dot;
-  const auto r = std::from_chars(name.data() + underscore + 1, end, step);
-  if (r.ec != std::errc() || r.ptr != end) return std::nullopt;
-  return step;
+  if (dot == std::string::npos || underscore == std::string::npos) return std::nullopt;
+  return whole_number(name.data() + underscore + 1, name.data() + dot);
 }
 
 }  // namespace ovoid::output
