@@ -75,6 +75,7 @@ class ParticleStore {
   void enable_fluid();  // allocates the coupling arrays
   void reserve(std::size_t n);
   void clear_forces();  // force, torque, contact_force, contacts := 0
+  void clear_forces(std::size_t begin, std::size_t end);  // the same for particles [begin, end)
 
   const ParticleType& type_of(std::size_t i) const { return types[type[i]]; }
   std::size_t bytes() const;  // heap bytes held by the per-particle arrays

@@ -66,11 +66,14 @@ void ParticleStore::reserve(std::size_t n) {
   }
 }
 
-void ParticleStore::clear_forces() {
-  std::fill(force.begin(), force.end(), Vec3{});
-  std::fill(torque.begin(), torque.end(), Vec3{});
-  std::fill(contact_force.begin(), contact_force.end(), Vec3{});
-  std::fill(contacts.begin(), contacts.end(), 0u);
+void ParticleStore::clear_forces() { clear_forces(0, size()); }
+
+void ParticleStore::clear_forces(std::size_t begin, std::size_t end) {
+  const auto from = static_cast<std::ptrdiff_t>(begin), to = static_cast<std::ptrdiff_t>(end);
+  std::fill(force.begin() + from, force.begin() + to, Vec3{});
+  std::fill(torque.begin() + from, torque.begin() + to, Vec3{});
+  std::fill(contact_force.begin() + from, contact_force.begin() + to, Vec3{});
+  std::fill(contacts.begin() + from, contacts.begin() + to, 0u);
 }
 
 std::size_t ParticleStore::bytes() const {

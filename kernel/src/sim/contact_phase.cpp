@@ -4,10 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include <omp.h>
-
 #include "ovoid/contact_geometry.hpp"
 #include "sim/binary_io.hpp"
+#include "sim/range_loop.hpp"
 
 namespace ovoid {
 
@@ -112,12 +111,14 @@ inline void sphere_pair(Vec3 xi, double ri, Vec3 d, double rj, geometry::Contact
   g.r_star = ri * rj / (ri + rj);
 }
 
-void ContactPhase::update_travel(const ParticleStore& p, double dt) {
-  const std::size_t n = p.size();
-  travel_.resize(n, 0.0);  // a size change comes with a list rebuild, which resets the gaps
-  #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    travel_[i] += dt * (norm(p.velocity[i]) + norm(p.angular_velocity[i]) * p.types[p.type[i]].bounding_radius);
+// Travel and shape matrices of the particles [begin, end): once per particle
+// and step, not once per pair; every thread's pairs read them.
+void ContactPhase::prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const ParticleType& t = p.types[p.type[i]];
+    travel_[i] += dt * (norm(p.velocity[i]) + norm(p.angular_velocity[i]) * t.bounding_radius);
+    if (!t.is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
+  }
 }
 
 void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
@@ -237,66 +238,8 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
   stats.max_overlap = max_overlap;
 }
 
-template <class RangeFn>
-std::uint64_t ContactPhase::sweep(ParticleStore& p, std::size_t n, const std::uint32_t* work_prefix, bool is_wall,
-                                  double* home, double dt, ContactStats& stats, RangeFn&& range) {
-  // Each thread sweeps its own contiguous range of particles, chunk by
-  // chunk. The ranges are cut at equal shares of work_prefix (the neighbour
-  // list's first[]: a half list by index gives low indices most of the
-  // pairs), or of particles if null.
-  const int threads = omp_get_max_threads();
-  if (static_cast<int>(batch_.size()) < threads) batch_.resize(static_cast<std::size_t>(threads));
-  const bool spills = !is_wall && threads > 1;
-  if (spills && static_cast<int>(spill_.size()) < threads) spill_.resize(static_cast<std::size_t>(threads));
-  std::vector<ContactStats> part(static_cast<std::size_t>(threads));
-  std::vector<std::uint64_t> contacts(static_cast<std::size_t>(threads), 0);
-  int used = 1;
-  #pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    if (t == 0) used = nt;  // the runtime may give fewer threads than asked
-    auto cut = [&](int k) -> std::size_t {
-      if (k == nt) return n;
-      if (!work_prefix) return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(nt);
-      const std::uint64_t share = static_cast<std::uint64_t>(work_prefix[n]) * static_cast<std::uint64_t>(k) /
-                                  static_cast<std::uint64_t>(nt);
-      return static_cast<std::size_t>(std::lower_bound(work_prefix, work_prefix + n, share) - work_prefix);
-    };
-    const std::size_t begin = cut(t), end = cut(t + 1);
-    Spill* spill = nullptr;
-    if (spills && nt > 1) {
-      spill = &spill_[static_cast<std::size_t>(t)];
-      if (spill->first != end || spill->force.size() != n - end) {  // all zero after add_spills
-        spill->first = end;
-        spill->force.assign(n - end, Vec3{});
-        spill->torque.assign(n - end, Vec3{});
-        spill->contacts.assign(n - end, 0);
-      }
-    }
-    Sink sink{batch_[static_cast<std::size_t>(t)], spill, home, is_wall};
-    sink.batch.clear();
-    ContactStats local;  // on this thread's stack: part[] share cache lines
-    range(begin, end, sink, local);
-    flush(p, sink, dt);
-    part[static_cast<std::size_t>(t)] = local;
-    contacts[static_cast<std::size_t>(t)] = sink.contacts;
-  }
-  if (spills && used > 1) add_spills(p, used);
-  std::uint64_t total = 0;
-  for (int t = 0; t < used; ++t) {
-    const ContactStats& st = part[static_cast<std::size_t>(t)];
-    stats.detection_failures += st.detection_failures;
-    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, st.max_overlap_ratio);
-    stats.max_overlap = std::max(stats.max_overlap, st.max_overlap);
-    total += contacts[static_cast<std::size_t>(t)];
-  }
-  return total;
-}
-
-void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, ContactStats& stats) {
-  const std::size_t n = p.size();
-  // Shape matrices once per particle and step, not once per pair (a scene of
-  // spheres needs none).
+// Per-type tables of this step; true when some type is not a sphere.
+bool ContactPhase::tabulate_types(const ParticleStore& p) {
   bool ellipsoids = false;
   inverse_smallest_.clear();
   sphere_r_star_.clear();
@@ -307,26 +250,69 @@ void ContactPhase::pairs(ParticleStore& p, NeighbourList& nl, double dt, Contact
     sphere_radius_.push_back(t.a);
     for (const auto& u : p.types) sphere_r_star_.push_back(t.a * u.a / (t.a + u.a));
   }
-  prepared_.resize(ellipsoids ? n : 0);
-  if (ellipsoids) {  // travel: for the proven-gap skip of ellipsoid pairs only
-    update_travel(p, dt);
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (!p.types[p.type[i]].is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
-  }
-  stats.pair_contacts = sweep(p, n, nl.first.data(), false, nl.history.data(), dt, stats,
-                              [&](std::size_t b, std::size_t e, Sink& sink, ContactStats& st) {
-                                if (ellipsoids) pair_range(p, nl, b, e, sink, st, dt);
-                                else sphere_pair_range(p, nl, b, e, sink, st, dt);
-                              });
+  return ellipsoids;
 }
 
-void ContactPhase::walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats) {
+// This range's spill: the j sides beyond `end`. All zero after add_spills.
+ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t end, std::size_t n) {
+  Spill& spill = spill_[static_cast<std::size_t>(range)];
+  if (spill.first != end || spill.force.size() != n - end) {
+    spill.first = end;
+    spill.force.assign(n - end, Vec3{});
+    spill.torque.assign(n - end, Vec3{});
+    spill.contacts.assign(n - end, 0);
+  }
+  return &spill;
+}
+
+void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
+                       ContactStats& stats) {
+  stats.max_overlap_ratio = 0;
+  stats.max_overlap = 0;
+  model_->begin_step(ContactContext{&p, dt});
+  const std::size_t n = p.size();
+  const bool ellipsoids = tabulate_types(p);
+  prepared_.resize(ellipsoids ? n : 0);
+  if (ellipsoids) travel_.resize(n, 0.0);  // a size change comes with a list rebuild, which resets the gaps
   wall_list_.update(p, box, nl.skin, nl.builds, width_);
-  stats.wall_contacts = sweep(p, p.size(), wall_list_.first.data(), true, wall_list_.history.data(), dt, stats,
-                              [&](std::size_t b, std::size_t e, Sink& sink, ContactStats& st) {
-                                wall_range(p, box, b, e, sink, st, dt);
-                              });
+  const int count = ranges.count();
+  const auto slots = static_cast<std::size_t>(count);
+  if (batch_.size() < slots) batch_.resize(slots);
+  if (count > 1 && spill_.size() < slots) spill_.resize(slots);
+  std::vector<ContactStats> part(slots);
+  std::vector<std::uint64_t> pair_contacts(slots, 0), wall_contacts(slots, 0);
+  // Each range is swept chunk by chunk, pairs then walls; its particles' i
+  // sides are its own, and j sides beyond it go to its spill (with several
+  // ranges), added after all ranges are done.
+  const auto prepare = [&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); };
+  const auto sweep = [&](int r, std::size_t begin, std::size_t end) {
+    const auto k = static_cast<std::size_t>(r);
+    ContactStats local;  // on this thread's stack: part[] share cache lines
+    Sink pairs{batch_[k], count > 1 ? spill_for(r, end, n) : nullptr, nl.history.data(), false};
+    pairs.batch.clear();
+    if (ellipsoids) pair_range(p, nl, begin, end, pairs, local, dt);
+    else sphere_pair_range(p, nl, begin, end, pairs, local, dt);
+    flush(p, pairs, dt);
+    Sink walls{batch_[k], nullptr, wall_list_.history.data(), true};
+    wall_range(p, box, begin, end, walls, local, dt);
+    flush(p, walls, dt);
+    part[k] = local;
+    pair_contacts[k] = pairs.contacts;
+    wall_contacts[k] = walls.contacts;
+  };
+  const auto add = [&](int, std::size_t begin, std::size_t end) {
+    if (count > 1) add_spills(p, begin, end, count);
+  };
+  if (ellipsoids) for_each_range(ranges, prepare, sweep, add);
+  else for_each_range(ranges, sweep, add);
+  stats.pair_contacts = stats.wall_contacts = 0;
+  for (std::size_t k = 0; k < slots; ++k) {
+    stats.detection_failures += part[k].detection_failures;
+    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, part[k].max_overlap_ratio);
+    stats.max_overlap = std::max(stats.max_overlap, part[k].max_overlap);
+    stats.pair_contacts += pair_contacts[k];
+    stats.wall_contacts += wall_contacts[k];
+  }
 }
 
 void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
@@ -408,15 +394,12 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   b.clear();
 }
 
-// The threads' j sides onto the particles, in thread order; the spills are
-// left zero for the next step.
-void ContactPhase::add_spills(ParticleStore& p, int used) {
-  const long n = static_cast<long>(p.size());
-  #pragma omp parallel for schedule(static)
-  for (long jj = 0; jj < n; ++jj) {
-    const std::size_t j = static_cast<std::size_t>(jj);
-    for (int t = 0; t < used; ++t) {
-      Spill& s = spill_[static_cast<std::size_t>(t)];
+// The ranges' j sides onto the particles [begin, end), in range order; the
+// spills are left zero for the next step.
+void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count) {
+  for (std::size_t j = begin; j < end; ++j) {
+    for (int r = 0; r < count; ++r) {
+      Spill& s = spill_[static_cast<std::size_t>(r)];
       if (j < s.first || s.force.empty()) continue;
       const std::size_t k = j - s.first;
       p.force[j] += s.force[k];
@@ -432,15 +415,6 @@ void ContactPhase::add_spills(ParticleStore& p, int used) {
 
 std::size_t ContactPhase::Spill::bytes() const {
   return (force.capacity() + torque.capacity()) * sizeof(Vec3) + contacts.capacity() * sizeof(std::uint32_t);
-}
-
-void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt,
-                       ContactStats& stats) {
-  stats.max_overlap_ratio = 0;
-  stats.max_overlap = 0;
-  model_->begin_step(ContactContext{&p, dt});
-  pairs(p, nl, dt, stats);
-  walls(p, box, nl, dt, stats);
 }
 
 }  // namespace ovoid

@@ -14,6 +14,7 @@
 #include "ovoid/contact_geometry.hpp"
 #include "sim/box.hpp"
 #include "sim/neighbour.hpp"
+#include "sim/thread_ranges.hpp"
 #include "sim/wall_candidates.hpp"
 
 namespace ovoid {
@@ -29,7 +30,9 @@ struct ContactStats {
 class ContactPhase {
  public:
   void configure(ContactModel* model, std::size_t walls);
-  void run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt, ContactStats& stats);
+  // The step's contacts, each thread over its ranges of particles.
+  void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
+           ContactStats& stats);
   std::size_t bytes() const;
   void save(std::ostream& out) const;
   void load(std::istream& in);
@@ -88,21 +91,18 @@ class ContactPhase {
                   ContactStats& stats, double dt);
   void sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                          ContactStats& stats, double dt);
-  void pairs(ParticleStore& p, NeighbourList& nl, double dt, ContactStats& stats);
-  void update_travel(const ParticleStore& p, double dt);
-  void walls(ParticleStore& p, const Box& box, const NeighbourList& nl, double dt, ContactStats& stats);
+  bool tabulate_types(const ParticleStore& p);
+  void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
+  Spill* spill_for(int range, std::size_t end, std::size_t n);
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
-  template <class RangeFn>
-  std::uint64_t sweep(ParticleStore& p, std::size_t n, const std::uint32_t* work_prefix, bool is_wall, double* home,
-                      double dt, ContactStats& stats, RangeFn&& range);
   void flush(ParticleStore& p, Sink& sink, double dt);
-  void add_spills(ParticleStore& p, int used);
+  void add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
-  std::vector<Batch> batch_;  // one per thread
-  std::vector<Spill> spill_;  // one per thread, with more than one thread
+  std::vector<Batch> batch_;  // one per range of particles (thread)
+  std::vector<Spill> spill_;  // one per range, with more than one range
   WallCandidates wall_list_;  // walls each particle may touch, with their history
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
   std::vector<double> sphere_r_star_;     // per type pair of a spheres-only scene: r_i r_j / (r_i + r_j), m

@@ -63,15 +63,6 @@ void prepare_guards(Simulation& sim) {
   sim.guards.drag_clamps_at_build = sim.drag->porosity_clamps();  // the probes are not the run's
 }
 
-void check_drift(Simulation& sim) {
-  const ParticleStore& p = sim.particles;
-  for (std::size_t i = 0; i < p.owned(); ++i) {
-    const Quat& q = p.orientation[i];
-    if (all_finite(p.position[i]) && std::isfinite(q.w + q.x + q.y + q.z)) continue;
-    check_finite_state(sim);  // names it (the drift) and throws
-  }
-}
-
 void check_finite_state(Simulation& sim) {
   const ParticleStore& p = sim.particles;
   const bool fluid = p.has_fluid();

@@ -47,9 +47,6 @@ double terminal_velocity(const Simulation& sim, DragLaw& law, std::uint32_t t, i
 
 // Scene build (after the drag law exists): terminal velocities per type.
 void prepare_guards(Simulation& sim);
-// After the drift: throws RunError if a position or orientation is not finite
-// (before the neighbour and couple phases bin it).
-void check_drift(Simulation& sim);
 // After each step: throws RunError if any particle state or force is not
 // finite, naming particle, step and the phase it came from.
 void check_finite_state(Simulation& sim);

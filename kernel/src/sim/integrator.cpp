@@ -117,11 +117,9 @@ void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
   L = {r.L[0][0], r.L[1][0], r.L[2][0]};
 }
 
-void Integrator::kick(ParticleStore& p, double h, Vec3 g) {
-  const std::size_t n = p.owned();
+void Integrator::kick(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
   const bool fluid = p.has_fluid();
-  #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     const double inv_m = 1.0 / t.mass;
     Vec3 v = p.velocity[i] + h * (p.force[i] * inv_m + g);
@@ -166,41 +164,37 @@ void spin_sphere(Quat& q, Vec3 w, double dt) {
 
 // A scene of spheres only needs none of the lanes below. Blocks of kLanes
 // spheres take the vector series unless one of them spins fast (rare).
-void drift_spheres(ParticleStore& p, double dt) {
-  const long n = static_cast<long>(p.owned());
+void drift_spheres(ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
   Vec3* position = p.position.data();
   Quat* orientation = p.orientation.data();
   const Vec3* velocity = p.velocity.data();
   const Vec3* spin = p.angular_velocity.data();
-  #pragma omp parallel for schedule(static)
-  for (long first = 0; first < n; first += kLanes) {
-    const long last = std::min<long>(first + kLanes, n);
+  for (std::size_t first = begin; first < end; first += kLanes) {
+    const std::size_t last = std::min(first + kLanes, end);
     bool small = true;
     #pragma omp simd reduction(&& : small)
-    for (long i = first; i < last; ++i) {
+    for (std::size_t i = first; i < last; ++i) {
       position[i] += dt * velocity[i];
       small = small && sphere_spin_is_small(spin[i], dt);
     }
     if (small) {
       #pragma omp simd
-      for (long i = first; i < last; ++i) spin_sphere_by_series(orientation[i], spin[i], dt);
+      for (std::size_t i = first; i < last; ++i) spin_sphere_by_series(orientation[i], spin[i], dt);
     } else {
-      for (long i = first; i < last; ++i) spin_sphere(orientation[i], spin[i], dt);
+      for (std::size_t i = first; i < last; ++i) spin_sphere(orientation[i], spin[i], dt);
     }
   }
 }
 
-void Integrator::drift(ParticleStore& p, double dt) {
-  const std::size_t n = p.owned();
+void Integrator::drift(ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
   bool spheres_only = true;
   for (const auto& t : p.types) spheres_only = spheres_only && t.is_sphere;
-  if (spheres_only) return drift_spheres(p, dt);
-  #pragma omp parallel for schedule(static)
-  for (std::size_t first = 0; first < n; first += kLanes) {
+  if (spheres_only) return drift_spheres(p, begin, end, dt);
+  for (std::size_t first = begin; first < end; first += kLanes) {
     RotationLanes r;
     std::size_t index[kLanes];
     int used = 0;
-    for (std::size_t i = first; i < std::min(first + kLanes, n); ++i) {
+    for (std::size_t i = first; i < std::min(first + kLanes, end); ++i) {
       const ParticleType& t = p.types[p.type[i]];
       p.position[i] += dt * p.velocity[i];
       if (t.is_sphere) {

@@ -11,12 +11,15 @@
 
 namespace ovoid {
 
+// Both run serially over the owned particles [begin, end): the caller gives
+// each thread its range (ThreadRanges), so that one parallel region can kick,
+// drift and clear a thread's particles in one pass.
 struct Integrator {
-  Vec3 gravity;  // m/s^2
   // Half kick (h = dt/2) of velocities and angular velocities from force/torque.
-  static void kick(ParticleStore& p, double h, Vec3 gravity);
+  static void kick(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 gravity);
   // Drift positions by dt and free-rotate orientations by dt.
-  static void drift(ParticleStore& p, double dt);
+  static void drift(ParticleStore& p, std::size_t begin, std::size_t end, double dt);
+  static void drift(ParticleStore& p, double dt) { drift(p, 0, p.owned(), dt); }
 };
 
 // One free-rigid-body step of length dt for body-frame angular momentum L_b,

@@ -1,9 +1,11 @@
 #include "sim/neighbour.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "sim/binary_io.hpp"
+#include "sim/range_loop.hpp"
 
 namespace ovoid {
 
@@ -19,15 +21,19 @@ std::size_t NeighbourList::bytes() const {
          cap(reference_) + cap(cell_head_) + cap(cell_next_);
 }
 
-bool NeighbourList::update(ParticleStore& p, const Box& box, bool force) {
-  bool due = force || reference_.size() != p.size();
+bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force) {
+  // (Ranges that do not cover the store cannot check it: rebuilding is always safe.)
+  bool due = force || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
   if (!due) {
     const double limit2 = 0.25 * skin * skin;
-    const long n = static_cast<long>(p.size());
-    int moved = 0;
-    #pragma omp parallel for schedule(static) reduction(| : moved)
-    for (long i = 0; i < n; ++i) moved |= norm2(p.position[i] - reference_[i]) > limit2;
-    due = moved != 0;
+    std::atomic<bool> moved{false};
+    for_each_range(ranges, [&](int, std::size_t begin, std::size_t end) {
+      bool far = false;
+      #pragma omp simd reduction(|| : far)
+      for (std::size_t i = begin; i < end; ++i) far = far || norm2(p.position[i] - reference_[i]) > limit2;
+      if (far) moved.store(true, std::memory_order_relaxed);
+    });
+    due = moved.load(std::memory_order_relaxed);
   }
   if (!due) return false;
   for (auto& x : p.position) x = box.wrap(x);

@@ -10,14 +10,16 @@
 
 #include "ovoid/particles.hpp"
 #include "sim/box.hpp"
+#include "sim/thread_ranges.hpp"
 
 namespace ovoid {
 
 class NeighbourList {
  public:
   void configure(double skin, int history_width);
-  // True when a rebuild is due (or forced); then rebuilds. Wraps periodic positions.
-  bool update(ParticleStore& p, const Box& box, bool force = false);
+  // True when a rebuild is due (or forced); then rebuilds. Wraps periodic
+  // positions. The check runs over the threads' ranges of particles.
+  bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force = false);
 
   // Pairs (i, j) with i < j in CSR form: partners of i are j[first[i] .. first[i+1]).
   std::vector<std::uint32_t> first;

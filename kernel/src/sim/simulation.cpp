@@ -1,11 +1,13 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
+#include "sim/range_loop.hpp"
 
 namespace ovoid {
 
@@ -91,18 +93,37 @@ void Simulation::insert_due() {
   }
 }
 
+namespace {
 // Every force, torque and gas quantity of the step ends in the kick's
 // velocities, so screening those (a sum of the six: inf - inf is NaN too)
-// finds any non-finite state; the full check then names where it began.
-void Simulation::check_finite() {
-  const std::size_t n = particles.owned();
-  const Vec3* v = particles.velocity.data();
-  const Vec3* w = particles.angular_velocity.data();
+// finds any non-finite state; check_finite_state then names where it began.
+bool kicked_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
+  const Vec3* v = p.velocity.data();
+  const Vec3* w = p.angular_velocity.data();
   bool finite = true;
   #pragma omp simd reduction(&& : finite)
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = begin; i < end; ++i)
     finite = finite && std::isfinite(v[i].x + v[i].y + v[i].z + w[i].x + w[i].y + w[i].z);
-  if (!finite) check_finite_state(*this);
+  return finite;
+}
+// After the drift, before the neighbour and couple phases bin the positions.
+bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
+  const Vec3* x = p.position.data();
+  const Quat* q = p.orientation.data();
+  bool finite = true;
+  #pragma omp simd reduction(&& : finite)
+  for (std::size_t i = begin; i < end; ++i)
+    finite = finite && std::isfinite(x[i].x + x[i].y + x[i].z + q[i].w + q[i].x + q[i].y + q[i].z);
+  return finite;
+}
+}  // namespace
+
+// One range of particles per thread, cut at equal shares of particles plus
+// candidate pairs; recut after each neighbour-list build.
+void Simulation::balance_ranges() {
+  const std::size_t n = particles.size();
+  const bool listed = contact && neighbours.first.size() == n + 1;
+  ranges_.balance(n, listed ? neighbours.first.data() : nullptr, omp_get_max_threads());
 }
 
 void Simulation::couple_and_solve() {
@@ -164,10 +185,9 @@ void Simulation::initial_forces() {
   }
   insert_due();
   particles.clear_forces();
-  if (contact) {
-    neighbours.update(particles, box, true);
-    contact_phase_.run(particles, neighbours, box, dt, contact_stats);
-  }
+  if (contact) neighbours.update(particles, box, ranges_, true);
+  balance_ranges();
+  if (contact) contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
   if (has_fluid_phase_) {
     couple_and_solve();
     coupling_.apply_fluid_forces(particles);
@@ -176,26 +196,46 @@ void Simulation::initial_forces() {
 
 void Simulation::advance() {
   const double h = 0.5 * dt;
+  if (!ranges_.fits(particles.size(), omp_get_max_threads())) balance_ranges();
+  // The first half kick, the drift and clearing the forces for this step's
+  // contacts, in one pass over each thread's particles.
+  std::atomic<bool> finite{true};
+  const std::size_t owned = particles.owned();
   timed(ph_integrate_, [&] {
-    Integrator::kick(particles, h, gravity);
-    Integrator::drift(particles, dt);
+    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+      const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
+      Integrator::kick(particles, b, e, h, gravity);
+      Integrator::drift(particles, b, e, dt);
+      particles.clear_forces(begin, end);
+      if (!drifted_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
+    });
   });
   ++step;
   time += dt;
-  check_drift(*this);
+  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
   const std::size_t before = particles.size();
   insert_due();
-  particles.clear_forces();
+  if (particles.size() != before) particles.clear_forces();
   if (contact) {
-    timed(ph_neighbour_, [&] { neighbours.update(particles, box, particles.size() != before); });
-    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, dt, contact_stats); });
+    timed(ph_neighbour_, [&] {
+      if (neighbours.update(particles, box, ranges_, particles.size() != before)) balance_ranges();
+    });
+    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
+  } else if (particles.size() != before) {
+    balance_ranges();
   }
   if (has_fluid_phase_) {
     if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
     timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
   }
-  timed(ph_integrate_, [&] { Integrator::kick(particles, h, gravity); });
-  check_finite();
+  timed(ph_integrate_, [&] {
+    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+      const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
+      Integrator::kick(particles, b, e, h, gravity);
+      if (!kicked_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
+    });
+  });
+  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);
   check_overlap(*this);
 }
 

@@ -23,6 +23,7 @@
 #include "sim/coupling.hpp"
 #include "sim/guards.hpp"
 #include "sim/neighbour.hpp"
+#include "sim/thread_ranges.hpp"
 
 namespace ovoid {
 
@@ -148,7 +149,7 @@ class Simulation : public StateSource {
  private:
   Simulation() = default;
   void timed(std::size_t phase, const std::function<void()>& work);
-  void check_finite();
+  void balance_ranges();
   Frame frame(bool final) const;
   void write_frame(bool final);
   void resume_writers();
@@ -159,6 +160,7 @@ class Simulation : public StateSource {
   void load_writers(std::istream& in);
   void couple_and_solve();
   ContactPhase contact_phase_;
+  ThreadRanges ranges_;  // each thread's particles in every per-particle loop of a step
   Coupling coupling_;
   std::size_t ph_integrate_ = 0, ph_neighbour_ = 0, ph_contact_ = 0, ph_couple_ = 0, ph_fluid_ = 0,
               ph_fluid_forces_ = 0, ph_output_ = 0;
