@@ -31,13 +31,14 @@ TEST(Periodic, CollisionAcrossTheFaceEqualsTheSameCollisionInside) {
   auto inside = scene(0.01275, 0.01725, 0.5);
   auto across = scene(0.02775, 0.00225, 0.5);  // the same pair, straddling x = 0.03 == 0
   ASSERT_GT(inside->contact_stats.detection_failures + 1, 0u);
-  for (int k = 0; k < 2; ++k) {
-    const Vec3 vi = inside->particles.velocity[k], va = across->particles.velocity[k];
-    const Vec3 wi = inside->particles.angular_velocity[k], wa = across->particles.angular_velocity[k];
+  for (std::uint64_t id = 0; id < 2; ++id) {  // by id: the kernel renumbers particles
+    const std::size_t i = inside->particles.index_of(id), a = across->particles.index_of(id);
+    const Vec3 vi = inside->particles.velocity[i], va = across->particles.velocity[a];
+    const Vec3 wi = inside->particles.angular_velocity[i], wa = across->particles.angular_velocity[a];
     EXPECT_NEAR(va.x, vi.x, 1e-9);
     EXPECT_NEAR(va.z, vi.z, 1e-9);
     EXPECT_NEAR(wa.y, wi.y, 1e-6);
   }
   // and the collision did happen: velocities changed from the initial ones
-  EXPECT_GT(std::fabs(inside->particles.velocity[0].x - 0.5), 0.1);
+  EXPECT_GT(std::fabs(inside->particles.velocity[inside->particles.index_of(0)].x - 0.5), 0.1);
 }

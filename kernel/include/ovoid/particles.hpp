@@ -43,7 +43,9 @@ struct ParticleType {
 
 // Structure of arrays. Owned particles come first [0, owned), ghost copies
 // (for a later domain decomposition) after them [owned, size()).
-// Index i is the local index; id[i] is the global, stable identity.
+// Index i is the local index, which the kernel may renumber (reorder: it
+// keeps particles that are near in space near in memory); id[i] is the
+// global, stable identity.
 class ParticleStore {
  public:
   std::vector<ParticleType> types;
@@ -77,7 +79,13 @@ class ParticleStore {
   void clear_forces();  // force, torque, contact_force, contacts := 0
   void clear_forces(std::size_t begin, std::size_t end);  // the same for particles [begin, end)
 
+  // Renumbers the particles: local index k then holds the particle that was
+  // at order[k] (a permutation of [0, size())); ids stay with the particles.
+  void reorder(const std::vector<std::uint32_t>& order);
+
   const ParticleType& type_of(std::size_t i) const { return types[type[i]]; }
+  // Local index of the particle with this id; size() if there is none.
+  std::size_t index_of(std::uint64_t particle_id) const;
   std::size_t bytes() const;  // heap bytes held by the per-particle arrays
   // Binary state of every per-particle array (checkpoints; same build only).
   void save(std::ostream& out) const;

@@ -5,6 +5,7 @@
 
 #include "ovoid/shape.hpp"
 #include "sim/binary_io.hpp"
+#include "sim/renumber.hpp"
 
 namespace ovoid {
 
@@ -74,6 +75,20 @@ void ParticleStore::clear_forces(std::size_t begin, std::size_t end) {
   std::fill(torque.begin() + from, torque.begin() + to, Vec3{});
   std::fill(contact_force.begin() + from, contact_force.begin() + to, Vec3{});
   std::fill(contacts.begin() + from, contacts.begin() + to, 0u);
+}
+
+void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
+  renumber(id, order); renumber(type, order);
+  renumber(position, order); renumber(velocity, order);
+  renumber(orientation, order); renumber(angular_velocity, order);
+  renumber(force, order); renumber(torque, order);
+  renumber(contact_force, order); renumber(contacts, order);
+  renumber(fluid_force, order); renumber(drag_coefficient, order);
+  renumber(gas_velocity, order); renumber(porosity, order);
+}
+
+std::size_t ParticleStore::index_of(std::uint64_t particle_id) const {
+  return static_cast<std::size_t>(std::find(id.begin(), id.end(), particle_id) - id.begin());
 }
 
 std::size_t ParticleStore::bytes() const {

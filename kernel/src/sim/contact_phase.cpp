@@ -7,6 +7,7 @@
 #include "ovoid/contact_geometry.hpp"
 #include "sim/binary_io.hpp"
 #include "sim/range_loop.hpp"
+#include "sim/renumber.hpp"
 
 namespace ovoid {
 
@@ -112,12 +113,13 @@ inline void sphere_pair(Vec3 xi, double ri, Vec3 d, double rj, geometry::Contact
 }
 
 // Travel and shape matrices of the particles [begin, end): once per particle
-// and step, not once per pair; every thread's pairs read them.
+// and step, not once per pair; every thread's pairs read them. A sphere needs
+// its matrices too, for its pairs with ellipsoids.
 void ContactPhase::prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
   for (std::size_t i = begin; i < end; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     travel_[i] += dt * (norm(p.velocity[i]) + norm(p.angular_velocity[i]) * t.bounding_radius);
-    if (!t.is_sphere) prepared_[i] = geometry::prepare(body(p, i, {}));
+    prepared_[i] = geometry::prepare(body(p, i, {}));
   }
 }
 
@@ -253,14 +255,13 @@ bool ContactPhase::tabulate_types(const ParticleStore& p) {
   return ellipsoids;
 }
 
-// This range's spill: the j sides beyond `end`. All zero after add_spills.
-ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t end, std::size_t n) {
+// This range's spill: the j sides of its pairs outside it. All zero after add_spills.
+ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t n) {
   Spill& spill = spill_[static_cast<std::size_t>(range)];
-  if (spill.first != end || spill.force.size() != n - end) {
-    spill.first = end;
-    spill.force.assign(n - end, Vec3{});
-    spill.torque.assign(n - end, Vec3{});
-    spill.contacts.assign(n - end, 0);
+  if (spill.force.size() != n) {
+    spill.force.assign(n, Vec3{});
+    spill.torque.assign(n, Vec3{});
+    spill.contacts.assign(n, 0);
   }
   return &spill;
 }
@@ -282,18 +283,18 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
   std::vector<ContactStats> part(slots);
   std::vector<std::uint64_t> pair_contacts(slots, 0), wall_contacts(slots, 0);
   // Each range is swept chunk by chunk, pairs then walls; its particles' i
-  // sides are its own, and j sides beyond it go to its spill (with several
+  // sides are its own, and j sides outside it go to its spill (with several
   // ranges), added after all ranges are done.
   const auto prepare = [&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); };
   const auto sweep = [&](int r, std::size_t begin, std::size_t end) {
     const auto k = static_cast<std::size_t>(r);
     ContactStats local;  // on this thread's stack: part[] share cache lines
-    Sink pairs{batch_[k], count > 1 ? spill_for(r, end, n) : nullptr, nl.history.data(), false};
+    Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, begin, end};
     pairs.batch.clear();
     if (ellipsoids) pair_range(p, nl, begin, end, pairs, local, dt);
     else sphere_pair_range(p, nl, begin, end, pairs, local, dt);
     flush(p, pairs, dt);
-    Sink walls{batch_[k], nullptr, wall_list_.history.data(), true};
+    Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, begin, end};
     wall_range(p, box, begin, end, walls, local, dt);
     flush(p, walls, dt);
     part[k] = local;
@@ -357,8 +358,8 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
 // The model computes one thread's chunk; its history goes home and its
 // forces onto the particles. The i sides are in this thread's range (no other
 // thread writes them); the j sides may be anywhere, so with several threads
-// they go to this thread's spill. Each particle's sum runs in the same order
-// in every run with the same thread count.
+// those outside the range go to this thread's spill. Each particle's sum runs
+// in the same order in every run with the same thread count.
 void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;
@@ -374,19 +375,17 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   }
   if (!sink.is_wall) {
     Spill* spill = sink.spill;
-    const std::size_t beyond = spill ? spill->first : p.size();  // j from here on: spill
     for (std::size_t c = 0; c < b.count; ++c) {
       const std::uint32_t j = b.j[c];
-      if (j < beyond) {
+      if (!spill || (j >= sink.begin && j < sink.end)) {
         p.force[j] -= b.force[c];
         p.contact_force[j] -= b.force[c];
         p.torque[j] += b.torque_j[c];
         ++p.contacts[j];
       } else {
-        const std::size_t k = j - beyond;
-        spill->force[k] -= b.force[c];
-        spill->torque[k] += b.torque_j[c];
-        ++spill->contacts[k];
+        spill->force[j] -= b.force[c];
+        spill->torque[j] += b.torque_j[c];
+        ++spill->contacts[j];
       }
     }
   }
@@ -395,21 +394,23 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
 }
 
 // The ranges' j sides onto the particles [begin, end), in range order; the
-// spills are left zero for the next step.
+// spills are left zero for the next step. (Adding and zeroing are separate
+// loops: GCC 12 at -O3 turned the zeroing inside the adding loop into
+// memsets that ran ahead of the adds of the contact counts.)
 void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count) {
-  for (std::size_t j = begin; j < end; ++j) {
-    for (int r = 0; r < count; ++r) {
-      Spill& s = spill_[static_cast<std::size_t>(r)];
-      if (j < s.first || s.force.empty()) continue;
-      const std::size_t k = j - s.first;
-      p.force[j] += s.force[k];
-      p.contact_force[j] += s.force[k];
-      p.torque[j] += s.torque[k];
-      p.contacts[j] += s.contacts[k];
-      s.force[k] = Vec3{};
-      s.torque[k] = Vec3{};
-      s.contacts[k] = 0;
+  const auto from = static_cast<std::ptrdiff_t>(begin), to = static_cast<std::ptrdiff_t>(end);
+  for (int r = 0; r < count; ++r) {
+    Spill& s = spill_[static_cast<std::size_t>(r)];
+    if (s.force.size() < end) continue;
+    for (std::size_t j = begin; j < end; ++j) {
+      p.force[j] += s.force[j];
+      p.contact_force[j] += s.force[j];
+      p.torque[j] += s.torque[j];
+      p.contacts[j] += s.contacts[j];
     }
+    std::fill(s.force.begin() + from, s.force.begin() + to, Vec3{});
+    std::fill(s.torque.begin() + from, s.torque.begin() + to, Vec3{});
+    std::fill(s.contacts.begin() + from, s.contacts.begin() + to, 0u);
   }
 }
 
@@ -420,6 +421,11 @@ std::size_t ContactPhase::Spill::bytes() const {
 }  // namespace ovoid
 
 namespace ovoid {
+
+void ContactPhase::renumber_particles(const std::vector<std::uint32_t>& order) {
+  wall_list_.renumber_particles(order, nwalls_, width_);
+  renumber(travel_, order);
+}
 
 void ContactPhase::save(std::ostream& out) const {
   wall_list_.save(out, nwalls_, width_);

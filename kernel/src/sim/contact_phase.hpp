@@ -34,6 +34,8 @@ class ContactPhase {
   void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
            ContactStats& stats);
   std::size_t bytes() const;
+  // Follows a renumbering of the particles (NeighbourList::renumbered).
+  void renumber_particles(const std::vector<std::uint32_t>& order);
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
@@ -67,13 +69,11 @@ class ContactPhase {
    private:
     void grow(std::size_t entries, int width, bool shifted);
   };
-  // The j sides of one thread's pair contacts that fall beyond its range of
-  // particles (j > i: the half list), added to the particles after the sweep
-  // in thread order; j sides within the range go to the particles at once.
-  // Entry k is particle `first + k`. The last thread's is empty, and so is
-  // everything with one thread.
+  // The j sides of one range's pair contacts that fall outside it, added to
+  // the particles after the sweep in range order; j sides within the range
+  // go to the particles at once. Entry j is particle j; unused (empty) with
+  // one range.
   struct alignas(64) Spill {
-    std::size_t first = 0;
     std::vector<Vec3> force, torque;
     std::vector<std::uint32_t> contacts;
     std::size_t bytes() const;
@@ -84,6 +84,7 @@ class ContactPhase {
     Spill* spill;        // null: add j sides to the particles directly
     double* home;        // where the history lives between steps
     bool is_wall;
+    std::size_t begin, end;  // the range: its j sides go to the particles directly
     std::uint64_t contacts = 0;  // flushed so far
   };
   static constexpr std::size_t kChunk = 256;  // contacts per model call
@@ -93,7 +94,7 @@ class ContactPhase {
                          ContactStats& stats, double dt);
   bool tabulate_types(const ParticleStore& p);
   void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
-  Spill* spill_for(int range, std::size_t end, std::size_t n);
+  Spill* spill_for(int range, std::size_t n);
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void flush(ParticleStore& p, Sink& sink, double dt);

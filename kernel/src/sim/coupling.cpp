@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/binary_io.hpp"
+#include "sim/renumber.hpp"
 
 namespace ovoid {
 
@@ -203,6 +204,8 @@ void Coupling::apply_fluid_forces(ParticleStore& p) const {
 }  // namespace ovoid
 
 namespace ovoid {
+
+void Coupling::renumber_particles(const std::vector<std::uint32_t>& order) { renumber(pressure_force_, order); }
 
 void Coupling::save(std::ostream& out) const { io::put(out, pressure_force_); }
 void Coupling::load(std::istream& in) { io::get(in, pressure_force_); }

@@ -33,6 +33,8 @@ class Coupling {
   // Every step: add -V grad p to the particle force and refresh fluid_force.
   void apply_fluid_forces(ParticleStore& p) const;
   std::size_t bytes() const;
+  // Follows a renumbering of the particles (NeighbourList::renumbered).
+  void renumber_particles(const std::vector<std::uint32_t>& order);
   void save(std::ostream& out) const;  // state that outlives a step (pressure force)
   void load(std::istream& in);
 

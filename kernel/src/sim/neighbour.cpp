@@ -37,68 +37,112 @@ bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges&
   }
   if (!due) return false;
   for (auto& x : p.position) x = box.wrap(x);
-  build(p, box);
+  renumbered = build(p, box);
   return true;
 }
 
-// Particles keep their index for good (a store only grows), and both lists
-// hold each particle's partners in ascending order: the history of a pair
-// still listed is found by walking the two lists side by side, as LAMMPS'
-// fix neigh/history carries it by tags.
-void NeighbourList::carry_history(const std::vector<std::uint32_t>& old_first,
-                                  const std::vector<std::uint32_t>& old_partner,
-                                  const std::vector<double>& old_history, const std::vector<double>& old_lambda,
-                                  const std::vector<std::uint8_t>& old_active) {
-  const std::size_t old_n = old_first.empty() ? 0 : std::min(old_first.size() - 1, first.size() - 1);
+namespace {
+// Morton (z-order) key of a cell: cells near in space get near keys, and a
+// contiguous range of keys is a compact block of the bed.
+std::uint64_t spread_bits(std::uint32_t v) {  // bit b of v to bit 3b (21 bits)
+  std::uint64_t x = v & 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+}  // namespace
+
+// The particles in the Morton order of their cells (ties by index, so the
+// order is unique); empty when they already are.
+std::vector<std::uint32_t> NeighbourList::spatial_order(const ParticleStore& p, const Grid& grid) const {
+  const std::size_t n = p.size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> key(n);
+  bool sorted = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = p.position[i];
+    key[i] = {spread_bits(static_cast<std::uint32_t>(grid.cell(x, 0))) |
+                  spread_bits(static_cast<std::uint32_t>(grid.cell(x, 1))) << 1 |
+                  spread_bits(static_cast<std::uint32_t>(grid.cell(x, 2))) << 2,
+              static_cast<std::uint32_t>(i)};
+    sorted = sorted && (i == 0 || key[i - 1].first <= key[i].first);
+  }
+  if (sorted) return {};
+  std::sort(key.begin(), key.end());
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = key[k].second;
+  return order;
+}
+
+// The history of each pair still listed, found by its two particles: the
+// old list's touching pairs in the new local indices (renumbered by `order`,
+// if given), sorted, then walked beside the new list, whose partners are in
+// ascending order. A pair keeps its owner (the smaller id) through any
+// renumbering, so its history keeps its sign; LAMMPS' fix neigh/history
+// carries history by tags in the same way.
+void NeighbourList::carry_history(const OldList& old, const std::vector<std::uint32_t>& order) {
+  const std::size_t old_n = old.first.empty() ? 0 : old.first.size() - 1;
+  std::vector<std::uint32_t> now(old_n);  // old index -> new index
+  for (std::size_t i = 0; i < old_n; ++i) now[i] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (order[k] < old_n) now[order[k]] = static_cast<std::uint32_t>(k);
+  struct Kept { std::uint32_t i, j, slot; };
+  std::vector<Kept> kept;
+  for (std::size_t i = 0; i < old_n; ++i)
+    for (std::uint32_t o = old.first[i]; o < old.first[i + 1]; ++o)
+      if (old.active[o]) kept.push_back({now[i], now[old.partner[o]], o});
+  if (!order.empty())
+    std::sort(kept.begin(), kept.end(), [](const Kept& x, const Kept& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
   const std::size_t w = static_cast<std::size_t>(width);
-  for (std::size_t i = 0; i < old_n; ++i) {
-    std::uint32_t k = first[i];
-    for (std::uint32_t o = old_first[i]; o < old_first[i + 1]; ++o) {
-      if (!old_active[o]) continue;
-      while (k < first[i + 1] && partner[k] < old_partner[o]) ++k;
-      if (k == first[i + 1]) break;
-      if (partner[k] != old_partner[o]) continue;  // the pair left the list
-      active[k] = 1;
-      lambda[k] = old_lambda[o];
-      std::copy_n(old_history.begin() + o * w, w, history.begin() + k * w);
-    }
+  std::uint32_t k = 0;
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    const Kept& e = kept[c];
+    if (c == 0 || e.i != kept[c - 1].i) k = first[e.i];
+    while (k < first[e.i + 1] && partner[k] < e.j) ++k;
+    if (k == first[e.i + 1] || partner[k] != e.j) continue;  // the pair left the list
+    active[k] = 1;
+    lambda[k] = old.lambda[e.slot];
+    std::copy_n(old.history.begin() + e.slot * w, w, history.begin() + k * w);
   }
 }
 
-void NeighbourList::build(ParticleStore& p, const Box& box) {
-  const std::size_t n = p.size();
-  // The old list, for the history of its touching pairs.
-  const std::vector<std::uint32_t> old_first = std::move(first), old_partner = std::move(partner);
-  const std::vector<double> old_history = std::move(history), old_lambda = std::move(lambda);
-  const std::vector<std::uint8_t> old_active = std::move(active);
+NeighbourList::Grid NeighbourList::grid_for(const ParticleStore& p, const Box& box) const {
+  Grid g;
   double rmax = 0;
   for (const auto& t : p.types) rmax = std::max(rmax, t.bounding_radius);
   const double cell = 2 * rmax + skin;
-  int nc[3];
-  Vec3 len = box.length();
-  for (int k = 0; k < 3; ++k) nc[k] = std::max(1, static_cast<int>(std::floor(len[k] / cell)));
+  g.lo = box.lo;
+  g.len = box.length();
+  for (int k = 0; k < 3; ++k) g.nc[k] = std::max(1, static_cast<int>(std::floor(g.len[k] / cell)));
   // A dilute scene in a big box (a freeboard, a falling particle) must not
   // pay for empty bins: keep at most ~4 bins per particle by coarsening.
-  const double bins_allowed = 4.0 * static_cast<double>(n) + 64;
-  for (double bins = static_cast<double>(nc[0]) * nc[1] * nc[2]; bins > bins_allowed;
-       bins = static_cast<double>(nc[0]) * nc[1] * nc[2]) {
-    const int k = static_cast<int>(std::max_element(nc, nc + 3) - nc);
-    nc[k] = std::max(1, nc[k] / 2);
+  const double bins_allowed = 4.0 * static_cast<double>(p.size()) + 64;
+  for (double bins = static_cast<double>(g.nc[0]) * g.nc[1] * g.nc[2]; bins > bins_allowed;
+       bins = static_cast<double>(g.nc[0]) * g.nc[1] * g.nc[2]) {
+    const int k = static_cast<int>(std::max_element(g.nc, g.nc + 3) - g.nc);
+    g.nc[k] = std::max(1, g.nc[k] / 2);
   }
-  // Particles may sit slightly outside a non-periodic box: clamp their cell.
-  auto cell_of = [&](Vec3 x, int k) {
-    const int c = static_cast<int>(std::floor((x[k] - box.lo[k]) / len[k] * nc[k]));
-    return std::clamp(c, 0, nc[k] - 1);
-  };
-  const std::size_t ncell = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
+  return g;
+}
+
+std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box) {
+  // The old list, for the history of its touching pairs.
+  OldList old{std::move(first), std::move(partner), std::move(history), std::move(lambda), std::move(active)};
+  const Grid grid = grid_for(p, box);
+  // Particles near in space near in memory: the pair loops then read
+  // neighbours from cache, and each thread's range is a compact block of the
+  // bed, whose pairs mostly stay within it.
+  std::vector<std::uint32_t> order = spatial_order(p, grid);
+  if (!order.empty()) p.reorder(order);
+  const std::size_t n = p.size();
+  const std::size_t ncell = static_cast<std::size_t>(grid.nc[0]) * grid.nc[1] * grid.nc[2];
   const std::uint32_t none = UINT32_MAX;
   cell_head_.assign(ncell, none);
   cell_next_.assign(n, none);
-  std::vector<std::uint32_t> cell_index(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = p.position[i];
-    const std::size_t c = cell_of(x, 0) + static_cast<std::size_t>(nc[0]) * (cell_of(x, 1) + static_cast<std::size_t>(nc[1]) * cell_of(x, 2));
-    cell_index[i] = static_cast<std::uint32_t>(c);
+  for (std::size_t i = n; i-- > 0;) {  // each cell's chain in ascending index
+    const std::size_t c = grid.index(p.position[i]);
     cell_next_[i] = cell_head_[c];
     cell_head_[c] = static_cast<std::uint32_t>(i);
   }
@@ -107,11 +151,12 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   shift.clear();
   std::vector<std::uint32_t> mine;
   const bool periodic = box.periodic[0] || box.periodic[1] || box.periodic[2];
+  const std::uint64_t* id = p.id.data();
   for (std::size_t i = 0; i < n; ++i) {
     first[i] = static_cast<std::uint32_t>(partner.size());
     const Vec3 xi = p.position[i];
     const double ri = p.types[p.type[i]].bounding_radius;
-    const int ci[3] = {cell_of(xi, 0), cell_of(xi, 1), cell_of(xi, 2)};
+    const int ci[3] = {grid.cell(xi, 0), grid.cell(xi, 1), grid.cell(xi, 2)};
     mine.clear();
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -119,16 +164,15 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
           int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
           bool skip = false;
           for (int k = 0; k < 3; ++k) {
-            if (c[k] >= 0 && c[k] < nc[k]) continue;
+            if (c[k] >= 0 && c[k] < grid.nc[k]) continue;
             if (!box.periodic[k]) { skip = true; break; }
-            c[k] = (c[k] + nc[k]) % nc[k];
+            c[k] = (c[k] + grid.nc[k]) % grid.nc[k];
           }
           if (skip) continue;
-          const std::size_t cc = c[0] + static_cast<std::size_t>(nc[0]) * (c[1] + static_cast<std::size_t>(nc[1]) * c[2]);
-          for (std::uint32_t j = cell_head_[cc]; j != none; j = cell_next_[j]) {
-            if (j <= i) continue;
-            mine.push_back(j);
-          }
+          const std::size_t cc = c[0] + static_cast<std::size_t>(grid.nc[0]) * (c[1] + static_cast<std::size_t>(grid.nc[1]) * c[2]);
+          // A pair is listed once, under its particle of smaller id.
+          for (std::uint32_t j = cell_head_[cc]; j != none; j = cell_next_[j])
+            if (id[j] > id[i]) mine.push_back(j);
         }
     // With fewer than 3 cells along a periodic axis the same j can be reached twice.
     std::sort(mine.begin(), mine.end());
@@ -149,9 +193,10 @@ void NeighbourList::build(ParticleStore& p, const Box& box) {
   active.assign(partner.size(), 0);
   gap.assign(partner.size(), 0.0f);
   travel_at_gap.assign(partner.size(), 0.0);
-  carry_history(old_first, old_partner, old_history, old_lambda, old_active);
+  carry_history(old, order);
   reference_ = p.position;
   ++builds;
+  return order;
 }
 
 }  // namespace ovoid

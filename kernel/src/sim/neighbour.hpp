@@ -2,8 +2,12 @@
 // bounding spheres (largest semi-axis: this covers any rotation) come within
 // a skin. The list is rebuilt when some particle moved more than skin / 2.
 // Per-pair contact history is carried over across rebuilds (as LAMMPS' fix
-// neigh/history does).
+// neigh/history does). Each build first renumbers the particles in the
+// Morton order of their cells (ParticleStore::reorder); the stores that hold
+// per-particle state follow `renumbered`.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iosfwd>
 #include <vector>
@@ -21,7 +25,8 @@ class NeighbourList {
   // positions. The check runs over the threads' ranges of particles.
   bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force = false);
 
-  // Pairs (i, j) with i < j in CSR form: partners of i are j[first[i] .. first[i+1]).
+  // Pairs (i, j) with id[i] < id[j] in CSR form: partners of i are
+  // partner[first[i] .. first[i+1]), in ascending local index.
   std::vector<std::uint32_t> first;
   std::vector<std::uint32_t> partner;
   std::vector<Vec3> shift;          // periodic image shift added to x_j (empty: no periodic axis)
@@ -34,6 +39,9 @@ class NeighbourList {
   int width = 0;
   double skin = 0;
   std::uint64_t builds = 0;
+  // The last build's renumbering: new index k is old index renumbered[k];
+  // empty when the order did not change.
+  std::vector<std::uint32_t> renumbered;
 
   std::size_t pairs() const { return partner.size(); }
   void save(std::ostream& out) const;  // the whole list: a restart continues bit-for-bit
@@ -41,10 +49,28 @@ class NeighbourList {
   std::size_t bytes() const;
 
  private:
-  void build(ParticleStore& p, const Box& box);
-  void carry_history(const std::vector<std::uint32_t>& old_first, const std::vector<std::uint32_t>& old_partner,
-                     const std::vector<double>& old_history, const std::vector<double>& old_lambda,
-                     const std::vector<std::uint8_t>& old_active);
+  // The linked-cell grid: cells at least one pair reach wide.
+  struct Grid {
+    Vec3 lo, len;
+    int nc[3];
+    // Particles may sit slightly outside a non-periodic box: their cell is clamped.
+    int cell(Vec3 x, int k) const {
+      const int c = static_cast<int>(std::floor((x[k] - lo[k]) / len[k] * nc[k]));
+      return std::clamp(c, 0, nc[k] - 1);
+    }
+    std::size_t index(Vec3 x) const {
+      return cell(x, 0) + static_cast<std::size_t>(nc[0]) * (cell(x, 1) + static_cast<std::size_t>(nc[1]) * cell(x, 2));
+    }
+  };
+  struct OldList {
+    std::vector<std::uint32_t> first, partner;
+    std::vector<double> history, lambda;
+    std::vector<std::uint8_t> active;
+  };
+  Grid grid_for(const ParticleStore& p, const Box& box) const;
+  std::vector<std::uint32_t> spatial_order(const ParticleStore& p, const Grid& grid) const;
+  std::vector<std::uint32_t> build(ParticleStore& p, const Box& box);  // returns the renumbering
+  void carry_history(const OldList& old, const std::vector<std::uint32_t>& order);
   std::vector<Vec3> reference_;  // positions at the last build
   std::vector<std::uint32_t> cell_head_, cell_next_;
 };

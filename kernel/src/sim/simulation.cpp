@@ -185,13 +185,23 @@ void Simulation::initial_forces() {
   }
   insert_due();
   particles.clear_forces();
-  if (contact) neighbours.update(particles, box, ranges_, true);
+  if (contact && neighbours.update(particles, box, ranges_, true)) after_list_build();
   balance_ranges();
   if (contact) contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
   if (has_fluid_phase_) {
     couple_and_solve();
     coupling_.apply_fluid_forces(particles);
   }
+}
+
+// The list build renumbered the particles (near in space, near in memory):
+// the other per-particle state follows, and the thread ranges are recut.
+void Simulation::after_list_build() {
+  if (!neighbours.renumbered.empty()) {
+    contact_phase_.renumber_particles(neighbours.renumbered);
+    coupling_.renumber_particles(neighbours.renumbered);
+  }
+  balance_ranges();
 }
 
 void Simulation::advance() {
@@ -218,7 +228,7 @@ void Simulation::advance() {
   if (particles.size() != before) particles.clear_forces();
   if (contact) {
     timed(ph_neighbour_, [&] {
-      if (neighbours.update(particles, box, ranges_, particles.size() != before)) balance_ranges();
+      if (neighbours.update(particles, box, ranges_, particles.size() != before)) after_list_build();
     });
     timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
   } else if (particles.size() != before) {

@@ -150,6 +150,7 @@ class Simulation : public StateSource {
   Simulation() = default;
   void timed(std::size_t phase, const std::function<void()>& work);
   void balance_ranges();
+  void after_list_build();
   Frame frame(bool final) const;
   void write_frame(bool final);
   void resume_writers();

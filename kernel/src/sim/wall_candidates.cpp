@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sim/binary_io.hpp"
+#include "sim/renumber.hpp"
 
 namespace ovoid {
 
@@ -44,6 +45,31 @@ void WallCandidates::update(const ParticleStore& p, const Box& box, double skin,
   loaded_ = false;
   loaded_history_.clear();
   loaded_active_.clear();
+}
+
+void WallCandidates::renumber_particles(const std::vector<std::uint32_t>& order, std::size_t walls, int width) {
+  const std::size_t w_ = static_cast<std::size_t>(width);
+  if (loaded_) {  // dense, walls entries per particle
+    renumber(loaded_history_, order, walls * w_);
+    renumber(loaded_active_, order, walls);
+    return;
+  }
+  if (first.empty()) return;  // not built yet: nothing to carry
+  const std::size_t listed = first.size() - 1;  // particles inserted since have no candidates yet
+  std::vector<std::uint32_t> new_first(order.size() + 1, 0), new_wall;
+  std::vector<double> new_history;
+  std::vector<std::uint8_t> new_active;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    new_first[k] = static_cast<std::uint32_t>(new_wall.size());
+    if (order[k] >= listed) continue;
+    for (std::uint32_t c = first[order[k]]; c < first[order[k] + 1]; ++c) {
+      new_wall.push_back(wall[c]);
+      new_active.push_back(active[c]);
+      new_history.insert(new_history.end(), history.begin() + c * w_, history.begin() + (c + 1) * w_);
+    }
+  }
+  new_first[order.size()] = static_cast<std::uint32_t>(new_wall.size());
+  first.swap(new_first); wall.swap(new_wall); history.swap(new_history); active.swap(new_active);
 }
 
 void WallCandidates::save(std::ostream& out, std::size_t walls, int width) const {

@@ -27,6 +27,8 @@ class WallCandidates {
 
   // Checkpoints hold the history dense, particle-major (n * walls slots), so
   // the file does not depend on where the list was cut.
+  // Follows a renumbering of the particles (sim/renumber.hpp).
+  void renumber_particles(const std::vector<std::uint32_t>& order, std::size_t walls, int width);
   void save(std::ostream& out, std::size_t walls, int width) const;
   void load(std::istream& in);
   std::size_t bytes() const;

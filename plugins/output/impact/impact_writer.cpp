@@ -19,8 +19,9 @@ double monitor(const Frame& f, const char* name) {
 }  // namespace
 
 void ImpactWriter::declare(ParamSpecs& specs) {
-  specs.push_back(integer("particle", "0", "local index of the particle whose rebound velocity "
-                                           "and spin are reported").at_least(0));
+  specs.push_back(integer("particle", "0", "id of the particle whose rebound velocity and spin are "
+                                           "reported (ids count from 0 in the order of the "
+                                           "[particle.*] sections)").at_least(0));
   specs.push_back(vec3("normal", "0,0,1", "-", "direction the rebound angle is measured from "
                                                "(the wall's normal into the domain); any length > 0"));
 }
@@ -54,15 +55,17 @@ void ImpactWriter::track_extremes(const Frame& f) {
 
 void ImpactWriter::track_particle(const Frame& f) {
   if (!f.particles) return;
-  if (particle_ >= f.particles->size())
+  // By id: the kernel renumbers the local indices to keep neighbours near in memory.
+  const std::size_t i = f.particles->index_of(particle_);
+  if (i == f.particles->size())
     throw RunError("[output] impact: particle = " + std::to_string(particle_) +
                    " is not a particle of this scene; accepted: 0 to " +
-                   std::to_string(f.particles->size()) + " - 1 (local indices, in the order of "
+                   std::to_string(f.particles->size()) + " - 1 (ids, in the order of "
                    "the [particle.*] sections)");
-  if (!seen_particle_) first_position_ = f.particles->position[particle_];
-  position_ = f.particles->position[particle_];
-  velocity_ = f.particles->velocity[particle_];
-  angular_velocity_ = f.particles->angular_velocity[particle_];
+  if (!seen_particle_) first_position_ = f.particles->position[i];
+  position_ = f.particles->position[i];
+  velocity_ = f.particles->velocity[i];
+  angular_velocity_ = f.particles->angular_velocity[i];
   seen_particle_ = true;
 }
 

@@ -30,7 +30,7 @@ class ImpactWriter final : public Writer {
   void track_extremes(const Frame& frame);
   void track_particle(const Frame& frame);
 
-  std::size_t particle_ = 0;  // local index of the watched particle
+  std::size_t particle_ = 0;  // id of the watched particle
   Vec3 normal_;               // unit normal the rebound angle is measured from
   std::optional<std::uint64_t> last_step_;
   bool in_contact_ = false;
