@@ -87,6 +87,7 @@ struct PreparedEllipsoid {
   // adj(A^-1) = (abc)^2 A = R diag(b^2 c^2, a^2 c^2, a^2 b^2) R^T, same layout; m^4.
   double adj_inv_shape[6] = {0, 0, 0, 0, 0, 0};
   double volume2 = 0;   // (abc)^2 = det A^-1, m^6
+  double inv_volume2 = 0;  // 1 / (abc)^2, 1/m^6
   double largest = 0;   // largest semi-axis (bounding sphere), m
   Vec3 shortest_axis;   // world direction of the smallest semi-axis (z' on a tie)
 };

@@ -55,43 +55,60 @@ double inner(const double* p, const double* q) {
   return p[XX] * q[XX] + p[YY] * q[YY] + p[ZZ] * q[ZZ] + 2.0 * (p[XY] * q[XY] + p[XZ] * q[XZ] + p[YZ] * q[YZ]);
 }
 
+// Mixed adjugate of symmetric p and q (the polarised cofactors):
+// adj(p + t q) = adj p + t m + t^2 adj q. Inlined: called out of line, its
+// scalar stores are read back as vectors, which stalls store forwarding.
+[[gnu::always_inline]] inline void mixed_adjugate(const double* p, const double* q, double* m) {
+  m[XX] = p[YY] * q[ZZ] + p[ZZ] * q[YY] - 2.0 * p[YZ] * q[YZ];
+  m[XY] = p[XZ] * q[YZ] + p[YZ] * q[XZ] - p[XY] * q[ZZ] - p[ZZ] * q[XY];
+  m[XZ] = p[XY] * q[YZ] + p[YZ] * q[XY] - p[XZ] * q[YY] - p[YY] * q[XZ];
+  m[YY] = p[XX] * q[ZZ] + p[ZZ] * q[XX] - 2.0 * p[XZ] * q[XZ];
+  m[YZ] = p[XY] * q[XZ] + p[XZ] * q[XY] - p[XX] * q[YZ] - p[YZ] * q[XX];
+  m[ZZ] = p[XX] * q[YY] + p[YY] * q[XX] - 2.0 * p[XY] * q[XY];
+}
+
+// Quadratic form v^T m v of a symmetric m.
+double quadratic(const double* m, Vec3 v) {
+  return m[XX] * v.x * v.x + m[YY] * v.y * v.y + m[ZZ] * v.z * v.z +
+         2.0 * (m[XY] * v.x * v.y + m[XZ] * v.x * v.z + m[YZ] * v.y * v.z);
+}
+
 // Deepest points, overlap, contact point and (if touching) R* along the
 // normal n = w / |w| (w need not be unit). The support point of A along n is
 // r_A + X n / h_A, h_A = sqrt(n.X n), that of B along -n is r_B - Y n / h_B;
 // there |S (x - centre)| = 1 / h. The curvature tensors are h_A S_A and
 // h_B S_B restricted to the tangent plane, S_A = X^-1 = adj(X) / det X and
-// S_B = adj(Y) / det Y, so with
-// Z = h_A adj(X) + h_B (det X / det Y) adj(Y) = det X (h_A S_A + h_B S_B),
-// R* = 1 / sqrt(det(K_A + K_B)) = det X / sqrt(n^T adj(Z) n), n^T adj(Z) n
-// being the determinant of Z restricted to the plane normal to n.
-void finish(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb,
-            Vec3 r, Vec3 w) {
+// S_B = adj(Y) / det Y, and R* = 1 / sqrt(det(K_A + K_B)), det(K_A + K_B) =
+// n^T adj(h_A S_A + h_B S_B) n (the determinant of the sum restricted to the
+// plane normal to n). Expanded in h_A and h_B, with n^T adj(S_A) n =
+// n.X n / det X = h_A^2 / det X and K the mixed adjugate of adj X and adj Y:
+//   det(K_A + K_B) = h_A^4 / det X + h_B^4 / det Y + h_A h_B n^T K n / (det X det Y),
+// three positive terms. In terms of w (|w| h_A = sqrt(w.X w)) this is
+// Q / |w|^4, so R* = w.w / sqrt(Q): it needs neither |w| nor a matrix formed
+// after the search (K depends only on the bodies), which keeps the chain of
+// dependent operations after w short. (Q ~ size^18: in double range for
+// bodies from 1e-15 m to 1e15 m.)
+// Inlined: out of line, its Vec3 arguments go through the stack as scalars
+// and are read back as vectors (a store-forwarding stall on every pair).
+[[gnu::always_inline]] inline void finish(ContactGeometry& g, const PreparedEllipsoid& A,
+                                          const PreparedEllipsoid& B, Vec3 cb, Vec3 r, Vec3 w) {
   const Vec3 xw = mul(A.inv_shape, w), yw = mul(B.inv_shape, w);
+  const double ww = dot(w, w), wxw = dot(w, xw), wyw = dot(w, yw);
   // Three independent reciprocals (shorter dependency chain than one shared).
-  const double inv_len = 1.0 / std::sqrt(dot(w, w));
-  const double pa = std::sqrt(dot(w, xw)), pb = std::sqrt(dot(w, yw));  // |w| h_A, |w| h_B
-  const Vec3 n = inv_len * w;
-  g.normal = n;
+  const double inv_len = 1.0 / std::sqrt(ww);
+  const double pa = std::sqrt(wxw), pb = std::sqrt(wyw);  // |w| h_A, |w| h_B
+  g.normal = inv_len * w;
   g.overlap = (pa + pb - dot(r, w)) * inv_len;  // = h_A + h_B - r.n = (C_i - C_j).n
   g.touching = g.overlap > 0;
   g.deepest_a = A.centre + (1.0 / pa) * xw;
   g.deepest_b = cb - (1.0 / pb) * yw;
   g.point = 0.5 * (g.deepest_a + g.deepest_b);
   if (!g.touching) return;
-  const double ha = pa * inv_len, kb = pb * inv_len * (A.volume2 / B.volume2);  // h_A, h_B det X / det Y
-  const double* ax = A.adj_inv_shape;
-  const double* ay = B.adj_inv_shape;
-  double z[6];
-  for (int k = 0; k < 6; ++k) z[k] = ha * ax[k] + kb * ay[k];
-  const double c00 = z[YY] * z[ZZ] - z[YZ] * z[YZ];
-  const double c11 = z[XX] * z[ZZ] - z[XZ] * z[XZ];
-  const double c22 = z[XX] * z[YY] - z[XY] * z[XY];
-  const double c01 = z[XZ] * z[YZ] - z[XY] * z[ZZ];
-  const double c02 = z[XY] * z[YZ] - z[XZ] * z[YY];
-  const double c12 = z[XY] * z[XZ] - z[XX] * z[YZ];
-  const double det_t = n.x * n.x * c00 + n.y * n.y * c11 + n.z * n.z * c22 +
-                       2.0 * (n.x * n.y * c01 + n.x * n.z * c02 + n.y * n.z * c12);
-  g.r_star = A.volume2 / std::sqrt(det_t);
+  double k[6];
+  mixed_adjugate(A.adj_inv_shape, B.adj_inv_shape, k);
+  const double ia = A.inv_volume2, ib = B.inv_volume2;
+  const double q = wxw * (wxw * ia) + wyw * (wyw * ib) + (quadratic(k, w) * ia) * (pa * pb * ib);
+  g.r_star = ww / std::sqrt(q);
 }
 
 // F(lambda) = P / Delta with mu = 1 - lambda,
@@ -105,23 +122,27 @@ void finish(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllips
 struct Rational {
   double n0, n1, n2, d0, d1, d2, d3;
 
-  double value(double l) const {
+  // N and Delta at l (P = mu l N).
+  void parts(double l, double& N, double& D) const {
     const double m = 1.0 - l;
-    const double N = m * (m * n0 + l * n1) + l * l * n2;
-    const double D = m * (m * (m * d0 + l * d1) + l * l * d2) + l * l * l * d3;
-    return m * l * N / D;
+    N = m * (m * n0 + l * n1) + l * l * n2;
+    D = m * (m * (m * d0 + l * d1) + l * l * d2) + l * l * l * d3;
   }
 
-  // H, H', H'' at l.
-  void derivatives(double l, double& h0, double& h1, double& h2) const {
+  double value(double l) const {
+    double N, D;
+    parts(l, N, D);
+    return (1.0 - l) * l * N / D;
+  }
+
+  // H, H', H'' at l, given N and Delta there (from parts).
+  void derivatives(double l, double N, double D, double& h0, double& h1, double& h2) const {
     const double m = 1.0 - l, ml = m * l, dml = m - l, m2 = m * m, l2 = l * l;
-    const double N = m2 * n0 + ml * n1 + l2 * n2;
     const double N1 = 2.0 * (l * n2 - m * n0) + dml * n1;
     const double N2 = 2.0 * (n0 - n1 + n2);
     const double P = ml * N, P1 = dml * N + ml * N1;
     const double P2 = 2.0 * (dml * N1 - N) + ml * N2;
     const double P3 = 3.0 * (dml * N2 - 2.0 * N1);
-    const double D = m * (m2 * d0 + ml * d1) + l * (ml * d2 + l2 * d3);
     const double D1 = 3.0 * (l2 * d3 - m2 * d0) + (m2 - 2.0 * ml) * d1 + (2.0 * ml - l2) * d2;
     const double D2 = 6.0 * (m * d0 + l * d3) + (2.0 * l - 4.0 * m) * d1 + (2.0 * m - 4.0 * l) * d2;
     const double D3 = 6.0 * ((d1 - d0) + (d3 - d2));
@@ -134,13 +155,14 @@ struct Rational {
 // Maximises F on [0, 1]. F'(0) = r.A r > 0 and F'(1) = -r.B r < 0, so the
 // root of H is bracketed from the start; Newton steps on H (with the
 // Chebyshev correction where it is small) that leave the bracket, or meet
-// H' >= 0, are replaced by bisection.
-double maximise(const Rational& f, double start, int& iterations, bool& converged) {
+// H' >= 0, are replaced by bisection. N and D: F.parts at start.
+double maximise(const Rational& f, double start, double N, double D, int& iterations,
+                bool& converged) {
   double lo = 0, hi = 1, l = start;
   converged = false;
   for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
     double h0, h1, h2;
-    f.derivatives(l, h0, h1, h2);
+    f.derivatives(l, N, D, h0, h1, h2);
     (h0 > 0 ? lo : hi) = l;
     double next = 0.5 * (lo + hi);
     if (h1 < 0) {
@@ -158,62 +180,10 @@ double maximise(const Rational& f, double start, int& iterations, bool& converge
     }
     if (hi - lo <= kBracket) { converged = true; break; }
     l = next;
+    f.parts(l, N, D);
   }
   iterations = std::min(iterations, kMaxIterations);
   return l;
-}
-
-// Fills g (default-constructed; one named result object in every caller, so
-// it is built in place).
-void pair(ContactGeometry& g, const PreparedEllipsoid& A, const PreparedEllipsoid& B, Vec3 cb,
-          double lambda_guess) {
-  g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;  // kept if rejected
-  g.iterations = 0;
-  const Vec3 r = cb - A.centre;
-  const double r2 = norm2(r);
-  const double reach = A.largest + B.largest;
-  // Lower bound of F from the bounding spheres (F only grows when the bodies shrink).
-  g.contact_function = r2 / (reach * reach);
-  if (r2 >= reach * reach) return;
-  if (r2 <= kCoincident * kCoincident * reach * reach) {
-    // F = 0 for every lambda: no direction to follow; take A's thinnest axis.
-    g.contact_function = 0;
-    finish(g, A, B, cb, r, A.shortest_axis);
-    return;
-  }
-  const double* x = A.inv_shape;
-  const double* y = B.inv_shape;
-  // Mixed adjugate: adj(mu X + lambda Y) = mu^2 adj X + mu lambda M + lambda^2 adj Y.
-  const double M[6] = {x[YY] * y[ZZ] + x[ZZ] * y[YY] - 2.0 * x[YZ] * y[YZ],
-                       x[XZ] * y[YZ] + x[YZ] * y[XZ] - x[XY] * y[ZZ] - x[ZZ] * y[XY],
-                       x[XY] * y[YZ] + x[YZ] * y[XY] - x[XZ] * y[YY] - x[YY] * y[XZ],
-                       x[XX] * y[ZZ] + x[ZZ] * y[XX] - 2.0 * x[XZ] * y[XZ],
-                       x[XY] * y[XZ] + x[XZ] * y[XY] - x[XX] * y[YZ] - x[YZ] * y[XX],
-                       x[XX] * y[YY] + x[YY] * y[XX] - 2.0 * x[XY] * y[XY]};
-  const Vec3 u0 = mul(A.adj_inv_shape, r), u1 = mul(M, r), u2 = mul(B.adj_inv_shape, r);
-  const Rational F{dot(r, u0), dot(r, u1), dot(r, u2), A.volume2, inner(A.adj_inv_shape, y),
-                   inner(x, B.adj_inv_shape), B.volume2};
-  double start = lambda_guess;
-  if (!usable_guess(start)) {
-    // lambda = h_A / (h_A + h_B) along the centre line: exact for spheres
-    // (r_A / (r_A + r_B)), close for ellipsoids.
-    const double ha = std::sqrt(dot(r, mul(x, r))), hb = std::sqrt(dot(r, mul(y, r)));
-    start = ha / (ha + hb);
-  }
-  const double f0 = F.value(start);
-  if (f0 >= kClearlyApart) {
-    g.lambda = start;
-    g.contact_function = f0;
-    return;
-  }
-  const double l = maximise(F, start, g.iterations, g.converged);
-  const double m = 1.0 - l;
-  g.lambda = l;
-  g.contact_function = F.value(l);
-  // s = G^-1 r ~ adj(G) r; n is along S_A (x_c - r_A) = (1 - lambda) s at the
-  // touching point x_c of the scaled ellipsoids; s . r > 0, so it points from
-  // A towards B.
-  finish(g, A, B, cb, r, (m * m) * u0 + (m * l) * u1 + (l * l) * u2);
 }
 
 }  // namespace
@@ -235,16 +205,63 @@ PreparedEllipsoid prepare(const Ellipsoid& e) {
     p.adj_inv_shape[e] = q0 * cof[0] + q1 * cof[1] + q2 * cof[2];
   }
   p.volume2 = a2 * b2 * c2;
+  p.inv_volume2 = 1.0 / p.volume2;
   p.largest = std::max({e.a, e.b, e.c});
   const int k = e.c <= e.a && e.c <= e.b ? 2 : (e.b <= e.a ? 1 : 0);
   p.shortest_axis = {R[k], R[3 + k], R[6 + k]};
   return p;
 }
 
+// One named result object, returned from every exit: built in place.
 ContactGeometry ellipsoid_ellipsoid(const PreparedEllipsoid& A, const PreparedEllipsoid& B,
                                     double lambda_guess, Vec3 b_shift) {
   ContactGeometry g;
-  pair(g, A, B, B.centre + b_shift, lambda_guess);
+  const Vec3 cb = B.centre + b_shift;
+  g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;  // kept if rejected
+  g.iterations = 0;
+  const Vec3 r = cb - A.centre;
+  const double r2 = norm2(r);
+  const double reach = A.largest + B.largest;
+  // Lower bound of F from the bounding spheres (F only grows when the bodies shrink).
+  g.contact_function = r2 / (reach * reach);
+  if (r2 >= reach * reach) return g;
+  if (r2 <= kCoincident * kCoincident * reach * reach) {
+    // F = 0 for every lambda: no direction to follow; take A's thinnest axis.
+    g.contact_function = 0;
+    finish(g, A, B, cb, r, A.shortest_axis);
+    return g;
+  }
+  const double* x = A.inv_shape;
+  const double* y = B.inv_shape;
+  // adj(mu X + lambda Y) = mu^2 adj X + mu lambda M + lambda^2 adj Y.
+  double M[6];
+  mixed_adjugate(x, y, M);
+  const Vec3 u0 = mul(A.adj_inv_shape, r), u1 = mul(M, r), u2 = mul(B.adj_inv_shape, r);
+  const Rational F{dot(r, u0), dot(r, u1), dot(r, u2), A.volume2, inner(A.adj_inv_shape, y),
+                   inner(x, B.adj_inv_shape), B.volume2};
+  double start = lambda_guess;
+  if (!usable_guess(start)) {
+    // lambda = h_A / (h_A + h_B) along the centre line: exact for spheres
+    // (r_A / (r_A + r_B)), close for ellipsoids.
+    const double ha = std::sqrt(dot(r, mul(x, r))), hb = std::sqrt(dot(r, mul(y, r)));
+    start = ha / (ha + hb);
+  }
+  double N, D;
+  F.parts(start, N, D);
+  const double p0 = (1.0 - start) * start * N;
+  if (p0 >= kClearlyApart * D) {  // F(start) >= kClearlyApart, tested without the division
+    g.lambda = start;
+    g.contact_function = p0 / D;
+    return g;
+  }
+  const double l = maximise(F, start, N, D, g.iterations, g.converged);
+  const double m = 1.0 - l;
+  g.lambda = l;
+  g.contact_function = F.value(l);
+  // s = G^-1 r ~ adj(G) r; n is along S_A (x_c - r_A) = (1 - lambda) s at the
+  // touching point x_c of the scaled ellipsoids; s . r > 0, so it points from
+  // A towards B.
+  finish(g, A, B, cb, r, (m * m) * u0 + (m * l) * u1 + (l * l) * u2);
   return g;
 }
 
@@ -252,14 +269,13 @@ ContactGeometry ellipsoid_ellipsoid(const Ellipsoid& A, const Ellipsoid& B, doub
   ContactGeometry g;
   const Vec3 r = B.centre - A.centre;
   const double reach = std::max({A.a, A.b, A.c}) + std::max({B.a, B.b, B.c});
-  if (norm2(r) >= reach * reach) {  // as in pair(), without preparing the bodies
+  if (norm2(r) >= reach * reach) {  // as in the overload above, without preparing the bodies
     g.lambda = usable_guess(lambda_guess) ? lambda_guess : 0.5;
     g.iterations = 0;
     g.contact_function = norm2(r) / (reach * reach);
     return g;
   }
-  pair(g, prepare(A), prepare(B), B.centre, lambda_guess);
-  return g;
+  return ellipsoid_ellipsoid(prepare(A), prepare(B), lambda_guess);
 }
 
 }  // namespace ovoid::geometry
