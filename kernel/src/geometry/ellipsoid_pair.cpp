@@ -255,13 +255,26 @@ ContactGeometry ellipsoid_ellipsoid(const PreparedEllipsoid& A, const PreparedEl
     return g;
   }
   const double l = maximise(F, start, N, D, g.iterations, g.converged);
-  const double m = 1.0 - l;
   g.lambda = l;
   g.contact_function = F.value(l);
   // s = G^-1 r ~ adj(G) r; n is along S_A (x_c - r_A) = (1 - lambda) s at the
   // touching point x_c of the scaled ellipsoids; s . r > 0, so it points from
   // A towards B.
-  finish(g, A, B, cb, r, (m * m) * u0 + (m * l) * u1 + (l * l) * u2);
+  Vec3 w;
+  if (g.iterations == 1) {
+    // One evaluation (the usual warm start): w as its exact expansion about
+    // l0 = start, w(l0) + d w'(l0) + d^2 w''/2 with d = l - l0 <= ~1e-5. All
+    // but the last two operations are independent of the search, so they run
+    // during it and less of the geometry waits for lambda.
+    const double l0 = start, m0 = 1.0 - l0, d = l - l0;
+    const Vec3 w0 = (m0 * m0) * u0 + (m0 * l0) * u1 + (l0 * l0) * u2;
+    const Vec3 w1 = (m0 - l0) * u1 + 2.0 * (l0 * u2 - m0 * u0);
+    w = w0 + d * (w1 + d * (u0 - u1 + u2));
+  } else {
+    const double m = 1.0 - l;
+    w = (m * m) * u0 + (m * l) * u1 + (l * l) * u2;
+  }
+  finish(g, A, B, cb, r, w);
   return g;
 }
 
