@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
                 sim->monitors.find("coordination_number")->value, sim->neighbours.pairs());
     for (auto& ph : sim->phases) ph.seconds = 0;  // phase times below cover the timed steps only
     std::vector<double> rates;
+    const std::uint64_t builds_before = sim->neighbours.builds;
     for (int r = 0; r < repeats; ++r) {
       const auto s0 = std::chrono::steady_clock::now();
       for (int k = 0; k < steps; ++k) sim->advance();
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
                 threads, rates[rates.size() / 2], rates.front(), rates.back(), repeats, steps,
                 static_cast<double>(sim->memory_bytes()) / sim->particles.size());
     for (const auto& p : sim->phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
+    std::printf("  neighbour-list builds %llu in %d steps\n",
+                static_cast<unsigned long long>(sim->neighbours.builds - builds_before), repeats * steps);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dem: %s\n", e.what());
     return 1;

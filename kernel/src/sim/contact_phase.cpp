@@ -263,6 +263,7 @@ ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t n) {
     spill.torque.assign(n, Vec3{});
     spill.contacts.assign(n, 0);
   }
+  spill.held.clear();  // its entries are zero again: the last add_spills emptied them
   return &spill;
 }
 
@@ -383,9 +384,9 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
         p.torque[j] += b.torque_j[c];
         ++p.contacts[j];
       } else {
+        if (spill->contacts[j]++ == 0) spill->held.push_back(j);
         spill->force[j] -= b.force[c];
         spill->torque[j] += b.torque_j[c];
-        ++spill->contacts[j];
       }
     }
   }
@@ -394,28 +395,29 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
 }
 
 // The ranges' j sides onto the particles [begin, end), in range order; the
-// spills are left zero for the next step. (Adding and zeroing are separate
-// loops: GCC 12 at -O3 turned the zeroing inside the adding loop into
-// memsets that ran ahead of the adds of the contact counts.)
+// spills are left zero for the next step. Only the particles a spill holds
+// (its `held` list) are visited: with the particles in Morton order, few of
+// a range's pairs reach outside it, and the rest of the other thread's spill
+// need not cross between the cores.
 void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count) {
-  const auto from = static_cast<std::ptrdiff_t>(begin), to = static_cast<std::ptrdiff_t>(end);
   for (int r = 0; r < count; ++r) {
     Spill& s = spill_[static_cast<std::size_t>(r)];
-    if (s.force.size() < end) continue;
-    for (std::size_t j = begin; j < end; ++j) {
+    for (const std::uint32_t j : s.held) {
+      if (j < begin || j >= end) continue;
       p.force[j] += s.force[j];
       p.contact_force[j] += s.force[j];
       p.torque[j] += s.torque[j];
       p.contacts[j] += s.contacts[j];
+      s.force[j] = Vec3{};
+      s.torque[j] = Vec3{};
+      s.contacts[j] = 0;
     }
-    std::fill(s.force.begin() + from, s.force.begin() + to, Vec3{});
-    std::fill(s.torque.begin() + from, s.torque.begin() + to, Vec3{});
-    std::fill(s.contacts.begin() + from, s.contacts.begin() + to, 0u);
   }
 }
 
 std::size_t ContactPhase::Spill::bytes() const {
-  return (force.capacity() + torque.capacity()) * sizeof(Vec3) + contacts.capacity() * sizeof(std::uint32_t);
+  return (force.capacity() + torque.capacity()) * sizeof(Vec3) +
+         (contacts.capacity() + held.capacity()) * sizeof(std::uint32_t);
 }
 
 }  // namespace ovoid

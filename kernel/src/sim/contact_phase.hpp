@@ -76,6 +76,7 @@ class ContactPhase {
   struct alignas(64) Spill {
     std::vector<Vec3> force, torque;
     std::vector<std::uint32_t> contacts;
+    std::vector<std::uint32_t> held;  // the particles it has entries for, in first-touch order
     std::size_t bytes() const;
   };
   // Where one thread's chunk goes when it is full.
