@@ -16,9 +16,11 @@ void NeighbourList::configure(double skin_, int history_width) {
 
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t parts = 0;
+  for (const Part& part : parts_) parts += cap(part.partner) + cap(part.mine) + cap(part.shift);
   return cap(first) + cap(partner) + cap(shift) + cap(history) + cap(lambda) + cap(active) + cap(gap) +
          cap(travel_at_gap) +
-         cap(reference_) + cap(cell_head_) + cap(cell_next_);
+         cap(reference_) + cap(cell_head_) + cap(cell_next_) + parts;
 }
 
 bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force) {
@@ -127,6 +129,45 @@ NeighbourList::Grid NeighbourList::grid_for(const ParticleStore& p, const Box& b
   return g;
 }
 
+// The partners of particle i (of larger id) within the pair reach, ascending,
+// appended to `part` (with their image shifts on periodic axes).
+void NeighbourList::find_partners(const ParticleStore& p, const Box& box, const Grid& grid, std::size_t i,
+                                  bool periodic, Part& part) const {
+  const std::uint32_t none = UINT32_MAX;
+  const std::uint64_t* id = p.id.data();
+  const Vec3 xi = p.position[i];
+  const double ri = p.types[p.type[i]].bounding_radius;
+  const int ci[3] = {grid.cell(xi, 0), grid.cell(xi, 1), grid.cell(xi, 2)};
+  std::vector<std::uint32_t>& mine = part.mine;
+  mine.clear();
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
+        bool skip = false;
+        for (int k = 0; k < 3; ++k) {
+          if (c[k] >= 0 && c[k] < grid.nc[k]) continue;
+          if (!box.periodic[k]) { skip = true; break; }
+          c[k] = (c[k] + grid.nc[k]) % grid.nc[k];
+        }
+        if (skip) continue;
+        const std::size_t cc = c[0] + static_cast<std::size_t>(grid.nc[0]) * (c[1] + static_cast<std::size_t>(grid.nc[1]) * c[2]);
+        // A pair is listed once, under its particle of smaller id.
+        for (std::uint32_t j = cell_head_[cc]; j != none; j = cell_next_[j])
+          if (id[j] > id[i]) mine.push_back(j);
+      }
+  // With fewer than 3 cells along a periodic axis the same j can be reached twice.
+  std::sort(mine.begin(), mine.end());
+  mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+  for (std::uint32_t j : mine) {
+    const Vec3 s = box.image_shift(xi, p.position[j]);
+    const double rc = ri + p.types[p.type[j]].bounding_radius + skin;
+    if (norm2(p.position[j] + s - xi) > rc * rc) continue;
+    part.partner.push_back(j);
+    if (periodic) part.shift.push_back(s);
+  }
+}
+
 std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box) {
   // The old list, for the history of its touching pairs.
   OldList old{std::move(first), std::move(partner), std::move(history), std::move(lambda), std::move(active)};
@@ -146,44 +187,36 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box
     cell_next_[i] = cell_head_[c];
     cell_head_[c] = static_cast<std::uint32_t>(i);
   }
+  // The pair search in parallel, each thread over an equal share of the
+  // particles into its own part; the parts are then joined in order, so the
+  // list is the same for any thread count.
+  const bool periodic = box.periodic[0] || box.periodic[1] || box.periodic[2];
   first.assign(n + 1, 0);
+  const int threads = omp_get_max_threads();
+  if (static_cast<int>(parts_.size()) < threads) parts_.resize(static_cast<std::size_t>(threads));
+  int used = 1;
+  #pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    if (t == 0) used = nt;
+    Part& part = parts_[static_cast<std::size_t>(t)];
+    part.partner.clear();
+    part.shift.clear();
+    const std::size_t from = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t to = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    for (std::size_t i = from; i < to; ++i) {
+      const std::size_t listed = part.partner.size();
+      find_partners(p, box, grid, i, periodic, part);
+      first[i + 1] = static_cast<std::uint32_t>(part.partner.size() - listed);  // a count for now
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
   partner.clear();
   shift.clear();
-  std::vector<std::uint32_t> mine;
-  const bool periodic = box.periodic[0] || box.periodic[1] || box.periodic[2];
-  const std::uint64_t* id = p.id.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    first[i] = static_cast<std::uint32_t>(partner.size());
-    const Vec3 xi = p.position[i];
-    const double ri = p.types[p.type[i]].bounding_radius;
-    const int ci[3] = {grid.cell(xi, 0), grid.cell(xi, 1), grid.cell(xi, 2)};
-    mine.clear();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
-          bool skip = false;
-          for (int k = 0; k < 3; ++k) {
-            if (c[k] >= 0 && c[k] < grid.nc[k]) continue;
-            if (!box.periodic[k]) { skip = true; break; }
-            c[k] = (c[k] + grid.nc[k]) % grid.nc[k];
-          }
-          if (skip) continue;
-          const std::size_t cc = c[0] + static_cast<std::size_t>(grid.nc[0]) * (c[1] + static_cast<std::size_t>(grid.nc[1]) * c[2]);
-          // A pair is listed once, under its particle of smaller id.
-          for (std::uint32_t j = cell_head_[cc]; j != none; j = cell_next_[j])
-            if (id[j] > id[i]) mine.push_back(j);
-        }
-    // With fewer than 3 cells along a periodic axis the same j can be reached twice.
-    std::sort(mine.begin(), mine.end());
-    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
-    for (std::uint32_t j : mine) {
-      const Vec3 s = box.image_shift(xi, p.position[j]);
-      const double rc = ri + p.types[p.type[j]].bounding_radius + skin;
-      if (norm2(p.position[j] + s - xi) > rc * rc) continue;
-      partner.push_back(j);
-      if (periodic) shift.push_back(s);
-    }
+  for (int t = 0; t < used; ++t) {
+    const Part& part = parts_[static_cast<std::size_t>(t)];
+    partner.insert(partner.end(), part.partner.begin(), part.partner.end());
+    shift.insert(shift.end(), part.shift.begin(), part.shift.end());
   }
   first[n] = static_cast<std::uint32_t>(partner.size());
   partner.shrink_to_fit();

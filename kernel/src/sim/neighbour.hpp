@@ -67,12 +67,20 @@ class NeighbourList {
     std::vector<double> history, lambda;
     std::vector<std::uint8_t> active;
   };
+  // One thread's share of a build's pair search.
+  struct Part {
+    std::vector<std::uint32_t> partner, mine;
+    std::vector<Vec3> shift;
+  };
   Grid grid_for(const ParticleStore& p, const Box& box) const;
+  void find_partners(const ParticleStore& p, const Box& box, const Grid& grid, std::size_t i, bool periodic,
+                     Part& part) const;
   std::vector<std::uint32_t> spatial_order(const ParticleStore& p, const Grid& grid) const;
   std::vector<std::uint32_t> build(ParticleStore& p, const Box& box);  // returns the renumbering
   void carry_history(const OldList& old, const std::vector<std::uint32_t>& order);
   std::vector<Vec3> reference_;  // positions at the last build
   std::vector<std::uint32_t> cell_head_, cell_next_;
+  std::vector<Part> parts_;  // one per thread, kept between builds
 };
 
 }  // namespace ovoid
