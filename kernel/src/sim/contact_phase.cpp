@@ -255,15 +255,12 @@ bool ContactPhase::tabulate_types(const ParticleStore& p) {
   return ellipsoids;
 }
 
-// This range's spill: the j sides of its pairs outside it. All zero after add_spills.
+// This range's spill: the j sides of its pairs outside it. Empty after add_spills.
 ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t n) {
   Spill& spill = spill_[static_cast<std::size_t>(range)];
-  if (spill.force.size() != n) {
-    spill.force.assign(n, Vec3{});
-    spill.torque.assign(n, Vec3{});
-    spill.contacts.assign(n, 0);
-  }
-  spill.held.clear();  // its entries are zero again: the last add_spills emptied them
+  if (spill.slot.size() != n) spill.slot.assign(n, Spill::kNone);
+  spill.held.clear();
+  spill.entry.clear();
   return &spill;
 }
 
@@ -384,9 +381,10 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
         p.torque[j] += b.torque_j[c];
         ++p.contacts[j];
       } else {
-        if (spill->contacts[j]++ == 0) spill->held.push_back(j);
-        spill->force[j] -= b.force[c];
-        spill->torque[j] += b.torque_j[c];
+        Spill::Entry& e = spill->at(j);
+        e.force -= b.force[c];
+        e.torque += b.torque_j[c];
+        ++e.contacts;
       }
     }
   }
@@ -394,30 +392,28 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   b.clear();
 }
 
-// The ranges' j sides onto the particles [begin, end), in range order; the
-// spills are left zero for the next step. Only the particles a spill holds
-// (its `held` list) are visited: with the particles in Morton order, few of
-// a range's pairs reach outside it, and the rest of the other thread's spill
-// need not cross between the cores.
+// The ranges' j sides onto the particles [begin, end), in range order. Only
+// the particles a spill holds are visited: with the particles in Morton
+// order, few of a range's pairs reach outside it, and nothing else of the
+// other thread's spill needs to cross between the cores.
 void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count) {
   for (int r = 0; r < count; ++r) {
     Spill& s = spill_[static_cast<std::size_t>(r)];
-    for (const std::uint32_t j : s.held) {
+    for (std::size_t k = 0; k < s.held.size(); ++k) {
+      const std::uint32_t j = s.held[k];
       if (j < begin || j >= end) continue;
-      p.force[j] += s.force[j];
-      p.contact_force[j] += s.force[j];
-      p.torque[j] += s.torque[j];
-      p.contacts[j] += s.contacts[j];
-      s.force[j] = Vec3{};
-      s.torque[j] = Vec3{};
-      s.contacts[j] = 0;
+      const Spill::Entry& e = s.entry[k];
+      p.force[j] += e.force;
+      p.contact_force[j] += e.force;
+      p.torque[j] += e.torque;
+      p.contacts[j] += e.contacts;
+      s.slot[j] = Spill::kNone;
     }
   }
 }
 
 std::size_t ContactPhase::Spill::bytes() const {
-  return (force.capacity() + torque.capacity()) * sizeof(Vec3) +
-         (contacts.capacity() + held.capacity()) * sizeof(std::uint32_t);
+  return (slot.capacity() + held.capacity()) * sizeof(std::uint32_t) + entry.capacity() * sizeof(Entry);
 }
 
 }  // namespace ovoid

@@ -71,12 +71,25 @@ class ContactPhase {
   };
   // The j sides of one range's pair contacts that fall outside it, added to
   // the particles after the sweep in range order; j sides within the range
-  // go to the particles at once. Entry j is particle j; unused (empty) with
-  // one range.
+  // go to the particles at once. Compact: an entry per particle it holds,
+  // found through `slot`. Unused with one range.
   struct alignas(64) Spill {
-    std::vector<Vec3> force, torque;
-    std::vector<std::uint32_t> contacts;
-    std::vector<std::uint32_t> held;  // the particles it has entries for, in first-touch order
+    static constexpr std::uint32_t kNone = UINT32_MAX;
+    struct Entry {
+      Vec3 force, torque;
+      std::uint32_t contacts = 0;
+    };
+    std::vector<std::uint32_t> slot;  // per particle: its entry, or kNone
+    std::vector<std::uint32_t> held;  // the particles with an entry, in first-touch order
+    std::vector<Entry> entry;         // entry[k] belongs to held[k]
+    Entry& at(std::uint32_t j) {
+      if (slot[j] == kNone) {
+        slot[j] = static_cast<std::uint32_t>(held.size());
+        held.push_back(j);
+        entry.emplace_back();
+      }
+      return entry[slot[j]];
+    }
     std::size_t bytes() const;
   };
   // Where one thread's chunk goes when it is full.

@@ -16,11 +16,10 @@ void NeighbourList::configure(double skin_, int history_width) {
 
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t parts = 0;
-  for (const Part& part : parts_) parts += cap(part.partner) + cap(part.mine) + cap(part.shift);
+
   return cap(first) + cap(partner) + cap(shift) + cap(history) + cap(lambda) + cap(active) + cap(gap) +
          cap(travel_at_gap) +
-         cap(reference_) + cap(cell_head_) + cap(cell_next_) + parts;
+         cap(reference_) + cap(cell_head_) + cap(cell_next_);
 }
 
 bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force) {
@@ -193,15 +192,13 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box
   const bool periodic = box.periodic[0] || box.periodic[1] || box.periodic[2];
   first.assign(n + 1, 0);
   const int threads = omp_get_max_threads();
-  if (static_cast<int>(parts_.size()) < threads) parts_.resize(static_cast<std::size_t>(threads));
+  std::vector<Part> parts(static_cast<std::size_t>(threads));  // freed after the join
   int used = 1;
   #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     if (t == 0) used = nt;
-    Part& part = parts_[static_cast<std::size_t>(t)];
-    part.partner.clear();
-    part.shift.clear();
+    Part& part = parts[static_cast<std::size_t>(t)];
     const std::size_t from = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
     const std::size_t to = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
     for (std::size_t i = from; i < to; ++i) {
@@ -214,7 +211,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box
   partner.clear();
   shift.clear();
   for (int t = 0; t < used; ++t) {
-    const Part& part = parts_[static_cast<std::size_t>(t)];
+    const Part& part = parts[static_cast<std::size_t>(t)];
     partner.insert(partner.end(), part.partner.begin(), part.partner.end());
     shift.insert(shift.end(), part.shift.begin(), part.shift.end());
   }

@@ -80,7 +80,6 @@ class NeighbourList {
   void carry_history(const OldList& old, const std::vector<std::uint32_t>& order);
   std::vector<Vec3> reference_;  // positions at the last build
   std::vector<std::uint32_t> cell_head_, cell_next_;
-  std::vector<Part> parts_;  // one per thread, kept between builds
 };
 
 }  // namespace ovoid
