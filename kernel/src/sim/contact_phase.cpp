@@ -421,7 +421,7 @@ std::size_t ContactPhase::Spill::bytes() const {
 namespace ovoid {
 
 void ContactPhase::renumber_particles(const std::vector<std::uint32_t>& order) {
-  wall_list_.renumber_particles(order, nwalls_, width_);
+  wall_list_.renumber_particles(order);
   renumber(travel_, order);
 }
 

@@ -16,7 +16,6 @@ void NeighbourList::configure(double skin_, int history_width) {
 
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-
   return cap(first) + cap(partner) + cap(shift) + cap(history) + cap(lambda) + cap(active) + cap(gap) +
          cap(travel_at_gap) +
          cap(reference_) + cap(cell_head_) + cap(cell_next_);

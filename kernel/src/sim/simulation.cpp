@@ -94,27 +94,26 @@ void Simulation::insert_due() {
 }
 
 namespace {
-// Every force, torque and gas quantity of the step ends in the kick's
-// velocities, so screening those (a sum of the six: inf - inf is NaN too)
-// finds any non-finite state; check_finite_state then names where it began.
-bool kicked_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
-  const Vec3* v = p.velocity.data();
-  const Vec3* w = p.angular_velocity.data();
+double component_sum(Vec3 v) { return v.x + v.y + v.z; }
+double component_sum(const Quat& q) { return q.w + q.x + q.y + q.z; }
+// True when the sum of all components of a[i] and b[i] is finite for every
+// i in [begin, end): inf - inf is NaN too, so one sum screens them all.
+template <class A, class B>
+bool sums_finite(const A* a, const B* b, std::size_t begin, std::size_t end) {
   bool finite = true;
   #pragma omp simd reduction(&& : finite)
-  for (std::size_t i = begin; i < end; ++i)
-    finite = finite && std::isfinite(v[i].x + v[i].y + v[i].z + w[i].x + w[i].y + w[i].z);
+  for (std::size_t i = begin; i < end; ++i) finite = finite && std::isfinite(component_sum(a[i]) + component_sum(b[i]));
   return finite;
+}
+// Every force, torque and gas quantity of the step ends in the kick's
+// velocities, so screening those finds any non-finite state;
+// check_finite_state then names where it began.
+bool kicked_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
+  return sums_finite(p.velocity.data(), p.angular_velocity.data(), begin, end);
 }
 // After the drift, before the neighbour and couple phases bin the positions.
 bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
-  const Vec3* x = p.position.data();
-  const Quat* q = p.orientation.data();
-  bool finite = true;
-  #pragma omp simd reduction(&& : finite)
-  for (std::size_t i = begin; i < end; ++i)
-    finite = finite && std::isfinite(x[i].x + x[i].y + x[i].z + q[i].w + q[i].x + q[i].y + q[i].z);
-  return finite;
+  return sums_finite(p.position.data(), p.orientation.data(), begin, end);
 }
 }  // namespace
 
@@ -185,9 +184,13 @@ void Simulation::initial_forces() {
   }
   insert_due();
   particles.clear_forces();
-  if (contact && neighbours.update(particles, box, ranges_, true)) after_list_build();
-  balance_ranges();
-  if (contact) contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
+  if (contact) {
+    neighbours.update(particles, box, ranges_, true);
+    after_list_build();
+    contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
+  } else {
+    balance_ranges();
+  }
   if (has_fluid_phase_) {
     couple_and_solve();
     coupling_.apply_fluid_forces(particles);

@@ -17,8 +17,9 @@ class ThreadRanges {
  public:
   // Cuts [0, n) into `threads` ranges of about equal work: one unit per
   // particle (integration, walls) plus one per candidate pair listed under
-  // it (pair_prefix: the neighbour list's first[], n + 1 entries; a half
-  // list by index gives the low indices most pairs). Null: particles only.
+  // it (pair_prefix: the neighbour list's first[], n + 1 entries; particles
+  // deep in the bed list more pairs than those at its surface). Null:
+  // particles only.
   void balance(std::size_t n, const std::uint32_t* pair_prefix, int threads) {
     threads = std::max(threads, 1);
     cut_.assign(static_cast<std::size_t>(threads) + 1, n);

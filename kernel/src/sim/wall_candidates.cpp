@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "sim/binary_io.hpp"
-#include "sim/renumber.hpp"
 
 namespace ovoid {
 
@@ -32,44 +31,35 @@ void WallCandidates::update(const ParticleStore& p, const Box& box, double skin,
     active[k] = 1;
     std::copy_n(h, w_, history.begin() + static_cast<std::ptrdiff_t>(k * w_));
   };
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t from = i < old_index_.size() ? old_index_[i] : i;  // its index in the old list
     for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
       if (loaded_) {
-        const std::size_t slot = i * walls + wall[k];
+        const std::size_t slot = from * walls + wall[k];
         if (slot < loaded_active_.size() && loaded_active_[slot]) take(k, &loaded_history_[slot * w_]);
-      } else if (i + 1 < old_first.size()) {
-        for (std::uint32_t o = old_first[i]; o < old_first[i + 1]; ++o)
+      } else if (from + 1 < old_first.size()) {
+        for (std::uint32_t o = old_first[from]; o < old_first[from + 1]; ++o)
           if (old_wall[o] == wall[k] && old_active[o]) take(k, &old_history[o * w_]);
       }
     }
+  }
+  old_index_.clear();
   loaded_ = false;
   loaded_history_.clear();
   loaded_active_.clear();
 }
 
-void WallCandidates::renumber_particles(const std::vector<std::uint32_t>& order, std::size_t walls, int width) {
-  const std::size_t w_ = static_cast<std::size_t>(width);
-  if (loaded_) {  // dense, walls entries per particle
-    renumber(loaded_history_, order, walls * w_);
-    renumber(loaded_active_, order, walls);
+void WallCandidates::renumber_particles(const std::vector<std::uint32_t>& order) {
+  if (old_index_.empty()) {
+    old_index_ = order;
     return;
   }
-  if (first.empty()) return;  // not built yet: nothing to carry
-  const std::size_t listed = first.size() - 1;  // particles inserted since have no candidates yet
-  std::vector<std::uint32_t> new_first(order.size() + 1, 0), new_wall;
-  std::vector<double> new_history;
-  std::vector<std::uint8_t> new_active;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    new_first[k] = static_cast<std::uint32_t>(new_wall.size());
-    if (order[k] >= listed) continue;
-    for (std::uint32_t c = first[order[k]]; c < first[order[k] + 1]; ++c) {
-      new_wall.push_back(wall[c]);
-      new_active.push_back(active[c]);
-      new_history.insert(new_history.end(), history.begin() + c * w_, history.begin() + (c + 1) * w_);
-    }
-  }
-  new_first[order.size()] = static_cast<std::uint32_t>(new_wall.size());
-  first.swap(new_first); wall.swap(new_wall); history.swap(new_history); active.swap(new_active);
+  // A second renumbering before an update: compose (entries past the first
+  // one's are particles inserted since, with no candidates yet).
+  std::vector<std::uint32_t> composed(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    composed[k] = order[k] < old_index_.size() ? old_index_[order[k]] : order[k];
+  old_index_.swap(composed);
 }
 
 void WallCandidates::save(std::ostream& out, std::size_t walls, int width) const {

@@ -25,10 +25,12 @@ class WallCandidates {
   std::vector<double> history;       // width doubles per candidate
   std::vector<std::uint8_t> active;  // candidate touched last step
 
+  // Follows a renumbering of the particles (new index k was order[k]): the
+  // next update, which a list build always brings, carries each particle's
+  // history from its old index.
+  void renumber_particles(const std::vector<std::uint32_t>& order);
   // Checkpoints hold the history dense, particle-major (n * walls slots), so
   // the file does not depend on where the list was cut.
-  // Follows a renumbering of the particles (sim/renumber.hpp).
-  void renumber_particles(const std::vector<std::uint32_t>& order, std::size_t walls, int width);
   void save(std::ostream& out, std::size_t walls, int width) const;
   void load(std::istream& in);
   std::size_t bytes() const;
@@ -39,6 +41,7 @@ class WallCandidates {
   std::vector<double> loaded_history_;
   std::vector<std::uint8_t> loaded_active_;
   bool loaded_ = false;
+  std::vector<std::uint32_t> old_index_;  // since the last update: new index -> old; empty: unchanged
 };
 
 }  // namespace ovoid
