@@ -176,23 +176,24 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
 // on it, taken after a square root, stalls the processor on every
 // mispredicted pair. So the overlaps of a block of candidates are computed
 // first, in vector lanes; then the touching ones are picked by index
-// (branch-free) and only they go to the chunk.
+// (branch-free) and only they go to the chunk. Shifted: some axis is periodic.
+template <bool Shifted>
 void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
                                      Sink& sink, ContactStats& stats, double dt) {
   Batch& b = sink.batch;
   double max_ratio = stats.max_overlap_ratio, max_overlap = stats.max_overlap;  // in registers
-  const bool shifted = !nl.shift.empty();
   const std::size_t types = p.types.size();
   const Vec3* x = p.position.data();
   const std::uint32_t* type = p.type.data();
   const double* radius = sphere_radius_.data();
+  const auto width = static_cast<std::size_t>(width_);
   for (std::size_t i = begin; i < end;) {
     std::size_t last = i + 1;  // block [i, last): at most kChunk candidates, or one particle
     while (last < end && nl.first[last + 1] - nl.first[i] <= kChunk) ++last;
     const std::uint32_t k0 = nl.first[i];
     const std::size_t m = nl.first[last] - k0;
     if (b.count + m > kChunk) flush(p, sink, dt);
-    b.reserve(b.count + m, width_, shifted);
+    b.reserve(b.count + m, width_, Shifted);
     if (b.candidate_owner.size() < m) {
       b.candidate_owner.resize(m); b.touching.resize(m); b.candidate_overlap.resize(m);
     }
@@ -201,26 +202,31 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
       for (std::uint32_t k = nl.first[o]; k < nl.first[o + 1]; ++k) owner[k - k0] = static_cast<std::uint32_t>(o);
     double* overlap = b.candidate_overlap.data();
     const std::uint32_t* partner = nl.partner.data() + k0;
-    const Vec3* shift = shifted ? nl.shift.data() + k0 : nullptr;
-    #pragma omp simd
+    const Vec3* shift = Shifted ? nl.shift.data() + k0 : nullptr;
+    #pragma GCC ivdep
     for (std::size_t q = 0; q < m; ++q) {
       const std::uint32_t a = owner[q], j = partner[q];
-      const Vec3 d = x[j] + (shifted ? shift[q] : Vec3{}) - x[a];
+      // component by component: the vectoriser does not gather whole structs
+      Vec3 d{x[j].x - x[a].x, x[j].y - x[a].y, x[j].z - x[a].z};
+      if constexpr (Shifted) d += Vec3{shift[q].x, shift[q].y, shift[q].z};
       overlap[q] = radius[type[a]] + radius[type[j]] - std::sqrt(norm2(d));
     }
     std::size_t touched = 0;
+    std::uint8_t* active = nl.active.data() + k0;
+    double* history = nl.history.data() + k0 * width;
     for (std::size_t q = 0; q < m; ++q) {
-      const bool touches = overlap[q] > 0;
-      double* hist = nl.history.data() + (k0 + q) * static_cast<std::size_t>(width_);
-      for (int w = 0; w < width_; ++w) hist[w] = touches ? hist[w] : 0.0;  // a parted pair forgets
-      nl.active[k0 + q] = touches;
+      const unsigned touches = overlap[q] > 0;
+      // A parted pair forgets its history: rare, so this branch is predicted.
+      if (active[q] & (touches ^ 1u)) std::fill_n(history + q * width, width, 0.0);
+      active[q] = static_cast<std::uint8_t>(touches);
       b.touching[touched] = static_cast<std::uint32_t>(q);
       touched += touches;
     }
     for (std::size_t c = 0; c < touched; ++c) {
       const std::uint32_t q = b.touching[c], a = owner[q], j = partner[q], k = k0 + q;
       const std::uint32_t ta = type[a], tj = type[j];
-      const Vec3 d = x[j] + (shifted ? shift[q] : Vec3{}) - x[a];
+      Vec3 d = x[j] - x[a];
+      if constexpr (Shifted) d += shift[q];
       Touch t;
       t.overlap = overlap[q];
       const double dist = radius[ta] + radius[tj] - t.overlap;
@@ -228,8 +234,7 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
       t.normal = dist > 0 ? (1 / std::max(dist, std::numeric_limits<double>::min())) * d : Vec3{0, 0, 1};
       t.point = x[a] + (radius[ta] - 0.5 * t.overlap) * t.normal;
       t.r_star = sphere_r_star_[ta * types + tj];
-      b.put(b.count + c, a, j, k, t, width_, nl.history.data() + static_cast<std::size_t>(k) * width_,
-            shifted ? shift + q : nullptr);
+      b.put(b.count + c, a, j, k, t, width_, history + q * width, Shifted ? shift + q : nullptr);
       max_ratio = std::max(max_ratio, t.overlap * std::max(inverse_smallest_[ta], inverse_smallest_[tj]));
       max_overlap = std::max(max_overlap, t.overlap);
     }
@@ -290,7 +295,8 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
     Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, begin, end};
     pairs.batch.clear();
     if (ellipsoids) pair_range(p, nl, begin, end, pairs, local, dt);
-    else sphere_pair_range(p, nl, begin, end, pairs, local, dt);
+    else if (nl.shift.empty()) sphere_pair_range<false>(p, nl, begin, end, pairs, local, dt);
+    else sphere_pair_range<true>(p, nl, begin, end, pairs, local, dt);
     flush(p, pairs, dt);
     Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, begin, end};
     wall_range(p, box, begin, end, walls, local, dt);
@@ -299,8 +305,11 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
     pair_contacts[k] = pairs.contacts;
     wall_contacts[k] = walls.contacts;
   };
+  // The sweeps sum contact forces into contact_force alone (one stream of
+  // read-modify-writes, not two); the total force takes them here.
   const auto add = [&](int, std::size_t begin, std::size_t end) {
     if (count > 1) add_spills(p, begin, end, count);
+    for (std::size_t i = begin; i < end; ++i) p.force[i] += p.contact_force[i];
   };
   if (ellipsoids) for_each_range(ranges, prepare, sweep, add);
   else for_each_range(ranges, sweep, add);
@@ -366,7 +375,6 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
     copy_history(b.history.data() + c * width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_, width_);
   for (std::size_t c = 0; c < b.count; ++c) {
     const std::uint32_t i = b.i[c];
-    p.force[i] += b.force[c];
     p.contact_force[i] += b.force[c];
     p.torque[i] += b.torque_i[c];
     ++p.contacts[i];
@@ -376,7 +384,6 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
     for (std::size_t c = 0; c < b.count; ++c) {
       const std::uint32_t j = b.j[c];
       if (!spill || (j >= sink.begin && j < sink.end)) {
-        p.force[j] -= b.force[c];
         p.contact_force[j] -= b.force[c];
         p.torque[j] += b.torque_j[c];
         ++p.contacts[j];
@@ -403,7 +410,6 @@ void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t e
       const std::uint32_t j = s.held[k];
       if (j < begin || j >= end) continue;
       const Spill::Entry& e = s.entry[k];
-      p.force[j] += e.force;
       p.contact_force[j] += e.force;
       p.torque[j] += e.torque;
       p.contacts[j] += e.contacts;

@@ -75,12 +75,12 @@ template <int k>
 void turn_lanes(RotationLanes& r, double dt) {
   constexpr int a = (k + 1) % 3, b = (k + 2) % 3;
   double c[kLanes], s[kLanes];
-  bool large = false;
-  #pragma omp simd reduction(|| : large)
+  unsigned large = 0;  // an integer reduction: GCC does not vectorise one of bools
+  #pragma omp simd reduction(| : large)
   for (int l = 0; l < kLanes; ++l) {
     const double x = 0.5 * dt * r.L[k][l] * r.inverse_inertia[k][l];
     half_angle_series(x, c[l], s[l]);
-    large = large || !series_holds(x);
+    large |= !series_holds(x);
   }
   if (large)  // rare: a lane turning by more than 0.02 rad in this step
     for (int l = 0; l < kLanes; ++l) half_angle(0.5 * dt * r.L[k][l] * r.inverse_inertia[k][l], c[l], s[l]);
@@ -117,8 +117,47 @@ void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
   L = {r.L[0][0], r.L[1][0], r.L[2][0]};
 }
 
+namespace {
+constexpr std::size_t kSphereKickTypes = 16;  // per-type tables on the stack up to this many types
+
+bool spheres_only(const ParticleStore& p) {
+  for (const auto& t : p.types)
+    if (!t.is_sphere) return false;
+  return true;
+}
+
+// Spheres without gas: isotropic inertia, no drag, so the kick is two
+// multiply-adds per particle, run in vector lanes (per-type 1/m and 1/I from
+// small tables: no division per particle).
+void kick_spheres(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
+  double tables[2][kSphereKickTypes];
+  for (std::size_t t = 0; t < p.types.size(); ++t) {
+    tables[0][t] = 1.0 / p.types[t].mass;
+    tables[1][t] = p.types[t].inverse_inertia.x;
+  }
+  const double* inverse_mass = tables[0];
+  const double* inverse_inertia = tables[1];
+  const std::uint32_t* type = p.type.data();
+  const Vec3* force = p.force.data();
+  const Vec3* torque = p.torque.data();
+  Vec3* velocity = p.velocity.data();
+  Vec3* spin = p.angular_velocity.data();
+  #pragma GCC ivdep
+  for (std::size_t i = begin; i < end; ++i) {  // component by component, for the vectoriser
+    const double a = h * inverse_mass[type[i]], b = h * inverse_inertia[type[i]];
+    velocity[i].x += a * force[i].x + h * g.x;
+    velocity[i].y += a * force[i].y + h * g.y;
+    velocity[i].z += a * force[i].z + h * g.z;
+    spin[i].x += b * torque[i].x;
+    spin[i].y += b * torque[i].y;
+    spin[i].z += b * torque[i].z;
+  }
+}
+}  // namespace
+
 void Integrator::kick(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
   const bool fluid = p.has_fluid();
+  if (!fluid && p.types.size() <= kSphereKickTypes && spheres_only(p)) return kick_spheres(p, begin, end, h, g);
   for (std::size_t i = begin; i < end; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     const double inv_m = 1.0 / t.mass;
@@ -145,15 +184,16 @@ void Integrator::kick(ParticleStore& p, std::size_t begin, std::size_t end, doub
 // q <- (cos x, (sin x / x) (dt/2) omega) q with x = |omega| dt / 2.
 // By the series both factors need only x^2: no square root, no division, no
 // branch, so a loop of these runs in vector lanes. Valid while |x| < 0.01.
-inline void spin_sphere_by_series(Quat& q, Vec3 w, double dt) {
+inline Quat spun_sphere_by_series(Quat q, Vec3 w, double dt) {
   const double x2 = 0.25 * dt * dt * norm2(w);
   const double k = 0.5 * dt * sinc_series(x2);
   const Quat t = Quat{cos_series(x2), k * w.x, k * w.y, k * w.z} * q;
   // |t|^2 = 1 + e with e at round-off: one Newton step for 1/|t|, (3 - |t|^2)/2,
   // leaves an error of order e^2 with no square root or division.
   const double r = 0.5 * (3 - (t.w * t.w + t.x * t.x + t.y * t.y + t.z * t.z));
-  q = {r * t.w, r * t.x, r * t.y, r * t.z};
+  return {r * t.w, r * t.x, r * t.y, r * t.z};
 }
+inline void spin_sphere_by_series(Quat& q, Vec3 w, double dt) { q = spun_sphere_by_series(q, w, dt); }
 inline bool sphere_spin_is_small(Vec3 w, double dt) { return 0.25 * dt * dt * norm2(w) < 1e-4; }
 
 void spin_sphere(Quat& q, Vec3 w, double dt) {
@@ -162,24 +202,31 @@ void spin_sphere(Quat& q, Vec3 w, double dt) {
   q = normalized(small_rotation((0.5 * dt / half) * w, 2 * half) * q);
 }
 
-// A scene of spheres only needs none of the lanes below. Blocks of kLanes
+// A scene of spheres only needs none of the lanes below. Blocks of 32
 // spheres take the vector series unless one of them spins fast (rare).
 void drift_spheres(ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
   Vec3* position = p.position.data();
   Quat* orientation = p.orientation.data();
   const Vec3* velocity = p.velocity.data();
   const Vec3* spin = p.angular_velocity.data();
-  for (std::size_t first = begin; first < end; first += kLanes) {
-    const std::size_t last = std::min(first + kLanes, end);
-    bool small = true;
-    #pragma omp simd reduction(&& : small)
+  constexpr std::size_t block = 32;  // several vectors' worth, few fall-backs
+  for (std::size_t first = begin; first < end; first += block) {
+    const std::size_t last = std::min(first + block, end);
+    unsigned fast = 0;  // an integer reduction: GCC does not vectorise one of bools
+    #pragma omp simd reduction(| : fast)
     for (std::size_t i = first; i < last; ++i) {
       position[i] += dt * velocity[i];
-      small = small && sphere_spin_is_small(spin[i], dt);
+      fast |= !sphere_spin_is_small(spin[i], dt);
     }
-    if (small) {
-      #pragma omp simd
-      for (std::size_t i = first; i < last; ++i) spin_sphere_by_series(orientation[i], spin[i], dt);
+    if (!fast) {
+      // Component by component, so that the lanes are particles (not the
+      // four components of one quaternion, a chain of dependent steps).
+      #pragma GCC ivdep
+      for (std::size_t i = first; i < last; ++i) {
+        Quat& q = orientation[i];
+        const Quat t = spun_sphere_by_series(Quat{q.w, q.x, q.y, q.z}, Vec3{spin[i].x, spin[i].y, spin[i].z}, dt);
+        q.w = t.w; q.x = t.x; q.y = t.y; q.z = t.z;
+      }
     } else {
       for (std::size_t i = first; i < last; ++i) spin_sphere(orientation[i], spin[i], dt);
     }
@@ -187,9 +234,7 @@ void drift_spheres(ParticleStore& p, std::size_t begin, std::size_t end, double 
 }
 
 void Integrator::drift(ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
-  bool spheres_only = true;
-  for (const auto& t : p.types) spheres_only = spheres_only && t.is_sphere;
-  if (spheres_only) return drift_spheres(p, begin, end, dt);
+  if (spheres_only(p)) return drift_spheres(p, begin, end, dt);
   for (std::size_t first = begin; first < end; first += kLanes) {
     RotationLanes r;
     std::size_t index[kLanes];

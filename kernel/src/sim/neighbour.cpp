@@ -28,9 +28,9 @@ bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges&
     const double limit2 = 0.25 * skin * skin;
     std::atomic<bool> moved{false};
     for_each_range(ranges, [&](int, std::size_t begin, std::size_t end) {
-      bool far = false;
-      #pragma omp simd reduction(|| : far)
-      for (std::size_t i = begin; i < end; ++i) far = far || norm2(p.position[i] - reference_[i]) > limit2;
+      unsigned far = 0;  // an integer reduction: GCC does not vectorise one of bools
+      #pragma omp simd reduction(| : far)
+      for (std::size_t i = begin; i < end; ++i) far |= norm2(p.position[i] - reference_[i]) > limit2;
       if (far) moved.store(true, std::memory_order_relaxed);
     });
     due = moved.load(std::memory_order_relaxed);

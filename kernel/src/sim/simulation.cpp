@@ -100,10 +100,10 @@ double component_sum(const Quat& q) { return q.w + q.x + q.y + q.z; }
 // i in [begin, end): inf - inf is NaN too, so one sum screens them all.
 template <class A, class B>
 bool sums_finite(const A* a, const B* b, std::size_t begin, std::size_t end) {
-  bool finite = true;
-  #pragma omp simd reduction(&& : finite)
-  for (std::size_t i = begin; i < end; ++i) finite = finite && std::isfinite(component_sum(a[i]) + component_sum(b[i]));
-  return finite;
+  unsigned bad = 0;  // an integer reduction: GCC does not vectorise one of bools
+  #pragma omp simd reduction(| : bad)
+  for (std::size_t i = begin; i < end; ++i) bad |= !std::isfinite(component_sum(a[i]) + component_sum(b[i]));
+  return bad == 0;
 }
 // Every force, torque and gas quantity of the step ends in the kick's
 // velocities, so screening those finds any non-finite state;

@@ -119,15 +119,22 @@ inline Vec3 cap_force(Vec3 f, double limit) {
 }
 
 // Rolling-friction torque on i (j receives the opposite): magnitude
-// mu_r |F_n| against the relative spin w_i - w_j. Limited so that one step of
-// dt cannot reverse the relative spin (with the smallest moments of inertia,
-// the most mobile axis): it then only removes energy, never injects it.
+// mu_r |F_n| against the relative spin w_i - w_j. Limited so that one step
+// cannot reverse the relative spin (with the smallest moments of inertia, the
+// most mobile axis): it then only removes energy, never injects it. The limit
+// is |w| inertia_over_dt, inertia_over_dt = 1 / (dt (1/I_min,i + 1/I_min,j))
+// (infinite for dt = 0), made once per batch: one division per contact.
 inline Vec3 rolling_torque_on_i(Vec3 relative_spin, double normal_force, double rolling_friction,
-                                double inverse_inertia_sum, double dt) {
-  const double spin = norm(relative_spin);
-  double magnitude = std::max(rolling_friction, 0.0) * normal_force;
-  if (dt > 0) magnitude = std::min(magnitude, spin / (dt * inverse_inertia_sum));
-  return (-magnitude / positive(spin)) * relative_spin;  // zero for no spin
+                                double inertia_over_dt) {
+  const double per_spin = std::max(rolling_friction, 0.0) * normal_force / positive(norm(relative_spin));
+  return (-std::min(per_spin, inertia_over_dt)) * relative_spin;  // zero for no spin
+}
+
+// 1 / (dt inverse_inertia_sum), kg m^2/s: the rolling torque's limit per unit
+// spin; the largest double for dt = 0 (no limit, and 0 spin still gives 0).
+inline double inertia_over_dt(double inverse_inertia_sum, double dt) {
+  const double d = dt * inverse_inertia_sum;
+  return d > 0 ? 1 / d : std::numeric_limits<double>::max();
 }
 
 // What a law returns for one contact.
@@ -137,30 +144,46 @@ struct ContactForce {
 };
 
 // Runs law(pair, kinematics, history_of_this_contact, dt) -> ContactForce over
-// the contacts and writes force and torques: R_c x F on both bodies (the
-// normal force does not pass through an ellipsoid's centre) plus rolling
-// friction. Outputs are per contact, so the loop is threaded without races,
-// and vectorised (a law without branches runs in vector lanes).
+// the contacts [begin, end) and writes force and torques: R_c x F on both
+// bodies (the normal force does not pass through an ellipsoid's centre) plus
+// rolling friction. Outputs are per contact, so the loop is threaded without
+// races, and vectorised (a law without branches runs in vector lanes).
+// Uniform: one particle type, so the pair constants are the same for every
+// contact and are read once, not gathered per lane.
+template <bool Wall, bool Shifted, bool Uniform, class Table, class Law>
+void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table& table, int history_width,
+                  const Law& law, std::size_t begin, std::size_t end) {
+  const ParticleStore& p = *ctx.particles;
+  const double dt = ctx.dt;
+  const auto& only = Wall ? table.wall(0) : table.pair(0, 0);
+  const double only_roll_limit = inertia_over_dt(only.base.inverse_inertia_sum, dt);
+  // Each contact reads its own history and writes its own outputs.
+#pragma GCC ivdep
+  for (std::size_t k = begin; k < end; ++k) {
+    const ContactKinematics kin = kinematics<Wall, Shifted>(p, b, k);
+    const auto& pair = Uniform ? only
+                       : Wall  ? table.wall(p.type[b.i[k]])
+                               : table.pair(p.type[b.i[k]], p.type[b.j[k]]);
+    const double roll_limit =
+        Uniform ? only_roll_limit : inertia_over_dt(pair.base.inverse_inertia_sum, dt);
+    double* history = b.history + k * static_cast<std::size_t>(history_width);
+    const ContactForce f = law(pair, kin, history, dt);
+    const Vec3 roll = rolling_torque_on_i(kin.relative_spin, f.normal_force, pair.base.rolling_friction,
+                                          roll_limit);
+    store(b.force_on_i + k, f.on_i);
+    store(b.torque_on_i + k, cross(kin.arm_i, f.on_i) + roll);
+    if constexpr (!Wall) store(b.torque_on_j + k, cross(kin.arm_j, -f.on_i) - roll);
+  }
+}
+
 template <bool Wall, bool Shifted, class Table, class Law>
 void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Table& table,
                       int history_width, const Law& law) {
-  const ParticleStore& p = *ctx.particles;
-  const double dt = ctx.dt;
-  // Each contact reads its own history and writes its own outputs.
+  if (b.count == 0) return;
+  const bool uniform = table.types() == 1;
   auto contacts = [&](std::size_t begin, std::size_t end) {
-#pragma GCC ivdep
-    for (std::size_t k = begin; k < end; ++k) {
-      const ContactKinematics kin = kinematics<Wall, Shifted>(p, b, k);
-      const std::uint32_t ti = p.type[b.i[k]];
-      const auto& pair = Wall ? table.wall(ti) : table.pair(ti, p.type[b.j[k]]);
-      double* history = b.history + k * static_cast<std::size_t>(history_width);
-      const ContactForce f = law(pair, kin, history, dt);
-      const Vec3 roll = rolling_torque_on_i(kin.relative_spin, f.normal_force, pair.base.rolling_friction,
-                                            pair.base.inverse_inertia_sum, dt);
-      store(b.force_on_i + k, f.on_i);
-      store(b.torque_on_i + k, cross(kin.arm_i, f.on_i) + roll);
-      if constexpr (!Wall) store(b.torque_on_j + k, cross(kin.arm_j, -f.on_i) - roll);
-    }
+    if (uniform) contact_loop<Wall, Shifted, true>(ctx, b, table, history_width, law, begin, end);
+    else contact_loop<Wall, Shifted, false>(ctx, b, table, history_width, law, begin, end);
   };
   const std::size_t n = b.count;
   if (n <= 512 || omp_in_parallel()) {  // the kernel's chunks, from its threads
