@@ -118,7 +118,7 @@ void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
 }
 
 namespace {
-constexpr std::size_t kSphereKickTypes = 16;  // per-type tables on the stack up to this many types
+constexpr std::size_t kLaneKickTypes = 16;  // per-type tables on the stack up to this many types
 
 bool spheres_only(const ParticleStore& p) {
   for (const auto& t : p.types)
@@ -126,38 +126,54 @@ bool spheres_only(const ParticleStore& p) {
   return true;
 }
 
-// Spheres without gas: isotropic inertia, no drag, so the kick is two
-// multiply-adds per particle, run in vector lanes (per-type 1/m and 1/I from
-// small tables: no division per particle).
-void kick_spheres(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
-  double tables[2][kSphereKickTypes];
+// Loads and stores component by component: the vectoriser does not gather
+// or scatter whole structs.
+inline Vec3 load(const Vec3& v) { return {v.x, v.y, v.z}; }
+inline Quat load(const Quat& q) { return {q.w, q.x, q.y, q.z}; }
+inline void add_to(Vec3& to, Vec3 v) { to.x += v.x; to.y += v.y; to.z += v.z; }
+
+// The kick without gas, in vector lanes: per-type 1/m and 1/I from small
+// tables (no division per particle). Spheres (isotropic inertia) need no
+// frame change: omega gains h T / I; a scene of spheres only runs that alone.
+template <bool Spheres>
+void kick_in_lanes(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
+  double tables[4][kLaneKickTypes];
   for (std::size_t t = 0; t < p.types.size(); ++t) {
     tables[0][t] = 1.0 / p.types[t].mass;
     tables[1][t] = p.types[t].inverse_inertia.x;
+    tables[2][t] = p.types[t].inverse_inertia.y;
+    tables[3][t] = p.types[t].inverse_inertia.z;
   }
   const double* inverse_mass = tables[0];
-  const double* inverse_inertia = tables[1];
+  const double* inverse_inertia[3] = {tables[1], tables[2], tables[3]};
   const std::uint32_t* type = p.type.data();
   const Vec3* force = p.force.data();
   const Vec3* torque = p.torque.data();
+  const Quat* orientation = p.orientation.data();
   Vec3* velocity = p.velocity.data();
   Vec3* spin = p.angular_velocity.data();
   #pragma GCC ivdep
-  for (std::size_t i = begin; i < end; ++i) {  // component by component, for the vectoriser
-    const double a = h * inverse_mass[type[i]], b = h * inverse_inertia[type[i]];
-    velocity[i].x += a * force[i].x + h * g.x;
-    velocity[i].y += a * force[i].y + h * g.y;
-    velocity[i].z += a * force[i].z + h * g.z;
-    spin[i].x += b * torque[i].x;
-    spin[i].y += b * torque[i].y;
-    spin[i].z += b * torque[i].z;
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t t = type[i];
+    add_to(velocity[i], (h * inverse_mass[t]) * load(force[i]) + h * g);
+    if constexpr (Spheres) {
+      add_to(spin[i], (h * inverse_inertia[0][t]) * load(torque[i]));
+    } else {
+      // dL/dt = T in the world frame, omega = R I^-1 R^T L: at fixed
+      // orientation omega gains h R I^-1 R^T T.
+      const Quat q = load(orientation[i]);
+      const Vec3 Tb = rotate_inverse(q, load(torque[i]));
+      const Vec3 turned{Tb.x * inverse_inertia[0][t], Tb.y * inverse_inertia[1][t], Tb.z * inverse_inertia[2][t]};
+      add_to(spin[i], h * rotate(q, turned));
+    }
   }
 }
 }  // namespace
 
 void Integrator::kick(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
   const bool fluid = p.has_fluid();
-  if (!fluid && p.types.size() <= kSphereKickTypes && spheres_only(p)) return kick_spheres(p, begin, end, h, g);
+  if (!fluid && p.types.size() <= kLaneKickTypes)
+    return spheres_only(p) ? kick_in_lanes<true>(p, begin, end, h, g) : kick_in_lanes<false>(p, begin, end, h, g);
   for (std::size_t i = begin; i < end; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     const double inv_m = 1.0 / t.mass;
