@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ovoid {
 
@@ -118,8 +119,6 @@ void free_rotation(Quat& q, Vec3& L, Vec3 inertia, double dt) {
 }
 
 namespace {
-constexpr std::size_t kLaneKickTypes = 16;  // per-type tables on the stack up to this many types
-
 bool spheres_only(const ParticleStore& p) {
   for (const auto& t : p.types)
     if (!t.is_sphere) return false;
@@ -132,38 +131,65 @@ inline Vec3 load(const Vec3& v) { return {v.x, v.y, v.z}; }
 inline Quat load(const Quat& q) { return {q.w, q.x, q.y, q.z}; }
 inline void add_to(Vec3& to, Vec3 v) { to.x += v.x; to.y += v.y; to.z += v.z; }
 
-// The kick without gas, in vector lanes: per-type 1/m and 1/I from small
-// tables (no division per particle). Spheres (isotropic inertia) need no
-// frame change: omega gains h T / I; a scene of spheres only runs that alone.
-template <bool Spheres>
-void kick_in_lanes(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
-  double tables[4][kLaneKickTypes];
-  for (std::size_t t = 0; t < p.types.size(); ++t) {
-    tables[0][t] = 1.0 / p.types[t].mass;
-    tables[1][t] = p.types[t].inverse_inertia.x;
-    tables[2][t] = p.types[t].inverse_inertia.y;
-    tables[3][t] = p.types[t].inverse_inertia.z;
+// Per-type 1/m and 1/I, kg^-1 and (kg m^2)^-1: the kick multiplies. On the
+// stack for the usual few types.
+class InverseMassTables {
+ public:
+  explicit InverseMassTables(const std::vector<ParticleType>& types) {
+    const std::size_t n = types.size();
+    double* at = n <= kStack ? stack_ : (heap_.resize(4 * n), heap_.data());
+    for (std::size_t t = 0; t < n; ++t) {
+      at[t] = 1.0 / types[t].mass;
+      at[n + t] = types[t].inverse_inertia.x;
+      at[2 * n + t] = types[t].inverse_inertia.y;
+      at[3 * n + t] = types[t].inverse_inertia.z;
+    }
+    mass = at;
+    inertia[0] = at + n; inertia[1] = at + 2 * n; inertia[2] = at + 3 * n;
   }
-  const double* inverse_mass = tables[0];
-  const double* inverse_inertia[3] = {tables[1], tables[2], tables[3]};
+  const double* mass;        // 1/m per type
+  const double* inertia[3];  // 1/I_x', 1/I_y', 1/I_z' per type
+
+ private:
+  static constexpr std::size_t kStack = 16;
+  double stack_[4 * kStack];
+  std::vector<double> heap_;
+};
+
+// Half kick of [begin, end) in vector lanes. Spheres (isotropic inertia)
+// need no frame change: omega gains h T / I. Fluid: the drag is implicit,
+// v' = (v + h (F/m + g) + a u) / (1 + a) with a = h K / m.
+template <bool Spheres, bool Fluid>
+void kick_in_lanes(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
+  const InverseMassTables inverse(p.types);
   const std::uint32_t* type = p.type.data();
   const Vec3* force = p.force.data();
   const Vec3* torque = p.torque.data();
   const Quat* orientation = p.orientation.data();
+  const double* drag = p.drag_coefficient.data();
+  const Vec3* gas = p.gas_velocity.data();
   Vec3* velocity = p.velocity.data();
   Vec3* spin = p.angular_velocity.data();
   #pragma GCC ivdep
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t t = type[i];
-    add_to(velocity[i], (h * inverse_mass[t]) * load(force[i]) + h * g);
+    const double inv_m = inverse.mass[t];
+    const Vec3 v = load(velocity[i]) + (h * inv_m) * load(force[i]) + h * g;
+    if constexpr (Fluid) {
+      const double a = h * drag[i] * inv_m;
+      const Vec3 w = (v + a * load(gas[i])) / (1.0 + a);
+      velocity[i].x = w.x; velocity[i].y = w.y; velocity[i].z = w.z;
+    } else {
+      velocity[i].x = v.x; velocity[i].y = v.y; velocity[i].z = v.z;
+    }
     if constexpr (Spheres) {
-      add_to(spin[i], (h * inverse_inertia[0][t]) * load(torque[i]));
+      add_to(spin[i], (h * inverse.inertia[0][t]) * load(torque[i]));
     } else {
       // dL/dt = T in the world frame, omega = R I^-1 R^T L: at fixed
       // orientation omega gains h R I^-1 R^T T.
       const Quat q = load(orientation[i]);
       const Vec3 Tb = rotate_inverse(q, load(torque[i]));
-      const Vec3 turned{Tb.x * inverse_inertia[0][t], Tb.y * inverse_inertia[1][t], Tb.z * inverse_inertia[2][t]};
+      const Vec3 turned{Tb.x * inverse.inertia[0][t], Tb.y * inverse.inertia[1][t], Tb.z * inverse.inertia[2][t]};
       add_to(spin[i], h * rotate(q, turned));
     }
   }
@@ -171,29 +197,11 @@ void kick_in_lanes(ParticleStore& p, std::size_t begin, std::size_t end, double 
 }  // namespace
 
 void Integrator::kick(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 g) {
-  const bool fluid = p.has_fluid();
-  if (!fluid && p.types.size() <= kLaneKickTypes)
-    return spheres_only(p) ? kick_in_lanes<true>(p, begin, end, h, g) : kick_in_lanes<false>(p, begin, end, h, g);
-  for (std::size_t i = begin; i < end; ++i) {
-    const ParticleType& t = p.types[p.type[i]];
-    const double inv_m = 1.0 / t.mass;
-    Vec3 v = p.velocity[i] + h * (p.force[i] * inv_m + g);
-    if (fluid) {
-      const double a = h * p.drag_coefficient[i] * inv_m;
-      v = (v + a * p.gas_velocity[i]) / (1.0 + a);
-    }
-    p.velocity[i] = v;
-    if (t.is_sphere) {  // isotropic inertia: no frame change needed
-      p.angular_velocity[i] += (h * t.inverse_inertia.x) * p.torque[i];
-      continue;
-    }
-    // Angular: dL/dt = T in the world frame, omega = R I^-1 R^T L, so at
-    // fixed orientation omega gains h R I^-1 R^T T.
-    const Quat q = p.orientation[i];
-    const Vec3 Tb = rotate_inverse(q, p.torque[i]);
-    const Vec3 inv = t.inverse_inertia;
-    p.angular_velocity[i] += h * rotate(q, Vec3{Tb.x * inv.x, Tb.y * inv.y, Tb.z * inv.z});
-  }
+  const bool spheres = spheres_only(p);
+  if (p.has_fluid())
+    spheres ? kick_in_lanes<true, true>(p, begin, end, h, g) : kick_in_lanes<false, true>(p, begin, end, h, g);
+  else
+    spheres ? kick_in_lanes<true, false>(p, begin, end, h, g) : kick_in_lanes<false, false>(p, begin, end, h, g);
 }
 
 // A sphere's free rotation is a steady spin about omega:
