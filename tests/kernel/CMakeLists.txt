@@ -20,6 +20,7 @@ ovoid_add_test(test_kernel_runfile SOURCES test_runfile.cpp LABELS unit PLUGINS 
 ovoid_add_test(test_kernel_params SOURCES test_params.cpp LABELS unit)
 ovoid_add_test(test_kernel_periodic SOURCES test_periodic.cpp LABELS unit PLUGINS hertz-mindlin none)
 ovoid_add_test(test_kernel_mixed_pair SOURCES test_mixed_pair.cpp LABELS unit PLUGINS hertz-mindlin none)
+ovoid_add_test(test_kernel_unlike_spheres SOURCES test_unlike_spheres.cpp LABELS unit PLUGINS hertz-mindlin none)
 ovoid_add_test(test_kernel_cli SOURCES test_cli.cpp LABELS integration PLUGINS none hertz-mindlin series)
 target_link_libraries(test_kernel_cli PRIVATE nlohmann_json::nlohmann_json)
 ovoid_add_test(test_kernel_integrator SOURCES test_integrator.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX)

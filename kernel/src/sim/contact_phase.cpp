@@ -176,8 +176,9 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
 // on it, taken after a square root, stalls the processor on every
 // mispredicted pair. So the overlaps of a block of candidates are computed
 // first, in vector lanes; then the touching ones are picked by index
-// (branch-free) and only they go to the chunk. Shifted: some axis is periodic.
-template <bool Shifted>
+// (branch-free) and only they go to the chunk. Shifted: some axis is
+// periodic. OneType: all spheres alike, so no per-particle type lookups.
+template <bool Shifted, bool OneType>
 void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end,
                                      Sink& sink, ContactStats& stats, double dt) {
   Batch& b = sink.batch;
@@ -186,6 +187,7 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
   const Vec3* x = p.position.data();
   const std::uint32_t* type = p.type.data();
   const double* radius = sphere_radius_.data();
+  const auto type_of = [type](std::uint32_t particle) { return OneType ? 0u : type[particle]; };
   const auto width = static_cast<std::size_t>(width_);
   for (std::size_t i = begin; i < end;) {
     std::size_t last = i + 1;  // block [i, last): at most kChunk candidates, or one particle
@@ -209,7 +211,7 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
       // component by component: the vectoriser does not gather whole structs
       Vec3 d{x[j].x - x[a].x, x[j].y - x[a].y, x[j].z - x[a].z};
       if constexpr (Shifted) d += Vec3{shift[q].x, shift[q].y, shift[q].z};
-      overlap[q] = radius[type[a]] + radius[type[j]] - std::sqrt(norm2(d));
+      overlap[q] = radius[type_of(a)] + radius[type_of(j)] - std::sqrt(norm2(d));
     }
     std::size_t touched = 0;
     std::uint8_t* active = nl.active.data() + k0;
@@ -224,7 +226,7 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
     }
     for (std::size_t c = 0; c < touched; ++c) {
       const std::uint32_t q = b.touching[c], a = owner[q], j = partner[q], k = k0 + q;
-      const std::uint32_t ta = type[a], tj = type[j];
+      const std::uint32_t ta = type_of(a), tj = type_of(j);
       Vec3 d = x[j] - x[a];
       if constexpr (Shifted) d += shift[q];
       Touch t;
@@ -243,6 +245,18 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
   }
   stats.max_overlap_ratio = max_ratio;
   stats.max_overlap = max_overlap;
+}
+
+void ContactPhase::sphere_pairs(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
+                                ContactStats& stats, double dt) {
+  const bool shifted = !nl.shift.empty(), one_type = p.types.size() == 1;
+  if (shifted) {
+    if (one_type) sphere_pair_range<true, true>(p, nl, begin, end, sink, stats, dt);
+    else sphere_pair_range<true, false>(p, nl, begin, end, sink, stats, dt);
+  } else {
+    if (one_type) sphere_pair_range<false, true>(p, nl, begin, end, sink, stats, dt);
+    else sphere_pair_range<false, false>(p, nl, begin, end, sink, stats, dt);
+  }
 }
 
 // Per-type tables of this step; true when some type is not a sphere.
@@ -295,8 +309,7 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
     Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, begin, end};
     pairs.batch.clear();
     if (ellipsoids) pair_range(p, nl, begin, end, pairs, local, dt);
-    else if (nl.shift.empty()) sphere_pair_range<false>(p, nl, begin, end, pairs, local, dt);
-    else sphere_pair_range<true>(p, nl, begin, end, pairs, local, dt);
+    else sphere_pairs(p, nl, begin, end, pairs, local, dt);
     flush(p, pairs, dt);
     Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, begin, end};
     wall_range(p, box, begin, end, walls, local, dt);

@@ -104,7 +104,9 @@ class ContactPhase {
   static constexpr std::size_t kChunk = 256;  // contacts per model call
   void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
-  template <bool Shifted>
+  void sphere_pairs(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
+                    ContactStats& stats, double dt);
+  template <bool Shifted, bool OneType>
   void sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                          ContactStats& stats, double dt);
   bool tabulate_types(const ParticleStore& p);
