@@ -384,28 +384,28 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;
   model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall));
-  for (std::size_t c = 0; c < b.count; ++c)
-    copy_history(b.history.data() + c * width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_, width_);
+  // One pass: each contact's history home, its i side, then its j side
+  // (directly, or through the spill when j is outside this range).
+  const bool pairs = !sink.is_wall;
+  Spill* spill = sink.spill;
   for (std::size_t c = 0; c < b.count; ++c) {
+    copy_history(b.history.data() + c * width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_, width_);
     const std::uint32_t i = b.i[c];
-    p.contact_force[i] += b.force[c];
+    const Vec3 f = b.force[c];
+    p.contact_force[i] += f;
     p.torque[i] += b.torque_i[c];
     ++p.contacts[i];
-  }
-  if (!sink.is_wall) {
-    Spill* spill = sink.spill;
-    for (std::size_t c = 0; c < b.count; ++c) {
-      const std::uint32_t j = b.j[c];
-      if (!spill || (j >= sink.begin && j < sink.end)) {
-        p.contact_force[j] -= b.force[c];
-        p.torque[j] += b.torque_j[c];
-        ++p.contacts[j];
-      } else {
-        Spill::Entry& e = spill->at(j);
-        e.force -= b.force[c];
-        e.torque += b.torque_j[c];
-        ++e.contacts;
-      }
+    if (!pairs) continue;
+    const std::uint32_t j = b.j[c];
+    if (!spill || (j >= sink.begin && j < sink.end)) {
+      p.contact_force[j] -= f;
+      p.torque[j] += b.torque_j[c];
+      ++p.contacts[j];
+    } else {
+      Spill::Entry& entry = spill->at(j);
+      entry.force -= f;
+      entry.torque += b.torque_j[c];
+      ++entry.contacts;
     }
   }
   sink.contacts += b.count;

@@ -216,11 +216,19 @@ void Simulation::advance() {
   const std::size_t owned = particles.owned();
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
-      Integrator::kick(particles, b, e, h, gravity);
-      Integrator::drift(particles, b, e, dt);
-      particles.clear_forces(begin, end);
-      if (!drifted_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
+      // In blocks that stay in the core's first-level cache from the kick
+      // to the screen.
+      constexpr std::size_t block = 128;
+      bool range_finite = true;
+      for (std::size_t first = begin; first < end; first += block) {
+        const std::size_t last = std::min(first + block, end);
+        const std::size_t b = std::min(first, owned), e = std::min(last, owned);
+        Integrator::kick(particles, b, e, h, gravity);
+        Integrator::drift(particles, b, e, dt);
+        particles.clear_forces(first, last);
+        range_finite = drifted_finite(particles, b, e) && range_finite;
+      }
+      if (!range_finite) finite.store(false, std::memory_order_relaxed);
     });
   });
   ++step;
