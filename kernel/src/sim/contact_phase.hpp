@@ -6,6 +6,7 @@
 // of particles chunk by chunk, so the working memory is a few chunks however
 // many contacts there are.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <iosfwd>
 #include <vector>
@@ -18,6 +19,12 @@
 #include "sim/wall_candidates.hpp"
 
 namespace ovoid {
+
+// One touching contact's geometry, as it goes into a chunk.
+struct Touch {
+  Vec3 normal, point;
+  double overlap, r_star;
+};
 
 struct ContactStats {
   std::uint64_t pair_contacts = 0;    // particle-particle contacts this step
@@ -46,19 +53,22 @@ class ContactPhase {
     std::vector<std::uint32_t> i, j, slot;
     std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;  // shift: periodic scenes only
     std::vector<double> overlap, r_star, history;
-    // Sphere scenes: one block of candidate pairs at a time (owner i, overlap,
-    // and which of them touch), at most kChunk long unless one particle has more.
+    // One block of candidate pairs at a time, at most kChunk long unless one
+    // particle has more: each one's owner i; spheres: its overlap; and the
+    // picked ones (spheres: touching; ellipsoids: within reach and not
+    // proven apart).
     std::vector<std::uint32_t> candidate_owner, touching;
     std::vector<double> candidate_overlap;
+    std::vector<std::uint8_t> candidate_open;
     void clear() { count = 0; }
     // Room for `entries` contacts (and their shifts, with periodic axes).
     void reserve(std::size_t entries, int width, bool shifted) {
       if (entries > i.size() || (shifted && shift.size() < entries)) grow(entries, width, shifted);
     }
     // Writes entry c (within the reserved room); `count` is the caller's.
-    void put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t,
+    void put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
              int width, const double* hist, const Vec3* shift_b);
-    void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const struct Touch& t, int width,
+    void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t, int width,
              const double* hist, const Vec3* shift_b) {
       reserve(count + 1, width, shift_b != nullptr);
       put(count++, a, b, where, t, width, hist, shift_b);
@@ -102,13 +112,17 @@ class ContactPhase {
     std::uint64_t contacts = 0;  // flushed so far
   };
   static constexpr std::size_t kChunk = 256;  // contacts per model call
+  // The pair sweeps (contact_pairs.cpp): ellipsoid scenes (any mix) and
+  // scenes of spheres only; Shifted: some axis is periodic.
+  void pairs(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
+             ContactStats& stats, double dt, bool ellipsoids);
+  template <bool Shifted>
   void pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
-  void sphere_pairs(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
-                    ContactStats& stats, double dt);
   template <bool Shifted, bool OneType>
   void sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                          ContactStats& stats, double dt);
+  std::size_t candidate_block(const NeighbourList& nl, std::size_t i, std::size_t end, Batch& b) const;
   bool tabulate_types(const ParticleStore& p);
   void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
   Spill* spill_for(int range, std::size_t n);
@@ -125,8 +139,32 @@ class ContactPhase {
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
   std::vector<double> sphere_r_star_;     // per type pair of a spheres-only scene: r_i r_j / (r_i + r_j), m
   std::vector<double> sphere_radius_;     // per type of a spheres-only scene, m
+  std::vector<double> bounding_radius_;   // per type: largest semi-axis, m
   std::vector<double> travel_;  // path of each particle's surface since the start, m
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };
+
+// Batch::put, for the sweeps in both files.
+namespace contact_detail {
+// A contact's few doubles of history: a plain loop, no library call.
+inline void copy_history(const double* from, double* to, int width) {
+  for (int w = 0; w < width; ++w) to[w] = from[w];
+}
+inline double smallest_semi_axis(const ParticleType& t) { return std::min({t.a, t.b, t.c}); }
+inline geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shift) {
+  const ParticleType& t = p.types[p.type[i]];
+  return {p.position[i] + shift, p.orientation[i], t.a, t.b, t.c};
+}
+}  // namespace contact_detail
+
+// shift_b: j's periodic image shift, null when no axis is periodic.
+inline void ContactPhase::Batch::put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where,
+                                     const Touch& t, int width, const double* hist, const Vec3* shift_b) {
+  i[c] = a; j[c] = b; slot[c] = where;
+  if (shift_b) shift[c] = *shift_b;
+  normal[c] = t.normal; point[c] = t.point;
+  overlap[c] = t.overlap; r_star[c] = t.r_star;
+  contact_detail::copy_history(hist, history.data() + c * static_cast<std::size_t>(width), width);
+}
 
 }  // namespace ovoid
