@@ -137,6 +137,19 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
   }
 }
 
+namespace {
+// A sphere of radius r whose centre x is `gap` above a wall (outward normal).
+geometry::ContactGeometry sphere_wall(Vec3 x, double r, double gap, Vec3 wall_normal) {
+  geometry::ContactGeometry g;
+  g.overlap = r - gap;
+  g.touching = g.overlap > 0;
+  g.normal = -wall_normal;
+  g.point = x - (gap + 0.5 * g.overlap) * wall_normal;
+  g.r_star = r;
+  return g;
+}
+}  // namespace
+
 void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                               ContactStats& stats, double dt) {
   Batch& b = sink.batch;
@@ -148,18 +161,12 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
       const std::size_t w = wall_list_.wall[k];
       const Wall& wall = box.walls[w];
       const double gap = dot(p.position[i] - wall.point, wall.normal);
-      geometry::ContactGeometry g;
-      if (gap < t.bounding_radius) {
-        if (t.is_sphere) {
-          g.overlap = t.a - gap;
-          g.touching = g.overlap > 0;
-          g.normal = -wall.normal;
-          g.point = p.position[i] - (gap + 0.5 * g.overlap) * wall.normal;
-          g.r_star = t.a;
-        } else {
-          g = geometry::ellipsoid_plane(body(p, i, {}), wall.point, wall.normal);
-        }
-      }
+      // Built in place (one expression): a copy of a returned struct reads
+      // back the call's stores and stalls.
+      const geometry::ContactGeometry g =
+          !(gap < t.bounding_radius) ? geometry::ContactGeometry{}
+          : t.is_sphere              ? sphere_wall(p.position[i], t.a, gap, wall.normal)
+                                     : geometry::ellipsoid_plane(body(p, i, {}), wall.point, wall.normal);
       double* hist = wall_list_.history.data() + static_cast<std::size_t>(k) * width_;
       if (!g.touching) {
         if (wall_list_.active[k]) { std::fill_n(hist, width_, 0.0); wall_list_.active[k] = 0; }
