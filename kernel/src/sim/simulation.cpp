@@ -122,7 +122,9 @@ bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) 
 void Simulation::balance_ranges() {
   const std::size_t n = particles.size();
   const bool listed = contact && neighbours.first.size() == n + 1;
-  ranges_.balance(n, listed ? neighbours.first.data() : nullptr, omp_get_max_threads());
+  ranges_.balance(n, listed ? neighbours.first.data() : nullptr,
+                  listed && neighbours.active.size() == neighbours.pairs() ? neighbours.active.data() : nullptr,
+                  omp_get_max_threads());
 }
 
 void Simulation::couple_and_solve() {

@@ -15,20 +15,33 @@ namespace ovoid {
 
 class ThreadRanges {
  public:
-  // Cuts [0, n) into `threads` ranges of about equal work: one unit per
-  // particle (integration, walls) plus one per candidate pair listed under
-  // it (pair_prefix: the neighbour list's first[], n + 1 entries; particles
-  // deep in the bed list more pairs than those at its surface). Null:
-  // particles only.
-  void balance(std::size_t n, const std::uint32_t* pair_prefix, int threads) {
+  // Cuts [0, n) into `threads` ranges of about equal work. pair_prefix: the
+  // neighbour list's first[] (n + 1 entries), the candidate pairs listed
+  // under each particle; touching: per pair, whether it touched at the last
+  // step (the list carries that over). Null: particles only. The weights are
+  // the measured costs on the seed beds, in units of one candidate's first
+  // pass (~3-10 ns): a particle's integration, wall checks and list check
+  // about 4, a touching pair's geometry, law and flush about 10 more.
+  void balance(std::size_t n, const std::uint32_t* pair_prefix, const std::uint8_t* touching, int threads) {
+    constexpr std::uint64_t kParticle = 4, kContact = 10;
+    const auto work = [&](std::size_t i) {
+      std::uint64_t w = kParticle;
+      if (!pair_prefix) return w;
+      w += pair_prefix[i + 1] - pair_prefix[i];
+      if (touching)
+        for (std::uint32_t k = pair_prefix[i]; k < pair_prefix[i + 1]; ++k) w += kContact * touching[k];
+      return w;
+    };
     threads = std::max(threads, 1);
+    std::uint64_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += work(i);
     cut_.assign(static_cast<std::size_t>(threads) + 1, n);
     cut_[0] = 0;
-    const auto work = [&](std::size_t i) -> std::uint64_t { return i + (pair_prefix ? pair_prefix[i] : 0); };
     std::size_t i = 0;
+    std::uint64_t done = 0;  // work of [0, i)
     for (int t = 1; t < threads; ++t) {
-      const std::uint64_t share = work(n) * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
-      while (i < n && work(i) < share) ++i;
+      const std::uint64_t share = total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
+      while (i < n && done < share) done += work(i++);
       cut_[static_cast<std::size_t>(t)] = i;
     }
     n_ = n;
