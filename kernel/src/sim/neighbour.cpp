@@ -21,19 +21,27 @@ std::size_t NeighbourList::bytes() const {
          cap(reference_) + cap(cell_head_) + cap(cell_next_);
 }
 
-bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force) {
+bool NeighbourList::moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const {
+  if (reference_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin * skin;
+  unsigned far = 0;  // an integer reduction: GCC does not vectorise one of bools
+  #pragma omp simd reduction(| : far)
+  for (std::size_t i = begin; i < end; ++i) far |= norm2(p.position[i] - reference_[i]) > limit2;
+  return far != 0;
+}
+
+bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force,
+                           const bool* moved) {
   // (Ranges that do not cover the store cannot check it: rebuilding is always safe.)
   bool due = force || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
-  if (!due) {
-    const double limit2 = 0.25 * skin * skin;
-    std::atomic<bool> moved{false};
+  if (!due && moved) {
+    due = *moved;
+  } else if (!due) {
+    std::atomic<bool> any{false};
     for_each_range(ranges, [&](int, std::size_t begin, std::size_t end) {
-      unsigned far = 0;  // an integer reduction: GCC does not vectorise one of bools
-      #pragma omp simd reduction(| : far)
-      for (std::size_t i = begin; i < end; ++i) far |= norm2(p.position[i] - reference_[i]) > limit2;
-      if (far) moved.store(true, std::memory_order_relaxed);
+      if (moved_beyond_half_skin(p, begin, end)) any.store(true, std::memory_order_relaxed);
     });
-    due = moved.load(std::memory_order_relaxed);
+    due = any.load(std::memory_order_relaxed);
   }
   if (!due) return false;
   for (auto& x : p.position) x = box.wrap(x);

@@ -23,7 +23,13 @@ class NeighbourList {
   void configure(double skin, int history_width);
   // True when a rebuild is due (or forced); then rebuilds. Wraps periodic
   // positions. The check runs over the threads' ranges of particles.
-  bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force = false);
+  // moved: the caller has already checked every particle (its own pass over
+  // the ranges, moved_beyond_half_skin); null: the check runs here.
+  bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force = false,
+              const bool* moved = nullptr);
+  // True when a particle of [begin, end) moved more than skin / 2 since the
+  // last build (or the store changed size).
+  bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;
 
   // Pairs (i, j) with id[i] < id[j] in CSR form: partners of i are
   // partner[first[i] .. first[i+1]), in ascending local index.

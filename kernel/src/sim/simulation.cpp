@@ -214,14 +214,16 @@ void Simulation::advance() {
   if (!ranges_.fits(particles.size(), omp_get_max_threads())) balance_ranges();
   // The first half kick, the drift and clearing the forces for this step's
   // contacts, in one pass over each thread's particles.
-  std::atomic<bool> finite{true};
+  // The neighbour list's moved check runs in it too (one parallel region
+  // fewer per step).
+  std::atomic<bool> finite{true}, moved{false};
   const std::size_t owned = particles.owned();
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
       // In blocks that stay in the core's first-level cache from the kick
       // to the screen.
       constexpr std::size_t block = 128;
-      bool range_finite = true;
+      bool range_finite = true, range_moved = false;
       for (std::size_t first = begin; first < end; first += block) {
         const std::size_t last = std::min(first + block, end);
         const std::size_t b = std::min(first, owned), e = std::min(last, owned);
@@ -229,8 +231,10 @@ void Simulation::advance() {
         Integrator::drift(particles, b, e, dt);
         particles.clear_forces(first, last);
         range_finite = drifted_finite(particles, b, e) && range_finite;
+        if (contact && !range_moved) range_moved = neighbours.moved_beyond_half_skin(particles, first, last);
       }
       if (!range_finite) finite.store(false, std::memory_order_relaxed);
+      if (range_moved) moved.store(true, std::memory_order_relaxed);
     });
   });
   ++step;
@@ -241,7 +245,8 @@ void Simulation::advance() {
   if (particles.size() != before) particles.clear_forces();
   if (contact) {
     timed(ph_neighbour_, [&] {
-      if (neighbours.update(particles, box, ranges_, particles.size() != before)) after_list_build();
+      const bool checked = moved.load(std::memory_order_relaxed);
+      if (neighbours.update(particles, box, ranges_, particles.size() != before, &checked)) after_list_build();
     });
     timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
   } else if (particles.size() != before) {
