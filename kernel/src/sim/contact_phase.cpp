@@ -9,11 +9,11 @@
 #include "sim/range_loop.hpp"
 #include "sim/renumber.hpp"
 
-using ovoid::contact_detail::body;
-using ovoid::contact_detail::copy_history;
-using ovoid::contact_detail::smallest_semi_axis;
-
 namespace ovoid {
+
+using contact_detail::body;
+using contact_detail::copy_history;
+using contact_detail::smallest_semi_axis;
 
 // Rare (the arrays only double): kept out of the pair loops.
 [[gnu::noinline, gnu::cold]] void ContactPhase::Batch::grow(std::size_t entries, int width, bool shifted) {
