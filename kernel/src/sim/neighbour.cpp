@@ -1,11 +1,11 @@
 #include "sim/neighbour.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 
 #include "sim/binary_io.hpp"
-#include "sim/range_loop.hpp"
 
 namespace ovoid {
 
@@ -30,19 +30,9 @@ bool NeighbourList::moved_beyond_half_skin(const ParticleStore& p, std::size_t b
   return far != 0;
 }
 
-bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force,
-                           const bool* moved) {
-  // (Ranges that do not cover the store cannot check it: rebuilding is always safe.)
-  bool due = force || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
-  if (!due && moved) {
-    due = *moved;
-  } else if (!due) {
-    std::atomic<bool> any{false};
-    for_each_range(ranges, [&](int, std::size_t begin, std::size_t end) {
-      if (moved_beyond_half_skin(p, begin, end)) any.store(true, std::memory_order_relaxed);
-    });
-    due = any.load(std::memory_order_relaxed);
-  }
+bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force, bool moved) {
+  // (Ranges that do not cover the store cannot have been checked: rebuilding is always safe.)
+  const bool due = force || moved || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
   if (!due) return false;
   for (auto& x : p.position) x = box.wrap(x);
   renumbered = build(p, box);

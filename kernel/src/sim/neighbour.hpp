@@ -21,12 +21,11 @@ namespace ovoid {
 class NeighbourList {
  public:
   void configure(double skin, int history_width);
-  // True when a rebuild is due (or forced); then rebuilds. Wraps periodic
-  // positions. The check runs over the threads' ranges of particles.
-  // moved: the caller has already checked every particle (its own pass over
-  // the ranges, moved_beyond_half_skin); null: the check runs here.
-  bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force = false,
-              const bool* moved = nullptr);
+  // Rebuilds when forced, when `moved` (some particle of the ranges moved
+  // beyond skin / 2: the caller's own pass over the ranges ran
+  // moved_beyond_half_skin), or when the ranges or the store changed; true
+  // then. Wraps periodic positions.
+  bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force, bool moved);
   // True when a particle of [begin, end) moved more than skin / 2 since the
   // last build (or the store changed size).
   bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;

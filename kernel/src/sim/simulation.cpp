@@ -187,7 +187,7 @@ void Simulation::initial_forces() {
   insert_due();
   particles.clear_forces();
   if (contact) {
-    neighbours.update(particles, box, ranges_, true);
+    neighbours.update(particles, box, ranges_, true, false);
     after_list_build();
     contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
   } else {
@@ -245,8 +245,8 @@ void Simulation::advance() {
   if (particles.size() != before) particles.clear_forces();
   if (contact) {
     timed(ph_neighbour_, [&] {
-      const bool checked = moved.load(std::memory_order_relaxed);
-      if (neighbours.update(particles, box, ranges_, particles.size() != before, &checked)) after_list_build();
+      if (neighbours.update(particles, box, ranges_, particles.size() != before, moved.load(std::memory_order_relaxed)))
+        after_list_build();
     });
     timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
   } else if (particles.size() != before) {

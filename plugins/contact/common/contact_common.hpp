@@ -122,19 +122,12 @@ inline Vec3 cap_force(Vec3 f, double limit) {
 // mu_r |F_n| against the relative spin w_i - w_j. Limited so that one step
 // cannot reverse the relative spin (with the smallest moments of inertia, the
 // most mobile axis): it then only removes energy, never injects it. The limit
-// is |w| inertia_over_dt, inertia_over_dt = 1 / (dt (1/I_min,i + 1/I_min,j))
-// (infinite for dt = 0), made once per batch: one division per contact.
+// is |w| rolling_inertia / dt (none for dt = 0: inverse_dt = 0).
 inline Vec3 rolling_torque_on_i(Vec3 relative_spin, double normal_force, double rolling_friction,
-                                double inertia_over_dt) {
+                                double rolling_inertia, double inverse_dt) {
   const double per_spin = std::max(rolling_friction, 0.0) * normal_force / positive(norm(relative_spin));
-  return (-std::min(per_spin, inertia_over_dt)) * relative_spin;  // zero for no spin
-}
-
-// 1 / (dt inverse_inertia_sum), kg m^2/s: the rolling torque's limit per unit
-// spin; the largest double for dt = 0 (no limit, and 0 spin still gives 0).
-inline double inertia_over_dt(double inverse_inertia_sum, double dt) {
-  const double d = dt * inverse_inertia_sum;
-  return d > 0 ? 1 / d : std::numeric_limits<double>::max();
+  const double limit = inverse_dt > 0 ? rolling_inertia * inverse_dt : per_spin;
+  return (-std::min(per_spin, limit)) * relative_spin;  // zero for no spin
 }
 
 // What a law returns for one contact.
@@ -156,7 +149,7 @@ void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table&
   const ParticleStore& p = *ctx.particles;
   const double dt = ctx.dt;
   const auto& only = Wall ? table.wall(0) : table.pair(0, 0);
-  const double only_roll_limit = inertia_over_dt(only.base.inverse_inertia_sum, dt);
+  const double inverse_dt = dt > 0 ? 1 / dt : 0.0;
   // Each contact reads its own history and writes its own outputs.
 #pragma GCC ivdep
   for (std::size_t k = begin; k < end; ++k) {
@@ -164,12 +157,10 @@ void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table&
     const auto& pair = Uniform ? only
                        : Wall  ? table.wall(p.type[b.i[k]])
                                : table.pair(p.type[b.i[k]], p.type[b.j[k]]);
-    const double roll_limit =
-        Uniform ? only_roll_limit : inertia_over_dt(pair.base.inverse_inertia_sum, dt);
     double* history = b.history + k * static_cast<std::size_t>(history_width);
     const ContactForce f = law(pair, kin, history, dt);
     const Vec3 roll = rolling_torque_on_i(kin.relative_spin, f.normal_force, pair.base.rolling_friction,
-                                          roll_limit);
+                                          pair.base.rolling_inertia, inverse_dt);
     store(b.force_on_i + k, f.on_i);
     store(b.torque_on_i + k, cross(kin.arm_i, f.on_i) + roll);
     if constexpr (!Wall) store(b.torque_on_j + k, cross(kin.arm_j, -f.on_i) - roll);

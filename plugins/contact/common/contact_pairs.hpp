@@ -64,7 +64,7 @@ struct PairBase {
   double friction = 0;           // mu_s: mean of the two, -
   double rolling_friction = 0;   // mu_r: mean of the two, m
   double restitution = 0;        // e: mean of the two, -
-  double inverse_inertia_sum = 0;// 1/I_min,i + 1/I_min,j (wall: 1/I_min,i), 1/(kg m^2)
+  double rolling_inertia = 0;    // 1 / (1/I_min,i + 1/I_min,j) (wall: I_min,i), kg m^2
 };
 
 inline double shear_modulus(double youngs, double poisson) { return youngs / (2 * (1 + poisson)); }
@@ -83,7 +83,7 @@ inline PairBase mix_pair(const TypeMaterial& i, const TypeMaterial& j, bool wall
   p.friction = 0.5 * (i.friction + j.friction);
   p.rolling_friction = 0.5 * (i.rolling_friction + j.rolling_friction);
   p.restitution = 0.5 * (i.restitution + j.restitution);
-  p.inverse_inertia_sum = 1 / i.min_inertia + (wall ? 0.0 : 1 / j.min_inertia);
+  p.rolling_inertia = 1 / (1 / i.min_inertia + (wall ? 0.0 : 1 / j.min_inertia));
   return p;
 }
 
