@@ -16,6 +16,32 @@
 
 namespace ovoid {
 
+// Per-contact 3-vectors stored as three arrays, one per component (structure
+// of arrays): a model's loop over a batch then loads the same component of
+// several contacts with one vector load. Entry k is (x[k], y[k], z[k]).
+// T is double (outputs) or const double (inputs).
+template <class T>
+struct Vec3Arrays {
+  T* x = nullptr;
+  T* y = nullptr;
+  T* z = nullptr;
+  Vec3 operator[](std::size_t k) const { return {x[k], y[k], z[k]}; }
+  void set(std::size_t k, Vec3 v) const {  // outputs only
+    x[k] = v.x;
+    y[k] = v.y;
+    z[k] = v.z;
+  }
+  explicit operator bool() const { return x != nullptr; }
+};
+
+// One contact's history: element w of a contact lives at first[w * stride]
+// (the batch keeps each element of all its contacts in one array).
+struct ContactHistory {
+  double* first = nullptr;
+  std::size_t stride = 1;
+  double& operator[](int w) const { return first[static_cast<std::size_t>(w) * stride]; }
+};
+
 // One batch of touching contacts. For particle-particle contacts, j is a
 // particle index; for particle-wall contacts (is_wall), j is a wall index and
 // the wall is a fixed plane of infinite mass with the material of particle i.
@@ -24,18 +50,23 @@ struct ContactBatch {
   bool is_wall = false;
   const std::uint32_t* i = nullptr;
   const std::uint32_t* j = nullptr;
-  const Vec3* normal = nullptr;         // unit normal pointing from i towards j
-  const double* overlap = nullptr;      // delta_n > 0, m
-  const Vec3* contact_point = nullptr;  // C_ij, world frame, m
-  const double* r_star = nullptr;       // effective radius R* at the contact, m
+  Vec3Arrays<const double> normal;         // unit normal pointing from i towards j
+  const double* overlap = nullptr;         // delta_n > 0, m
+  Vec3Arrays<const double> contact_point;  // C_ij, world frame, m
+  const double* r_star = nullptr;          // effective radius R* at the contact, m
   // Periodic image shift of j: its centre as seen from i is x_j + shift_j, so
   // R_c,j = C - (x_j + shift_j). Null when no axis is periodic (zero shift).
-  const Vec3* shift_j = nullptr;
-  double* history = nullptr;            // count * history_width; zero when a contact begins
+  Vec3Arrays<const double> shift_j;
+  // history_width() doubles per contact, zero when a contact begins; element
+  // w of contact k at history[w * history_stride + k] (history_of(k)).
+  double* history = nullptr;
+  std::size_t history_stride = 1;
   // outputs, fully overwritten by the model:
-  Vec3* force_on_i = nullptr;   // N; j receives -force_on_i
-  Vec3* torque_on_i = nullptr;  // N m, world frame, about the centre of i
-  Vec3* torque_on_j = nullptr;  // N m, about the centre of j (ignored for walls)
+  Vec3Arrays<double> force_on_i;   // N; j receives -force_on_i
+  Vec3Arrays<double> torque_on_i;  // N m, world frame, about the centre of i
+  Vec3Arrays<double> torque_on_j;  // N m, about the centre of j (ignored for walls)
+
+  ContactHistory history_of(std::size_t k) const { return {history + k, history_stride}; }
 };
 
 struct TimeStepLimit {

@@ -202,7 +202,7 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
     const std::uint32_t k0 = nl.first[i];
     const std::size_t m = nl.first[last] - k0;
     if (b.count + m > kChunk) flush(p, sink, dt);
-    b.reserve(b.count + m, width_, Shifted);
+    b.reserve(b.count + m, width_);
     const std::uint32_t* owner = b.candidate_owner.data();
     double* overlap = b.candidate_overlap.data();
     const std::uint32_t* partner = nl.partner.data() + k0;

@@ -12,35 +12,40 @@
 namespace ovoid {
 
 using contact_detail::body;
-using contact_detail::copy_history;
 using contact_detail::smallest_semi_axis;
 
-// Rare (the arrays only double): kept out of the pair loops.
-[[gnu::noinline, gnu::cold]] void ContactPhase::Batch::grow(std::size_t entries, int width, bool shifted) {
-  const std::size_t n = std::max<std::size_t>({64, 2 * i.size(), entries});
+// Rare (the arrays only double): kept out of the pair loops. The columns are
+// laid out again for the new capacity, entries kept.
+[[gnu::noinline, gnu::cold]] void ContactPhase::Batch::grow(std::size_t entries, int width) {
+  const std::size_t n = std::max<std::size_t>({64, 2 * capacity, entries});
   for (auto* v : {&i, &j, &slot}) v->resize(n);
-  for (auto* v : {&normal, &point, &force, &torque_i, &torque_j}) v->resize(n);
-  if (shifted) shift.resize(n);
-  overlap.resize(n); r_star.resize(n);
-  history.resize(n * static_cast<std::size_t>(width));
+  const int ncolumns = kHistory + width;
+  std::vector<double> wider(n * static_cast<std::size_t>(ncolumns), 0.0);
+  const std::size_t kept = std::min(capacity * static_cast<std::size_t>(ncolumns), columns.size());
+  for (std::size_t at = 0; capacity > 0 && at < kept; at += capacity)
+    std::copy_n(columns.begin() + static_cast<std::ptrdiff_t>(at), capacity,
+                wider.begin() + static_cast<std::ptrdiff_t>(at / capacity * n));
+  columns = std::move(wider);
+  capacity = n;
 }
 
 std::size_t ContactPhase::Batch::bytes() const {
   return (i.capacity() + j.capacity() + slot.capacity()) * sizeof(std::uint32_t) +
-         (normal.capacity() + point.capacity() + shift.capacity() + force.capacity() + torque_i.capacity() +
-          torque_j.capacity()) * sizeof(Vec3) +
-         (overlap.capacity() + r_star.capacity() + history.capacity() + candidate_overlap.capacity()) *
-             sizeof(double) +
+         (columns.capacity() + candidate_overlap.capacity()) * sizeof(double) +
          (candidate_owner.capacity() + touching.capacity()) * sizeof(std::uint32_t) + candidate_open.capacity();
 }
 
-ContactBatch ContactPhase::Batch::view(bool is_wall) {
+ContactBatch ContactPhase::Batch::view(bool is_wall, bool shifted, int width) {
+  reserve(1, width);  // columns exist even for an empty batch
   ContactBatch v;
   v.count = count; v.is_wall = is_wall;
-  v.i = i.data(); v.j = j.data(); v.normal = normal.data(); v.overlap = overlap.data();
-  v.contact_point = point.data(); v.r_star = r_star.data(); v.history = history.data();
-  v.shift_j = is_wall || shift.empty() ? nullptr : shift.data();
-  v.force_on_i = force.data(); v.torque_on_i = torque_i.data(); v.torque_on_j = torque_j.data();
+  v.i = i.data(); v.j = j.data();
+  const auto in = [this](int c) -> Vec3Arrays<const double> { return {column(c), column(c + 1), column(c + 2)}; };
+  v.normal = in(kNormal); v.contact_point = in(kPoint);
+  v.overlap = column(kOverlap); v.r_star = column(kRStar);
+  v.history = column(kHistory); v.history_stride = capacity;
+  if (!is_wall && shifted) v.shift_j = in(kShift);
+  v.force_on_i = vec3(kForce); v.torque_on_i = vec3(kTorqueI); v.torque_on_j = vec3(kTorqueJ);
   return v;
 }
 
@@ -108,11 +113,12 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
   const auto sweep = [&](int r, std::size_t begin, std::size_t end) {
     const auto k = static_cast<std::size_t>(r);
     ContactStats local;  // on this thread's stack: part[] share cache lines
-    Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, begin, end};
+    Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, !nl.shift.empty(),
+               begin, end};
     pairs.batch.clear();
     this->pairs(p, nl, begin, end, pairs, local, dt, ellipsoids);
     flush(p, pairs, dt);
-    Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, begin, end};
+    Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, false, begin, end};
     wall_range(p, box, begin, end, walls, local, dt);
     flush(p, walls, dt);
     part[k] = local;
@@ -191,28 +197,33 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
 void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;
-  model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall));
+  model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall, sink.shifted, width_));
   // One pass: each contact's history home, its i side, then its j side
   // (directly, or through the spill when j is outside this range).
   const bool pairs = !sink.is_wall;
   Spill* spill = sink.spill;
+  const double* history = b.column(Batch::kHistory);
+  const Vec3Arrays<double> force = b.vec3(Batch::kForce), torque_i = b.vec3(Batch::kTorqueI),
+                           torque_j = b.vec3(Batch::kTorqueJ);
+  const auto width = static_cast<std::size_t>(width_);
   for (std::size_t c = 0; c < b.count; ++c) {
-    copy_history(b.history.data() + c * width_, sink.home + static_cast<std::size_t>(b.slot[c]) * width_, width_);
+    double* home = sink.home + static_cast<std::size_t>(b.slot[c]) * width;
+    for (std::size_t w = 0; w < width; ++w) home[w] = history[w * b.capacity + c];
     const std::uint32_t i = b.i[c];
-    const Vec3 f = b.force[c];
+    const Vec3 f = force[c];
     p.contact_force[i] += f;
-    p.torque[i] += b.torque_i[c];
+    p.torque[i] += torque_i[c];
     ++p.contacts[i];
     if (!pairs) continue;
     const std::uint32_t j = b.j[c];
     if (!spill || (j >= sink.begin && j < sink.end)) {
       p.contact_force[j] -= f;
-      p.torque[j] += b.torque_j[c];
+      p.torque[j] += torque_j[c];
       ++p.contacts[j];
     } else {
       Spill::Entry& entry = spill->at(j);
       entry.force -= f;
-      entry.torque += b.torque_j[c];
+      entry.torque += torque_j[c];
       ++entry.contacts;
     }
   }

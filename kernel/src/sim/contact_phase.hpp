@@ -50,9 +50,18 @@ class ContactPhase {
   struct alignas(64) Batch {  // one per thread, filled at once: no shared cache lines
     // Arrays only grow (doubling); `count` of their entries are this step's.
     std::size_t count = 0;
+    std::size_t capacity = 0;  // entries each array and column holds
     std::vector<std::uint32_t> i, j, slot;
-    std::vector<Vec3> normal, point, shift, force, torque_i, torque_j;  // shift: periodic scenes only
-    std::vector<double> overlap, r_star, history;
+    // Every per-contact double in one block, a column per component
+    // (ContactBatch's layout): column c holds entry k at c * capacity + k.
+    // The shift columns are filled in periodic scenes only.
+    enum Column : int {
+      kNormal = 0, kPoint = 3, kShift = 6, kForce = 9, kTorqueI = 12, kTorqueJ = 15,
+      kOverlap = 18, kRStar = 19, kHistory = 20  // then history_width columns
+    };
+    std::vector<double> columns;
+    double* column(int c) { return columns.data() + static_cast<std::size_t>(c) * capacity; }
+    Vec3Arrays<double> vec3(int c) { return {column(c), column(c + 1), column(c + 2)}; }
     // One block of candidate pairs at a time, at most kChunk long unless one
     // particle has more: each one's owner i; spheres: its overlap; and the
     // picked ones (spheres: touching; ellipsoids: within reach and not
@@ -61,23 +70,23 @@ class ContactPhase {
     std::vector<double> candidate_overlap;
     std::vector<std::uint8_t> candidate_open;
     void clear() { count = 0; }
-    // Room for `entries` contacts (and their shifts, with periodic axes).
-    void reserve(std::size_t entries, int width, bool shifted) {
-      if (entries > i.size() || (shifted && shift.size() < entries)) grow(entries, width, shifted);
+    // Room for `entries` contacts.
+    void reserve(std::size_t entries, int width) {
+      if (entries > capacity) grow(entries, width);
     }
     // Writes entry c (within the reserved room); `count` is the caller's.
     void put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t,
              int width, const double* hist, const Vec3* shift_b);
     void add(std::uint32_t a, std::uint32_t b, std::uint32_t where, const Touch& t, int width,
              const double* hist, const Vec3* shift_b) {
-      reserve(count + 1, width, shift_b != nullptr);
+      reserve(count + 1, width);
       put(count++, a, b, where, t, width, hist, shift_b);
     }
-    ContactBatch view(bool is_wall);
+    ContactBatch view(bool is_wall, bool shifted, int width);
     std::size_t bytes() const;
 
    private:
-    void grow(std::size_t entries, int width, bool shifted);
+    void grow(std::size_t entries, int width);
   };
   // The j sides of one range's pair contacts that fall outside it, added to
   // the particles after the sweep in range order; j sides within the range
@@ -108,6 +117,7 @@ class ContactPhase {
     Spill* spill;        // null: add j sides to the particles directly
     double* home;        // where the history lives between steps
     bool is_wall;
+    bool shifted;        // pairs of a periodic scene: the batch carries j's image shifts
     std::size_t begin, end;  // the range: its j sides go to the particles directly
     std::uint64_t contacts = 0;  // flushed so far
   };
@@ -146,10 +156,6 @@ class ContactPhase {
 
 // Batch::put, for the sweeps in both files.
 namespace contact_detail {
-// A contact's few doubles of history: a plain loop, no library call.
-inline void copy_history(const double* from, double* to, int width) {
-  for (int w = 0; w < width; ++w) to[w] = from[w];
-}
 inline double smallest_semi_axis(const ParticleType& t) { return std::min({t.a, t.b, t.c}); }
 inline geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shift) {
   const ParticleType& t = p.types[p.type[i]];
@@ -161,10 +167,13 @@ inline geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shif
 inline void ContactPhase::Batch::put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where,
                                      const Touch& t, int width, const double* hist, const Vec3* shift_b) {
   i[c] = a; j[c] = b; slot[c] = where;
-  if (shift_b) shift[c] = *shift_b;
-  normal[c] = t.normal; point[c] = t.point;
-  overlap[c] = t.overlap; r_star[c] = t.r_star;
-  contact_detail::copy_history(hist, history.data() + c * static_cast<std::size_t>(width), width);
+  if (shift_b) vec3(kShift).set(c, *shift_b);
+  vec3(kNormal).set(c, t.normal);
+  vec3(kPoint).set(c, t.point);
+  column(kOverlap)[c] = t.overlap;
+  column(kRStar)[c] = t.r_star;
+  double* history = column(kHistory) + c;
+  for (int w = 0; w < width; ++w) history[static_cast<std::size_t>(w) * capacity] = hist[w];
 }
 
 }  // namespace ovoid

@@ -38,13 +38,8 @@ struct ContactKinematics {
 // branch stays a branch), with a denominator kept positive.
 inline Vec3 select(bool c, Vec3 a, Vec3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
 inline double positive(double x) { return std::max(x, std::numeric_limits<double>::min()); }
-// Component-wise loads and stores: the vectoriser gives up on struct copies.
+// Component-wise particle loads: the vectoriser gives up on struct copies.
 inline Vec3 load(const Vec3* in) { return {in->x, in->y, in->z}; }
-inline void store(Vec3* out, Vec3 v) {
-  out->x = v.x;
-  out->y = v.y;
-  out->z = v.z;
-}
 
 // Wall: j is a fixed plane (no velocity, spin or centre). Shifted: j's
 // periodic image next to i is x_j + shift_j.
@@ -52,17 +47,17 @@ template <bool Wall, bool Shifted>
 inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& b, std::size_t k) {
   ContactKinematics c;
   const std::uint32_t i = b.i[k];
-  c.normal = load(b.normal + k);
+  c.normal = b.normal[k];
   c.overlap = std::max(b.overlap[k], 0.0);  // a pair reported apart gets no force
   c.r_star = b.r_star[k];
-  const Vec3 point = load(b.contact_point + k);
+  const Vec3 point = b.contact_point[k];
   c.arm_i = point - load(&p.position[i]);
   c.relative_spin = load(&p.angular_velocity[i]);
   Vec3 g = load(&p.velocity[i]) + cross(c.relative_spin, c.arm_i);
   if constexpr (!Wall) {
     const std::uint32_t j = b.j[k];
     c.arm_j = point - load(&p.position[j]);
-    if constexpr (Shifted) c.arm_j -= load(b.shift_j + k);
+    if constexpr (Shifted) c.arm_j -= b.shift_j[k];
     const Vec3 spin_j = load(&p.angular_velocity[j]);
     g -= load(&p.velocity[j]) + cross(spin_j, c.arm_j);
     c.relative_spin -= spin_j;
@@ -75,7 +70,7 @@ inline ContactKinematics kinematics(const ParticleStore& p, const ContactBatch& 
 // Tangential displacement of this step from the stored one: first turned into
 // the current tangent plane (projected, length kept, so a spring stays a
 // spring when the normal rotates), then advanced by g_t dt.
-inline Vec3 advance_tangential_displacement(const double* history, Vec3 normal, Vec3 slip,
+inline Vec3 advance_tangential_displacement(const ContactHistory& history, Vec3 normal, Vec3 slip,
                                             double dt) {
   const Vec3 d{history[0], history[1], history[2]};
   const Vec3 in_plane = d - dot(d, normal) * normal;
@@ -86,7 +81,7 @@ inline Vec3 advance_tangential_displacement(const double* history, Vec3 normal, 
   return std::sqrt(stretch2) * in_plane + dt * slip;
 }
 
-inline void store_history(double* history, Vec3 d) {
+inline void store_history(const ContactHistory& history, Vec3 d) {
   history[0] = d.x;
   history[1] = d.y;
   history[2] = d.z;
@@ -143,9 +138,11 @@ struct ContactForce {
 // races, and vectorised (a law without branches runs in vector lanes).
 // Uniform: one particle type, so the pair constants are the same for every
 // contact and are read once, not gathered per lane.
+// flatten: the law is inlined whatever its size (a call would keep the loop
+// out of vector lanes).
 template <bool Wall, bool Shifted, bool Uniform, class Table, class Law>
-void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table& table, int history_width,
-                  const Law& law, std::size_t begin, std::size_t end) {
+[[gnu::flatten]] void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table& table, const Law& law,
+                  std::size_t begin, std::size_t end) {
   const ParticleStore& p = *ctx.particles;
   const double dt = ctx.dt;
   const auto& only = Wall ? table.wall(0) : table.pair(0, 0);
@@ -157,24 +154,23 @@ void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table&
     const auto& pair = Uniform ? only
                        : Wall  ? table.wall(p.type[b.i[k]])
                                : table.pair(p.type[b.i[k]], p.type[b.j[k]]);
-    double* history = b.history + k * static_cast<std::size_t>(history_width);
+    const ContactHistory history = b.history_of(k);
     const ContactForce f = law(pair, kin, history, dt);
     const Vec3 roll = rolling_torque_on_i(kin.relative_spin, f.normal_force, pair.base.rolling_friction,
                                           pair.base.rolling_inertia, inverse_dt);
-    store(b.force_on_i + k, f.on_i);
-    store(b.torque_on_i + k, cross(kin.arm_i, f.on_i) + roll);
-    if constexpr (!Wall) store(b.torque_on_j + k, cross(kin.arm_j, -f.on_i) - roll);
+    b.force_on_i.set(k, f.on_i);
+    b.torque_on_i.set(k, cross(kin.arm_i, f.on_i) + roll);
+    if constexpr (!Wall) b.torque_on_j.set(k, cross(kin.arm_j, -f.on_i) - roll);
   }
 }
 
 template <bool Wall, bool Shifted, class Table, class Law>
-void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Table& table,
-                      int history_width, const Law& law) {
+void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Table& table, const Law& law) {
   if (b.count == 0) return;
   const bool uniform = table.types() == 1;
   auto contacts = [&](std::size_t begin, std::size_t end) {
-    if (uniform) contact_loop<Wall, Shifted, true>(ctx, b, table, history_width, law, begin, end);
-    else contact_loop<Wall, Shifted, false>(ctx, b, table, history_width, law, begin, end);
+    if (uniform) contact_loop<Wall, Shifted, true>(ctx, b, table, law, begin, end);
+    else contact_loop<Wall, Shifted, false>(ctx, b, table, law, begin, end);
   };
   const std::size_t n = b.count;
   if (n <= 512 || omp_in_parallel()) {  // the kernel's chunks, from its threads
@@ -192,15 +188,15 @@ void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Ta
 // The batch loop of every law: picks the wall, pair or periodic-pair loop.
 // Pair must have a member `base` (PairBase).
 template <class Table, class Law>
-void compute_batch(const ContactContext& ctx, const ContactBatch& b, const Table& table,
-                   int history_width, const Law& law) {
+void compute_batch(const ContactContext& ctx, const ContactBatch& b, const Table& table, const Law& law) {
   if (b.is_wall) {
-    compute_contacts<true, false>(ctx, b, table, history_width, law);
-    if (b.torque_on_j) std::fill_n(b.torque_on_j, b.count, Vec3{});
+    compute_contacts<true, false>(ctx, b, table, law);
+    if (b.torque_on_j)
+      for (std::size_t k = 0; k < b.count; ++k) b.torque_on_j.set(k, Vec3{});
   } else if (b.shift_j) {
-    compute_contacts<false, true>(ctx, b, table, history_width, law);
+    compute_contacts<false, true>(ctx, b, table, law);
   } else {
-    compute_contacts<false, false>(ctx, b, table, history_width, law);
+    compute_contacts<false, false>(ctx, b, table, law);
   }
 }
 

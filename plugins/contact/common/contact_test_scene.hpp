@@ -65,16 +65,19 @@ struct OneContact {
     b.is_wall = wall;
     b.i = &i;
     b.j = &j;
-    b.normal = &normal;
+    b.normal = in(normal);
     b.overlap = &overlap;
-    b.contact_point = &point;
+    b.contact_point = in(point);
     b.r_star = &r_star;
-    b.history = history;
-    b.force_on_i = &force;
-    b.torque_on_i = &torque_i;
-    b.torque_on_j = &torque_j;
+    b.history = history;  // one contact: stride 1
+    b.force_on_i = out(force);
+    b.torque_on_i = out(torque_i);
+    b.torque_on_j = out(torque_j);
     return b;
   }
+  // A single contact's vector as the batch's three component arrays of length 1.
+  static Vec3Arrays<const double> in(const Vec3& v) { return {&v.x, &v.y, &v.z}; }
+  static Vec3Arrays<double> out(Vec3& v) { return {&v.x, &v.y, &v.z}; }
   // Sphere-sphere geometry from the store: n from i to j, delta = r_i + r_j - d,
   // C in the middle of the overlap, R* = r_i r_j / (r_i + r_j). False: apart.
   bool from_spheres(const ParticleStore& s) {

@@ -47,7 +47,7 @@ inline HertzPair make_pair(const PairBase& base, double normal_damping, double t
 // is then held at delta_t,max so the stored displacement cannot grow). The
 // whole tangential force never exceeds mu_s |F_cn|.
 inline Vec3 tangential_force(const HertzPair& c, const ContactKinematics& k, double f_cn,
-                             double contact_radius, double* history, double dt) {
+                             double contact_radius, const ContactHistory& history, double dt) {
   const double max_displacement = c.slip_ratio * k.overlap;  // delta_t,max, m
   const CappedDisplacement t =
       cap_length(advance_tangential_displacement(history, k.normal, k.slip, dt), max_displacement);
@@ -65,7 +65,7 @@ inline Vec3 tangential_force(const HertzPair& c, const ContactKinematics& k, dou
 
 // Force on i of one contact. The normal force is elastic + damping and is
 // not clamped to be repulsive (the restitution map assumes so).
-inline ContactForce force(const HertzPair& c, const ContactKinematics& k, double* history,
+inline ContactForce force(const HertzPair& c, const ContactKinematics& k, const ContactHistory& history,
                           double dt) {
   const double contact_radius = std::sqrt(k.r_star * k.overlap);  // a = sqrt(R* delta_n), m
   const double e_star = c.base.effective_modulus;

@@ -50,8 +50,8 @@ class HertzMindlin final : public ContactModel {
 
   void compute(const ContactContext& ctx, const ContactBatch& b) override {
     refresh(ctx);
-    compute_batch(ctx, b, table_, history_width(),
-                  [](const HertzPair& c, const ContactKinematics& k, double* h, double dt) {
+    compute_batch(ctx, b, table_,
+                  [](const HertzPair& c, const ContactKinematics& k, const ContactHistory& h, double dt) {
                     return force(c, k, h, dt);
                   });
   }

@@ -41,7 +41,7 @@ inline LinearPair make_pair(const PairBase& base, double k_n, double k_t) {
 // mu_s |F_cn|; beyond, Coulomb mu_s |F_cn| and the spring is held at the
 // length that carries exactly that force.
 inline Vec3 tangential_force(const LinearPair& c, const ContactKinematics& k, double f_cn,
-                             double* history, double dt) {
+                             const ContactHistory& history, double dt) {
   const double coulomb = c.base.friction * f_cn;
   const CappedDisplacement t = cap_length(advance_tangential_displacement(history, k.normal, k.slip, dt),
                                           coulomb / c.tangential_stiffness);
@@ -51,7 +51,7 @@ inline Vec3 tangential_force(const LinearPair& c, const ContactKinematics& k, do
 }
 
 // Force on i of one contact; the normal force is not clamped to be repulsive.
-inline ContactForce force(const LinearPair& c, const ContactKinematics& k, double* history,
+inline ContactForce force(const LinearPair& c, const ContactKinematics& k, const ContactHistory& history,
                           double dt) {
   const double f_cn = c.normal_stiffness * k.overlap;
   const double f_n = f_cn + c.normal_damping * k.approach;  // > 0 pushes i away from j

@@ -47,8 +47,8 @@ class LinearSpringDashpot final : public ContactModel {
 
   void compute(const ContactContext& ctx, const ContactBatch& b) override {
     refresh(ctx);
-    compute_batch(ctx, b, table_, history_width(),
-                  [](const LinearPair& c, const ContactKinematics& k, double* h, double dt) {
+    compute_batch(ctx, b, table_,
+                  [](const LinearPair& c, const ContactKinematics& k, const ContactHistory& h, double dt) {
                     return force(c, k, h, dt);
                   });
   }
