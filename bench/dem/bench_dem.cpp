@@ -8,11 +8,10 @@
 #include <string>
 #include <vector>
 
-#include <omp.h>
-
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/simulation.hpp"
+#include "sim/thread_binding.hpp"
 
 using namespace ovoid;
 
@@ -24,7 +23,7 @@ int main(int argc, char** argv) {
   const int steps = argc > 2 ? std::stoi(argv[2]) : 2000;
   const int repeats = argc > 3 ? std::stoi(argv[3]) : 5;
   const int threads = argc > 4 ? std::stoi(argv[4]) : 1;
-  omp_set_num_threads(threads);
+  std::printf("%s\n", set_threads(threads).summary.c_str());
   try {
     PluginRegistry registry(PluginRegistry::search_path({}));
     const RawRunFile file = read_run_file(argv[1], {});

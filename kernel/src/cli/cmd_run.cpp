@@ -8,7 +8,6 @@
 #include <csignal>
 
 #include <boost/filesystem.hpp>
-#include <omp.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/simulation.hpp"
+#include "sim/thread_binding.hpp"
 #include "sim/summary.hpp"
 
 namespace fs = boost::filesystem;
@@ -153,7 +153,7 @@ int cmd_run(const Args& args) {
   if (help) return 0;
   if (c.file.empty()) { std::cerr << "ovoid run: give the run file\n"; return 2; }
   if (threads < 1) { std::cerr << "ovoid run: --threads must be at least 1\n"; return 2; }
-  omp_set_num_threads(threads);
+  const ThreadBinding binding = set_threads(threads);
   PluginRegistry registry(PluginRegistry::search_path(c.plugin_paths));
   std::unique_ptr<Simulation> sim;
   RunOptions options;
@@ -188,6 +188,7 @@ int cmd_run(const Args& args) {
     return 2;
   }
   for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&](double f) {

@@ -3,11 +3,11 @@
 #include <iostream>
 
 #include <boost/filesystem.hpp>
-#include <omp.h>
 
 #include "cli/options.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
+#include "sim/thread_binding.hpp"
 #include "study/study.hpp"
 
 namespace fs = boost::filesystem;
@@ -53,7 +53,7 @@ int cmd_study(const Args& args) {
   if (help) return 0;
   if (file_path.empty()) { std::cerr << "ovoid study: give the run file\n"; return 2; }
   if (o.threads < 1) { std::cerr << "ovoid study: --threads must be at least 1\n"; return 2; }
-  omp_set_num_threads(o.threads);
+  set_threads(o.threads);
   PluginRegistry registry(PluginRegistry::search_path(plugin_paths));
   RawRunFile file;
   study::StudyPlan plan;

@@ -1,0 +1,71 @@
+#include "sim/thread_binding.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <cstdlib>
+#include <vector>
+
+#include <omp.h>
+
+namespace ovoid {
+
+namespace {
+const char* user_placement() {
+  for (const char* name : {"OMP_PROC_BIND", "OMP_PLACES", "GOMP_CPU_AFFINITY"})
+    if (std::getenv(name)) return name;
+  return nullptr;
+}
+
+// The process's CPUs as they were at the first call: once bound, the calling
+// thread's own mask is a single CPU.
+const std::vector<int>& allowed_cpus() {
+  static const std::vector<int> cpus = [] {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    std::vector<int> found;
+    if (sched_getaffinity(0, sizeof set, &set) != 0) return found;
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &set)) found.push_back(c);
+    return found;
+  }();
+  return cpus;
+}
+}  // namespace
+
+ThreadBinding set_threads(int threads) {
+  ThreadBinding b;
+  b.threads = threads;
+  omp_set_num_threads(threads);
+  if (threads < 2) {
+    b.summary = "1 thread";
+    return b;
+  }
+  if (const char* name = user_placement()) {
+    b.summary = std::to_string(threads) + " threads placed by " + name;
+    return b;
+  }
+  const std::vector<int>& cpus = allowed_cpus();
+  if (cpus.size() < static_cast<std::size_t>(threads)) {
+    b.summary = std::to_string(threads) + " threads on " + std::to_string(cpus.size()) +
+                " CPUs: not bound (fewer CPUs than threads)";
+    return b;
+  }
+  int failed = 0;
+  // libgomp keeps this team's threads for the later regions of the same size.
+  #pragma omp parallel num_threads(threads) reduction(+ : failed)
+  {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpus[static_cast<std::size_t>(omp_get_thread_num())], &one);
+    failed += pthread_setaffinity_np(pthread_self(), sizeof one, &one) != 0;
+  }
+  b.bound = failed == 0;
+  std::string list;
+  for (int t = 0; t < threads; ++t) list += (t ? "," : "") + std::to_string(cpus[static_cast<std::size_t>(t)]);
+  b.summary = std::to_string(threads) + " threads" +
+              (b.bound ? " bound to CPUs " + list : ": binding to CPUs " + list + " failed; left free");
+  return b;
+}
+
+}  // namespace ovoid

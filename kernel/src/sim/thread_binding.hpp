@@ -1,0 +1,24 @@
+// The kernel's OpenMP threads, each kept on one CPU. A thread sweeps the same
+// range of particles every step (ThreadRanges), so its particles stay in its
+// core's cache, unless the scheduler moves it to the other core; on the
+// two-core reference machine unbound threads were moved often enough to cost
+// ~20 % of a sphere bed's two-thread speed (docs/performance.md).
+#pragma once
+#include <string>
+
+namespace ovoid {
+
+struct ThreadBinding {
+  int threads = 1;       // OpenMP threads from now on
+  bool bound = false;    // each pinned to one CPU of the process's set
+  std::string summary;   // what was done and why, for the run's log
+};
+
+// omp_set_num_threads(threads), then pins thread t to the t-th CPU the
+// process may run on (sched_getaffinity: taskset and cgroup limits are
+// kept). Leaves the threads free when the user chose a placement
+// (OMP_PROC_BIND, OMP_PLACES or GOMP_CPU_AFFINITY set), with one thread, or
+// when there are fewer CPUs than threads.
+ThreadBinding set_threads(int threads);
+
+}  // namespace ovoid
