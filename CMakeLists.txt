@@ -72,6 +72,11 @@ if(OVOID_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The unit and integration tests alone (scripts/sanitize.sh builds just these).
+if(OVOID_TESTS)
+  ovoid_tests_target(ovoid_unit_integration_tests unit integration)
+endif()
+
 # Benchmarks: executables that print figures (never timed tests).
 file(GLOB OVOID_BENCH_DIRS "${PROJECT_SOURCE_DIR}/bench/*/CMakeLists.txt")
 foreach(listfile IN LISTS OVOID_BENCH_DIRS)

@@ -22,4 +22,23 @@ function(ovoid_add_test name)
   if(ARG_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
   endif()
+  foreach(label IN LISTS ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY OVOID_TESTS_LABELLED_${label} ${name})
+  endforeach()
+endfunction()
+
+# ovoid_tests_target(TARGET label...): a target that builds the test
+# executables with any of these labels (and, through them, the plugins and
+# the CLI they use), so a build for those tests alone skips the rest.
+function(ovoid_tests_target target)
+  set(tests "")
+  foreach(label IN LISTS ARGN)
+    get_property(named GLOBAL PROPERTY OVOID_TESTS_LABELLED_${label})
+    list(APPEND tests ${named})
+  endforeach()
+  list(REMOVE_DUPLICATES tests)
+  add_custom_target(${target})
+  if(tests)
+    add_dependencies(${target} ${tests})
+  endif()
 endfunction()
