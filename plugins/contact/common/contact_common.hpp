@@ -141,8 +141,8 @@ struct ContactForce {
 // flatten: the law is inlined whatever its size (a call would keep the loop
 // out of vector lanes).
 template <bool Wall, bool Shifted, bool Uniform, class Table, class Law>
-[[gnu::flatten]] void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table& table, const Law& law,
-                  std::size_t begin, std::size_t end) {
+[[gnu::flatten]] void contact_loop(const ContactContext& ctx, const ContactBatch& b, const Table& table,
+                                   const Law& law, std::size_t begin, std::size_t end) {
   const ParticleStore& p = *ctx.particles;
   const double dt = ctx.dt;
   const auto& only = Wall ? table.wall(0) : table.pair(0, 0);
