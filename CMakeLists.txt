@@ -70,10 +70,7 @@ endforeach()
 
 if(OVOID_TESTS)
   add_subdirectory(tests)
-endif()
-
-# The unit and integration tests alone (scripts/sanitize.sh builds just these).
-if(OVOID_TESTS)
+  # The unit and integration tests alone (scripts/sanitize.sh builds just these).
   ovoid_tests_target(ovoid_unit_integration_tests unit integration)
 endif()
 

@@ -33,7 +33,7 @@ bool user_placement() {
   return std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES") || std::getenv("GOMP_CPU_AFFINITY");
 }
 
-// The CPUs each thread of a 2-thread region may run on.
+// The CPUs each thread of a region of `threads` threads may run on.
 std::vector<cpu_set_t> masks_of_team(int threads) {
   std::vector<cpu_set_t> masks(static_cast<std::size_t>(threads));
   #pragma omp parallel num_threads(threads)

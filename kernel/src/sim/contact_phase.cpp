@@ -35,8 +35,7 @@ std::size_t ContactPhase::Batch::bytes() const {
          (candidate_owner.capacity() + touching.capacity()) * sizeof(std::uint32_t) + candidate_open.capacity();
 }
 
-ContactBatch ContactPhase::Batch::view(bool is_wall, bool shifted, int width) {
-  reserve(1, width);  // columns exist even for an empty batch
+ContactBatch ContactPhase::Batch::view(bool is_wall, bool shifted) {
   ContactBatch v;
   v.count = count; v.is_wall = is_wall;
   v.i = i.data(); v.j = j.data();
@@ -197,7 +196,7 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
 void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;
-  model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall, sink.shifted, width_));
+  model_->compute(ContactContext{&p, dt}, b.view(sink.is_wall, sink.shifted));
   // One pass: each contact's history home, its i side, then its j side
   // (directly, or through the spill when j is outside this range).
   const bool pairs = !sink.is_wall;

@@ -82,7 +82,7 @@ class ContactPhase {
       reserve(count + 1, width);
       put(count++, a, b, where, t, width, hist, shift_b);
     }
-    ContactBatch view(bool is_wall, bool shifted, int width);
+    ContactBatch view(bool is_wall, bool shifted);  // a flushed batch: count > 0
     std::size_t bytes() const;
 
    private:
@@ -154,7 +154,7 @@ class ContactPhase {
   std::vector<geometry::PreparedEllipsoid> prepared_;  // this step's shape matrices per particle
 };
 
-// Batch::put, for the sweeps in both files.
+// Helpers of the sweeps in both files.
 namespace contact_detail {
 inline double smallest_semi_axis(const ParticleType& t) { return std::min({t.a, t.b, t.c}); }
 inline geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shift) {
@@ -163,7 +163,8 @@ inline geometry::Ellipsoid body(const ParticleStore& p, std::size_t i, Vec3 shif
 }
 }  // namespace contact_detail
 
-// shift_b: j's periodic image shift, null when no axis is periodic.
+// Batch::put, for the sweeps in both files. shift_b: j's periodic image
+// shift, null when no axis is periodic.
 inline void ContactPhase::Batch::put(std::size_t c, std::uint32_t a, std::uint32_t b, std::uint32_t where,
                                      const Touch& t, int width, const double* hist, const Vec3* shift_b) {
   i[c] = a; j[c] = b; slot[c] = where;

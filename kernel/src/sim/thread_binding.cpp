@@ -64,7 +64,8 @@ ThreadBinding set_threads(int threads) {
   std::string list;
   for (int t = 0; t < threads; ++t) list += (t ? "," : "") + std::to_string(cpus[static_cast<std::size_t>(t)]);
   b.summary = std::to_string(threads) + " threads" +
-              (b.bound ? " bound to CPUs " + list : ": binding to CPUs " + list + " failed; left free");
+              (b.bound ? " bound to CPUs " + list
+                       : ": binding to CPUs " + list + " failed for " + std::to_string(failed) + " of them");
   return b;
 }
 
