@@ -53,6 +53,11 @@ inline Vec3 separation(const Vec3* x, std::uint32_t a, std::uint32_t j, const Ve
   return d;
 }
 
+inline Vec3 load_vec3(const Vec3* v) { return {v->x, v->y, v->z}; }
+// std::max by value: its references take the operands' addresses, which keeps
+// an omp simd loop out of the vector lanes.
+inline double larger(double a, double b) { return a < b ? b : a; }
+
 // A candidate the first pass left out: a pair that was touching forgets its
 // history. Rare, so this branch is predicted.
 inline void forget_if_parted(NeighbourList& nl, std::size_t k, bool touches, int width) {
@@ -184,6 +189,71 @@ void ContactPhase::pair_range(ParticleStore& p, NeighbourList& nl, std::size_t b
   stats.max_overlap = max_overlap;
 }
 
+// The geometry of a block's touching sphere pairs, written straight into the
+// chunk's columns at b.count on, in vector lanes (each contact its own
+// entry: gathers of the two centres, contiguous stores). The caller has
+// reserved the room.
+template <bool Shifted, bool OneType>
+void ContactPhase::settle_sphere_contacts(const ParticleStore& p, const NeighbourList& nl, std::uint32_t k0,
+                                          std::size_t touched, const Vec3* shift, Batch& b, double& max_ratio,
+                                          double& max_overlap) const {
+  const std::size_t types = p.types.size(), at = b.count;
+  const Vec3* x = p.position.data();
+  const std::uint32_t* type = p.type.data();
+  const double* radius = sphere_radius_.data();
+  const double* inverse_smallest = inverse_smallest_.data();
+  const auto type_of = [type](std::uint32_t particle) { return OneType ? 0u : type[particle]; };
+  const std::uint32_t* picked = b.touching.data();
+  const std::uint32_t* owner = b.candidate_owner.data();
+  const double* overlap = b.candidate_overlap.data();
+  const std::uint32_t* partner = nl.partner.data() + k0;
+  std::uint32_t *bi = b.i.data() + at, *bj = b.j.data() + at, *slot = b.slot.data() + at;
+  const Vec3Arrays<double> normal = b.vec3(Batch::kNormal), point = b.vec3(Batch::kPoint);
+  double* out_overlap = b.column(Batch::kOverlap) + at;
+  double* r_star = b.column(Batch::kRStar) + at;
+  #pragma GCC ivdep
+  for (std::size_t c = 0; c < touched; ++c) {
+    const std::uint32_t q = picked[c], a = owner[q], j = partner[q];
+    const std::uint32_t ta = type_of(a), tj = type_of(j);
+    const Vec3 d = separation<Shifted>(x, a, j, shift, q);
+    const double delta = overlap[q];
+    const double dist = radius[ta] + radius[tj] - delta;
+    // coincident centres take +z, as geometry::sphere_sphere does
+    const double inverse = 1 / larger(dist, std::numeric_limits<double>::min());
+    const bool apart = dist > 0;
+    const Vec3 n{apart ? inverse * d.x : 0.0, apart ? inverse * d.y : 0.0, apart ? inverse * d.z : 1.0};
+    const double reach = radius[ta] - 0.5 * delta;
+    bi[c] = a; bj[c] = j; slot[c] = k0 + q;
+    normal.set(at + c, n);
+    point.set(at + c, Vec3{x[a].x + reach * n.x, x[a].y + reach * n.y, x[a].z + reach * n.z});
+    out_overlap[c] = delta;
+    r_star[c] = sphere_r_star_[ta * types + tj];
+  }
+  double ratio = max_ratio, deepest = max_overlap;
+  #pragma omp simd reduction(max : ratio, deepest)
+  for (std::size_t c = 0; c < touched; ++c) {
+    const double scale =
+        OneType ? inverse_smallest[0] : larger(inverse_smallest[type[bi[c]]], inverse_smallest[type[bj[c]]]);
+    ratio = larger(ratio, out_overlap[c] * scale);
+    deepest = larger(deepest, out_overlap[c]);
+  }
+  max_ratio = ratio;
+  max_overlap = deepest;
+  // Each history element and shift component over the block: gathers again.
+  const auto width = static_cast<std::size_t>(width_);
+  const double* history = nl.history.data() + static_cast<std::size_t>(k0) * width;
+  for (std::size_t w = 0; w < width; ++w) {
+    double* column = b.column(Batch::kHistory + static_cast<int>(w)) + at;
+    #pragma omp simd
+    for (std::size_t c = 0; c < touched; ++c) column[c] = history[picked[c] * width + w];
+  }
+  if constexpr (Shifted) {
+    const Vec3Arrays<double> to = b.vec3(Batch::kShift);
+    #pragma omp simd
+    for (std::size_t c = 0; c < touched; ++c) to.set(at + c, load_vec3(shift + picked[c]));
+  }
+}
+
 // A scene of spheres only: the first pass computes the overlaps; the touching
 // candidates are picked by index (branch-free) and only they go to the chunk.
 // OneType: all spheres alike, so no per-particle type lookups.
@@ -192,7 +262,6 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
                                      Sink& sink, ContactStats& stats, double dt) {
   Batch& b = sink.batch;
   double max_ratio = stats.max_overlap_ratio, max_overlap = stats.max_overlap;  // in registers
-  const std::size_t types = p.types.size();
   const Vec3* x = p.position.data();
   const std::uint32_t* type = p.type.data();
   const double* radius = sphere_radius_.data();
@@ -220,24 +289,7 @@ void ContactPhase::sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::s
       b.touching[touched] = static_cast<std::uint32_t>(q);
       touched += touches;
     }
-    const double* history = nl.history.data() + static_cast<std::size_t>(k0) * width_;
-    for (std::size_t c = 0; c < touched; ++c) {
-      const std::uint32_t q = b.touching[c], a = owner[q], j = partner[q], k = k0 + q;
-      const std::uint32_t ta = type_of(a), tj = type_of(j);
-      Vec3 d = x[j] - x[a];
-      if constexpr (Shifted) d += shift[q];
-      Touch t;
-      t.overlap = overlap[q];
-      const double dist = radius[ta] + radius[tj] - t.overlap;
-      // coincident centres take +z, as geometry::sphere_sphere does
-      t.normal = dist > 0 ? (1 / std::max(dist, std::numeric_limits<double>::min())) * d : Vec3{0, 0, 1};
-      t.point = x[a] + (radius[ta] - 0.5 * t.overlap) * t.normal;
-      t.r_star = sphere_r_star_[ta * types + tj];
-      b.put(b.count + c, a, j, k, t, width_, history + static_cast<std::size_t>(q) * width_,
-            Shifted ? shift + q : nullptr);
-      max_ratio = std::max(max_ratio, t.overlap * std::max(inverse_smallest_[ta], inverse_smallest_[tj]));
-      max_overlap = std::max(max_overlap, t.overlap);
-    }
+    settle_sphere_contacts<Shifted, OneType>(p, nl, k0, touched, shift, b, max_ratio, max_overlap);
     b.count += touched;
     i = last;
   }

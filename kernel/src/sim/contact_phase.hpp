@@ -132,6 +132,9 @@ class ContactPhase {
   template <bool Shifted, bool OneType>
   void sphere_pair_range(ParticleStore& p, NeighbourList& nl, std::size_t begin, std::size_t end, Sink& sink,
                          ContactStats& stats, double dt);
+  template <bool Shifted, bool OneType>
+  void settle_sphere_contacts(const ParticleStore& p, const NeighbourList& nl, std::uint32_t k0, std::size_t touched,
+                              const Vec3* shift, Batch& b, double& max_ratio, double& max_overlap) const;
   std::size_t candidate_block(const NeighbourList& nl, std::size_t i, std::size_t end, Batch& b) const;
   bool tabulate_types(const ParticleStore& p);
   void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
