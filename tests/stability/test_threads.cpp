@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "stability_support.hpp"
@@ -62,6 +63,8 @@ TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
   omp_set_num_threads(2);
   two->advance();
   omp_set_num_threads(1);
+  one->compute_monitors();  // counts each particle's contacts
+  two->compute_monitors();
   const ParticleStore& a = one->particles;
   const ParticleStore& b = two->particles;
   ASSERT_EQ(a.size(), b.size());
@@ -73,6 +76,9 @@ TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
   ASSERT_GT(one->contact_stats.pair_contacts, 300u);
   EXPECT_EQ(one->contact_stats.pair_contacts, two->contact_stats.pair_contacts);
   EXPECT_EQ(one->contact_stats.wall_contacts, two->contact_stats.wall_contacts);
+  // Each pair contact counts at both particles, each wall contact at one.
+  const std::uint64_t counted = std::accumulate(a.contacts.begin(), a.contacts.end(), std::uint64_t{0});
+  EXPECT_EQ(counted, 2 * one->contact_stats.pair_contacts + one->contact_stats.wall_contacts);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.contacts[i], b.contacts[i]) << i;
     EXPECT_LE(norm(a.contact_force[i] - b.contact_force[i]), 1e-12 * largest_force) << i;

@@ -59,7 +59,9 @@ class ParticleStore {
   std::vector<Vec3> force;             // total non-gravity force of this step, N
   std::vector<Vec3> torque;            // world frame, N m
   std::vector<Vec3> contact_force;     // contact part of force (for output), N
-  std::vector<std::uint32_t> contacts; // contacts of this particle this step
+  // Pair and wall contacts of this particle at the last step, as writers see
+  // it: the kernel counts them for frames and monitors, not every step.
+  std::vector<std::uint32_t> contacts;
   // Gas coupling: allocated only when the scene has a fluid (has_fluid()).
   std::vector<Vec3> fluid_force;        // drag + pressure gradient, N
   std::vector<double> drag_coefficient; // K in F_drag = K (u - v), kg/s
@@ -76,7 +78,7 @@ class ParticleStore {
                   Vec3 omega = {});
   void enable_fluid();  // allocates the coupling arrays
   void reserve(std::size_t n);
-  void clear_forces();  // force, torque, contact_force, contacts := 0
+  void clear_forces();  // force, torque, contact_force := 0
   void clear_forces(std::size_t begin, std::size_t end);  // the same for particles [begin, end)
 
   // Renumbers the particles: local index k then holds the particle that was

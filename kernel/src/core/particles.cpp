@@ -74,7 +74,6 @@ void ParticleStore::clear_forces(std::size_t begin, std::size_t end) {
   std::fill(force.begin() + from, force.begin() + to, Vec3{});
   std::fill(torque.begin() + from, torque.begin() + to, Vec3{});
   std::fill(contact_force.begin() + from, contact_force.begin() + to, Vec3{});
-  std::fill(contacts.begin() + from, contacts.begin() + to, 0u);
 }
 
 void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {

@@ -212,18 +212,15 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
     const Vec3 f = force[c];
     p.contact_force[i] += f;
     p.torque[i] += torque_i[c];
-    ++p.contacts[i];
     if (!pairs) continue;
     const std::uint32_t j = b.j[c];
     if (!spill || (j >= sink.begin && j < sink.end)) {
       p.contact_force[j] -= f;
       p.torque[j] += torque_j[c];
-      ++p.contacts[j];
     } else {
       Spill::Entry& entry = spill->at(j);
       entry.force -= f;
       entry.torque += torque_j[c];
-      ++entry.contacts;
     }
   }
   sink.contacts += b.count;
@@ -243,10 +240,22 @@ void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t e
       const Spill::Entry& e = s.entry[k];
       p.contact_force[j] += e.force;
       p.torque[j] += e.torque;
-      p.contacts[j] += e.contacts;
       s.slot[j] = Spill::kNone;
     }
   }
+}
+
+void ContactPhase::count_contacts(ParticleStore& p, const NeighbourList& nl) const {
+  const std::size_t n = p.size();
+  std::fill(p.contacts.begin(), p.contacts.end(), 0u);
+  if (nl.first.size() == n + 1 && nl.active.size() == nl.partner.size())
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k)
+        if (nl.active[k]) { ++p.contacts[i]; ++p.contacts[nl.partner[k]]; }
+  if (wall_list_.first.size() == n + 1)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = wall_list_.first[i]; k < wall_list_.first[i + 1]; ++k)
+        p.contacts[i] += wall_list_.active[k];
 }
 
 std::size_t ContactPhase::Spill::bytes() const {

@@ -40,6 +40,10 @@ class ContactPhase {
   // The step's contacts, each thread over its ranges of particles.
   void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
            ContactStats& stats);
+  // ParticleStore::contacts from the pairs and walls that touched at the last
+  // step: for frames and monitors only, so the step's flush does not keep
+  // two counts per contact that no phase reads.
+  void count_contacts(ParticleStore& p, const NeighbourList& nl) const;
   std::size_t bytes() const;
   // Follows a renumbering of the particles (NeighbourList::renumbered).
   void renumber_particles(const std::vector<std::uint32_t>& order);
@@ -96,7 +100,6 @@ class ContactPhase {
     static constexpr std::uint32_t kNone = UINT32_MAX;
     struct Entry {
       Vec3 force, torque;
-      std::uint32_t contacts = 0;
     };
     std::vector<std::uint32_t> slot;  // per particle: its entry, or kNone
     std::vector<std::uint32_t> held;  // the particles with an entry, in first-touch order

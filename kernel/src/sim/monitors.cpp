@@ -71,6 +71,7 @@ void Simulation::compute_monitors() {
     v2 += norm2(particles.velocity[i]);
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, particles.size()));
+  if (contact) contact_phase_.count_contacts(particles, neighbours);
   monitors = Figures();  // a monitor that no longer applies must not linger
   monitors.set("particles", static_cast<double>(particles.size()), "-");
   monitors.set("kinetic_energy", ke, "J");
