@@ -58,6 +58,7 @@ std::size_t ContactPhase::bytes() const {
   std::size_t batches = 0;
   for (const Batch& b : batch_) batches += b.bytes();
   for (const Spill& s : spill_) batches += s.bytes();
+  for (const auto& h : halo_) batches += h.capacity() * sizeof(std::uint32_t);
   return wall_list_.bytes() +
          travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid) +
          batches;
@@ -89,6 +90,41 @@ ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t n) {
   return &spill;
 }
 
+void ContactPhase::update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n) {
+  std::vector<std::size_t> cut;
+  for (int r = 0; r < ranges.count(); ++r) cut.push_back(ranges.end(r));
+  if (nl.builds == halo_build_ && cut == halo_cut_) return;
+  halo_build_ = nl.builds;
+  halo_cut_ = std::move(cut);
+  halo_.assign(static_cast<std::size_t>(ranges.count()), {});
+  std::vector<std::uint8_t> seen(n, 0);
+  for (int r = 0; r < ranges.count() && nl.first.size() == n + 1; ++r) {
+    auto& halo = halo_[static_cast<std::size_t>(r)];
+    const std::size_t begin = ranges.begin(r), end = ranges.end(r);
+    for (std::size_t k = nl.first[begin]; k < nl.first[end]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      if ((j >= begin && j < end) || seen[j]) continue;
+      seen[j] = 1;
+      halo.push_back(j);
+    }
+    for (const std::uint32_t j : halo) seen[j] = 0;
+  }
+}
+
+// A hint only: the results do not depend on it.
+void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const {
+  const std::size_t n = p.size();
+  for (const std::uint32_t j : halo_[static_cast<std::size_t>(range)]) {
+    if (j >= n) continue;
+    __builtin_prefetch(&p.position[j]);
+    __builtin_prefetch(&p.velocity[j]);
+    __builtin_prefetch(&p.angular_velocity[j]);
+    if (!ellipsoids) continue;
+    const char* shape = reinterpret_cast<const char*>(&prepared_[j]);
+    for (std::size_t at = 0; at < sizeof(geometry::PreparedEllipsoid); at += 64) __builtin_prefetch(shape + at);
+  }
+}
+
 void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
                        ContactStats& stats) {
   stats.max_overlap_ratio = 0;
@@ -103,6 +139,7 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
   const auto slots = static_cast<std::size_t>(count);
   if (batch_.size() < slots) batch_.resize(slots);
   if (count > 1 && spill_.size() < slots) spill_.resize(slots);
+  if (count > 1) update_halos(nl, ranges, n);
   std::vector<ContactStats> part(slots);
   std::vector<std::uint64_t> pair_contacts(slots, 0), wall_contacts(slots, 0);
   // Each range is swept chunk by chunk, pairs then walls; its particles' i
@@ -111,6 +148,7 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
   const auto prepare = [&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); };
   const auto sweep = [&](int r, std::size_t begin, std::size_t end) {
     const auto k = static_cast<std::size_t>(r);
+    if (count > 1) prefetch_halo(p, r, ellipsoids);
     ContactStats local;  // on this thread's stack: part[] share cache lines
     Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, !nl.shift.empty(),
                begin, end};

@@ -145,12 +145,22 @@ class ContactPhase {
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void flush(ParticleStore& p, Sink& sink, double dt);
+  void update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n);
+  void prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const;
   void add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
   std::vector<Batch> batch_;  // one per range of particles (thread)
   std::vector<Spill> spill_;  // one per range, with more than one range
+  // Per range, with more than one: the particles outside it that its pairs
+  // reach (its halo), for the list build and cut below. Another core wrote
+  // their state in this step; the sweep asks for all of it first, so that
+  // the transfers between the cores overlap instead of stalling the sweep
+  // one by one.
+  std::vector<std::vector<std::uint32_t>> halo_;
+  std::vector<std::size_t> halo_cut_;
+  std::uint64_t halo_build_ = UINT64_MAX;
   WallCandidates wall_list_;  // walls each particle may touch, with their history
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
   std::vector<double> sphere_r_star_;     // per type pair of a spheres-only scene: r_i r_j / (r_i + r_j), m
