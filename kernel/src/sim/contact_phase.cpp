@@ -90,12 +90,16 @@ ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t n) {
   return &spill;
 }
 
+// Every step, so the check allocates nothing; the lists change only with a
+// list build or a new cut.
 void ContactPhase::update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n) {
-  std::vector<std::size_t> cut;
-  for (int r = 0; r < ranges.count(); ++r) cut.push_back(ranges.end(r));
-  if (nl.builds == halo_build_ && cut == halo_cut_) return;
+  const auto count = static_cast<std::size_t>(ranges.count());
+  bool same = nl.builds == halo_build_ && halo_cut_.size() == count;
+  for (std::size_t r = 0; same && r < count; ++r) same = halo_cut_[r] == ranges.end(static_cast<int>(r));
+  if (same) return;
   halo_build_ = nl.builds;
-  halo_cut_ = std::move(cut);
+  halo_cut_.clear();
+  for (std::size_t r = 0; r < count; ++r) halo_cut_.push_back(ranges.end(static_cast<int>(r)));
   halo_.assign(static_cast<std::size_t>(ranges.count()), {});
   std::vector<std::uint8_t> seen(n, 0);
   for (int r = 0; r < ranges.count() && nl.first.size() == n + 1; ++r) {
