@@ -32,8 +32,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     // settle: the run's own criterion
     while (sim->time < sim->end_time) {
-      sim->advance();
-      if (sim->step % 200 != 0) continue;
+      sim->advance(200);
       sim->compute_monitors();
       if (sim->monitors.find("rms_speed")->value < sim->settle_speed) break;
     }
@@ -48,7 +47,7 @@ int main(int argc, char** argv) {
     const std::uint64_t builds_before = sim->neighbours.builds;
     for (int r = 0; r < repeats; ++r) {
       const auto s0 = std::chrono::steady_clock::now();
-      for (int k = 0; k < steps; ++k) sim->advance();
+      sim->advance(static_cast<std::uint64_t>(steps));  // as a run steps between frames
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
       rates.push_back(static_cast<double>(sim->particles.size()) * steps / wall);
     }

@@ -209,24 +209,52 @@ void Simulation::after_list_build() {
   balance_ranges();
 }
 
-void Simulation::advance() {
-  const double h = 0.5 * dt;
-  if (!ranges_.fits(particles.size(), omp_get_max_threads())) balance_ranges();
-  // The first half kick, the drift and clearing the forces for this step's
-  // contacts, in one pass over each thread's particles.
-  // The neighbour list's moved check runs in it too (one parallel region
-  // fewer per step).
-  std::atomic<bool> finite{true}, moved{false};
+void Simulation::advance() { advance(1); }
+
+void Simulation::advance(std::uint64_t steps) {
+  for (std::uint64_t k = 0; k < steps; ++k) step_once();
+  complete_step();
+}
+
+void Simulation::complete_step() {
+  if (!kick_deferred_) return;
+  kick_deferred_ = false;
+  std::atomic<bool> finite{true};
   const std::size_t owned = particles.owned();
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      // In blocks that stay in the core's first-level cache from the kick
+      const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
+      Integrator::kick(particles, b, e, 0.5 * dt, gravity);
+      if (!kicked_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
+    });
+  });
+  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);
+}
+
+void Simulation::step_once() {
+  const double h = 0.5 * dt;
+  if (!ranges_.fits(particles.size(), omp_get_max_threads())) balance_ranges();
+  // The last step's deferred half kick, this step's first half kick, the
+  // drift and clearing the forces for this step's contacts, in one pass over
+  // each thread's particles. The neighbour list's moved check runs in it too
+  // (one parallel region fewer per step).
+  std::atomic<bool> finite{true}, moved{false};
+  const std::size_t owned = particles.owned();
+  const bool deferred = kick_deferred_;
+  kick_deferred_ = false;
+  timed(ph_integrate_, [&] {
+    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+      // In blocks that stay in the core's first-level cache from the kicks
       // to the screen.
       constexpr std::size_t block = 128;
       bool range_finite = true, range_moved = false;
       for (std::size_t first = begin; first < end; first += block) {
         const std::size_t last = std::min(first + block, end);
         const std::size_t b = std::min(first, owned), e = std::min(last, owned);
+        if (deferred) {
+          Integrator::kick(particles, b, e, h, gravity);
+          range_finite = kicked_finite(particles, b, e) && range_finite;
+        }
         Integrator::kick(particles, b, e, h, gravity);
         Integrator::drift(particles, b, e, dt);
         particles.clear_forces(first, last);
@@ -256,14 +284,9 @@ void Simulation::advance() {
     if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
     timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
   }
-  timed(ph_integrate_, [&] {
-    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
-      Integrator::kick(particles, b, e, h, gravity);
-      if (!kicked_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
-    });
-  });
-  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);
+  // This step's last half kick waits for the next step's first pass, or for
+  // complete_step().
+  kick_deferred_ = true;
   check_overlap(*this);
 }
 
@@ -321,8 +344,10 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
       return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
     };
     const std::uint64_t total = max_steps > 0 ? max_steps : static_cast<std::uint64_t>(std::ceil(end_time / dt));
+    // Every reader of the state between steps (frames, means, the settle
+    // check) goes through compute_monitors(), which completes the step.
     while (!done()) {
-      advance();
+      step_once();
       const bool stopping = stop_requested && stop_requested();
       if (stopping) status = "interrupted";  // the final frame below is this step's
       if (!writers.empty() && !stopping) {
@@ -345,6 +370,11 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     }
   } catch (const std::exception& e) {
     wall_seconds = seconds_since(t0);
+    try {
+      complete_step();  // as a step that failed after its last kick left it
+    } catch (const std::exception&) {
+      // non-finite already: the run's own error is the one to report
+    }
     finish_writers(e.what(), true);
     throw;
   }

@@ -140,8 +140,12 @@ class Simulation : public StateSource {
   void compute_monitors();
   void insert_due();
   std::size_t memory_bytes() const;
-  // One step (public for tests and the study command).
+  // One step, or `steps` steps (public for tests, the study and the bench
+  // commands); the state is whole after the last. Between steps, a step's
+  // last half kick runs in the next step's first pass: one pass over the
+  // particles fewer per step, with the same arithmetic bit for bit.
   void advance();
+  void advance(std::uint64_t steps);
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;
@@ -151,6 +155,8 @@ class Simulation : public StateSource {
   void timed(std::size_t phase, const std::function<void()>& work);
   void balance_ranges();
   void after_list_build();
+  void step_once();      // leaves its last half kick deferred
+  void complete_step();  // runs a deferred last half kick
   Frame frame(bool final) const;
   void write_frame(bool final);
   void resume_writers();
@@ -167,6 +173,9 @@ class Simulation : public StateSource {
               ph_fluid_forces_ = 0, ph_output_ = 0;
   bool has_fluid_phase_ = false;
   bool restored_ = false;
+  // The last step's last half kick is still to run (step_once): velocities
+  // are half a step behind. complete_step() before anything reads them.
+  bool kick_deferred_ = false;
   // Particles were inserted since the last couple phase: their porosity
   // appeared without displacing gas (FluidSolver::reset_porosity_history).
   bool porosity_history_stale_ = false;
