@@ -6,6 +6,7 @@
 // the writers' own states (format 4 on; an older checkpoint has none, and its
 // writers start empty).
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/binary_io.hpp"
 #include "sim/simulation.hpp"
@@ -133,6 +134,9 @@ void Simulation::load_writers(std::istream& in) {
 }
 
 void Simulation::save(std::ostream& out) const {
+  // Frames come after compute_monitors(), which completes the step: a
+  // checkpoint half a kick behind would restart wrong without a sign.
+  if (kick_deferred_) throw std::logic_error("Simulation::save with the last half kick deferred");
   out.write(kMagic, sizeof kMagic);
   io::put(out, kFormat);
   put_types(out, particles);
