@@ -1,7 +1,7 @@
 // One and two threads give the same contact forces: the contact phase cuts
 // the particles into thread ranges, and each thread adds the j sides beyond
 // its range through a spill. Reference: the one-thread step from the same
-// state (restored from one checkpoint); per particle the contact count must
+// state (restored from one checkpoint), three steps on; per particle the contact count must
 // be equal and force and torque equal to round-off (1e-12 of the largest), in
 // a poured bed of ellipsoids and spheres with a periodic axis and walls.
 #include <gtest/gtest.h>
@@ -59,9 +59,11 @@ TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
   one->save(state);
   auto two = stability::build_scene(kBed);
   two->restore(state);
-  one->advance();
+  // Three steps: the spills' sums must start from zero at every step, not
+  // only after a restore.
+  one->advance(3);
   omp_set_num_threads(2);
-  two->advance();
+  two->advance(3);
   omp_set_num_threads(1);
   one->compute_monitors();  // counts each particle's contacts
   two->compute_monitors();

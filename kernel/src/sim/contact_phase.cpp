@@ -58,7 +58,6 @@ std::size_t ContactPhase::bytes() const {
   std::size_t batches = 0;
   for (const Batch& b : batch_) batches += b.bytes();
   for (const Spill& s : spill_) batches += s.bytes();
-  for (const auto& h : halo_) batches += h.capacity() * sizeof(std::uint32_t);
   return wall_list_.bytes() +
          travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid) +
          batches;
@@ -81,17 +80,16 @@ bool ContactPhase::tabulate_types(const ParticleStore& p) {
   return ellipsoids;
 }
 
-// This range's spill: the j sides of its pairs outside it. Empty after add_spills.
-ContactPhase::Spill* ContactPhase::spill_for(int range, std::size_t n) {
+// This range's spill, its sums cleared (by the thread that writes them).
+ContactPhase::Spill* ContactPhase::spill_for(int range) {
   Spill& spill = spill_[static_cast<std::size_t>(range)];
-  if (spill.slot.size() != n) spill.slot.assign(n, Spill::kNone);
-  spill.held.clear();
-  spill.entry.clear();
+  std::fill(spill.entry.begin(), spill.entry.end(), Spill::Entry{});
   return &spill;
 }
 
-// Every step, so the check allocates nothing; the lists change only with a
-// list build or a new cut.
+// Every step, so the check allocates nothing; the halos change only with a
+// list build or a new cut. Another core moved the halo's particles in this
+// step: the sweep prefetches their state first (prefetch_halo).
 void ContactPhase::update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n) {
   const auto count = static_cast<std::size_t>(ranges.count());
   bool same = nl.builds == halo_build_ && halo_cut_.size() == count;
@@ -100,25 +98,26 @@ void ContactPhase::update_halos(const NeighbourList& nl, const ThreadRanges& ran
   halo_build_ = nl.builds;
   halo_cut_.clear();
   for (std::size_t r = 0; r < count; ++r) halo_cut_.push_back(ranges.end(static_cast<int>(r)));
-  halo_.assign(static_cast<std::size_t>(ranges.count()), {});
-  std::vector<std::uint8_t> seen(n, 0);
-  for (int r = 0; r < ranges.count() && nl.first.size() == n + 1; ++r) {
-    auto& halo = halo_[static_cast<std::size_t>(r)];
+  for (int r = 0; r < ranges.count(); ++r) {
+    Spill& s = spill_[static_cast<std::size_t>(r)];
+    s.member.clear();
+    s.slot.assign(n, Spill::kNone);
     const std::size_t begin = ranges.begin(r), end = ranges.end(r);
-    for (std::size_t k = nl.first[begin]; k < nl.first[end]; ++k) {
+    const bool listed = nl.first.size() == n + 1;
+    for (std::size_t k = listed ? nl.first[begin] : 0, last = listed ? nl.first[end] : 0; k < last; ++k) {
       const std::uint32_t j = nl.partner[k];
-      if ((j >= begin && j < end) || seen[j]) continue;
-      seen[j] = 1;
-      halo.push_back(j);
+      if ((j >= begin && j < end) || s.slot[j] != Spill::kNone) continue;
+      s.slot[j] = static_cast<std::uint32_t>(s.member.size());
+      s.member.push_back(j);
     }
-    for (const std::uint32_t j : halo) seen[j] = 0;
+    s.entry.assign(s.member.size(), Spill::Entry{});
   }
 }
 
 // A hint only: the results do not depend on it.
 void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const {
   const std::size_t n = p.size();
-  for (const std::uint32_t j : halo_[static_cast<std::size_t>(range)]) {
+  for (const std::uint32_t j : spill_[static_cast<std::size_t>(range)].member) {
     if (j >= n) continue;
     __builtin_prefetch(&p.position[j]);
     __builtin_prefetch(&p.velocity[j]);
@@ -154,7 +153,7 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
     const auto k = static_cast<std::size_t>(r);
     if (count > 1) prefetch_halo(p, r, ellipsoids);
     ContactStats local;  // on this thread's stack: part[] share cache lines
-    Sink pairs{batch_[k], count > 1 ? spill_for(r, n) : nullptr, nl.history.data(), false, !nl.shift.empty(),
+    Sink pairs{batch_[k], count > 1 ? spill_for(r) : nullptr, nl.history.data(), false, !nl.shift.empty(),
                begin, end};
     pairs.batch.clear();
     this->pairs(p, nl, begin, end, pairs, local, dt, ellipsoids);
@@ -270,19 +269,17 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
 }
 
 // The ranges' j sides onto the particles [begin, end), in range order. Only
-// the particles a spill holds are visited: with the particles in Morton
-// order, few of a range's pairs reach outside it, and nothing else of the
-// other thread's spill needs to cross between the cores.
+// the members of the other ranges' halos are visited: with the particles in
+// Morton order, few of a range's pairs reach outside it, and nothing else of
+// the other thread's spill needs to cross between the cores.
 void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count) {
   for (int r = 0; r < count; ++r) {
-    Spill& s = spill_[static_cast<std::size_t>(r)];
-    for (std::size_t k = 0; k < s.held.size(); ++k) {
-      const std::uint32_t j = s.held[k];
+    const Spill& s = spill_[static_cast<std::size_t>(r)];
+    for (std::size_t k = 0; k < s.member.size(); ++k) {
+      const std::uint32_t j = s.member[k];
       if (j < begin || j >= end) continue;
-      const Spill::Entry& e = s.entry[k];
-      p.contact_force[j] += e.force;
-      p.torque[j] += e.torque;
-      s.slot[j] = Spill::kNone;
+      p.contact_force[j] += s.entry[k].force;
+      p.torque[j] += s.entry[k].torque;
     }
   }
 }
@@ -301,7 +298,7 @@ void ContactPhase::count_contacts(ParticleStore& p, const NeighbourList& nl) con
 }
 
 std::size_t ContactPhase::Spill::bytes() const {
-  return (slot.capacity() + held.capacity()) * sizeof(std::uint32_t) + entry.capacity() * sizeof(Entry);
+  return (slot.capacity() + member.capacity()) * sizeof(std::uint32_t) + entry.capacity() * sizeof(Entry);
 }
 
 }  // namespace ovoid

@@ -94,24 +94,21 @@ class ContactPhase {
   };
   // The j sides of one range's pair contacts that fall outside it, added to
   // the particles after the sweep in range order; j sides within the range
-  // go to the particles at once. Compact: an entry per particle it holds,
-  // found through `slot`. Unused with one range.
+  // go to the particles at once. One sum per member of the range's halo (the
+  // particles outside it that its pairs reach), listed at each list build or
+  // new cut. Between those, only the sweeping thread writes the sums and only
+  // the owners of the members read them: no per-step bookkeeping that the
+  // other core wrote last (each such line is a transfer between the cores,
+  // stalling the sweep). Unused with one range.
   struct alignas(64) Spill {
     static constexpr std::uint32_t kNone = UINT32_MAX;
     struct Entry {
       Vec3 force, torque;
     };
-    std::vector<std::uint32_t> slot;  // per particle: its entry, or kNone
-    std::vector<std::uint32_t> held;  // the particles with an entry, in first-touch order
-    std::vector<Entry> entry;         // entry[k] belongs to held[k]
-    Entry& at(std::uint32_t j) {
-      if (slot[j] == kNone) {
-        slot[j] = static_cast<std::uint32_t>(held.size());
-        held.push_back(j);
-        entry.emplace_back();
-      }
-      return entry[slot[j]];
-    }
+    std::vector<std::uint32_t> member;  // the halo, in the order its pairs first reach it
+    std::vector<std::uint32_t> slot;    // per particle: its index in member, or kNone
+    std::vector<Entry> entry;           // entry[k]: this step's sums on member[k]
+    Entry& at(std::uint32_t j) { return entry[slot[j]]; }
     std::size_t bytes() const;
   };
   // Where one thread's chunk goes when it is full.
@@ -141,7 +138,7 @@ class ContactPhase {
   std::size_t candidate_block(const NeighbourList& nl, std::size_t i, std::size_t end, Batch& b) const;
   bool tabulate_types(const ParticleStore& p);
   void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
-  Spill* spill_for(int range, std::size_t n);
+  Spill* spill_for(int range);
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void flush(ParticleStore& p, Sink& sink, double dt);
@@ -153,12 +150,7 @@ class ContactPhase {
   std::size_t nwalls_ = 0;
   std::vector<Batch> batch_;  // one per range of particles (thread)
   std::vector<Spill> spill_;  // one per range, with more than one range
-  // Per range, with more than one: the particles outside it that its pairs
-  // reach (its halo), for the list build and cut below. Another core wrote
-  // their state in this step; the sweep asks for all of it first, so that
-  // the transfers between the cores overlap instead of stalling the sweep
-  // one by one.
-  std::vector<std::vector<std::uint32_t>> halo_;
+  // The cut and list build the spills' halos were listed for.
   std::vector<std::size_t> halo_cut_;
   std::uint64_t halo_build_ = UINT64_MAX;
   WallCandidates wall_list_;  // walls each particle may touch, with their history
