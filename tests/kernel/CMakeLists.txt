@@ -24,4 +24,5 @@ ovoid_add_test(test_kernel_unlike_spheres SOURCES test_unlike_spheres.cpp LABELS
 ovoid_add_test(test_kernel_cli SOURCES test_cli.cpp LABELS integration PLUGINS none hertz-mindlin series)
 target_link_libraries(test_kernel_cli PRIVATE nlohmann_json::nlohmann_json)
 ovoid_add_test(test_kernel_integrator SOURCES test_integrator.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX)
+ovoid_add_test(test_kernel_float_mode SOURCES test_float_mode.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX)
 ovoid_add_test(test_kernel_thread_binding SOURCES test_thread_binding.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX)

@@ -3,6 +3,7 @@
 #pragma once
 #include <omp.h>
 
+#include "sim/float_mode.hpp"
 #include "sim/thread_ranges.hpp"
 
 namespace ovoid {
@@ -12,12 +13,13 @@ namespace ovoid {
 // (and t + threads, ... if the runtime gave fewer threads than ranges). One
 // region instead of one per loop: on two cores a region's start and end cost
 // as much as a short loop over a few thousand particles. Call it from outside
-// any parallel region.
+// any parallel region. Inside, subnormal numbers are zero (sim/float_mode.hpp).
 template <class... Stages>
 void for_each_range(const ThreadRanges& ranges, Stages&&... stages) {
   const int count = ranges.count();
   #pragma omp parallel num_threads(count)
   {
+    const SubnormalsFlushed flushed;
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
     int done = 0;
     const auto run = [&](auto& stage) {
