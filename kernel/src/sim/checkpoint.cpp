@@ -136,7 +136,7 @@ void Simulation::load_writers(std::istream& in) {
 void Simulation::save(std::ostream& out) const {
   // Frames come after compute_monitors(), which completes the step: a
   // checkpoint half a kick behind would restart wrong without a sign.
-  if (kick_deferred_) throw std::logic_error("Simulation::save with the last half kick deferred");
+  if (tail_deferred_) throw std::logic_error("Simulation::save with the last step's tail deferred");
   out.write(kMagic, sizeof kMagic);
   io::put(out, kFormat);
   put_types(out, particles);

@@ -129,7 +129,7 @@ void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipso
 }
 
 void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-                       ContactStats& stats) {
+                       ContactStats& stats, bool defer_add) {
   stats.max_overlap_ratio = 0;
   stats.max_overlap = 0;
   model_->begin_step(ContactContext{&p, dt});
@@ -166,12 +166,15 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
     wall_contacts[k] = walls.contacts;
   };
   // The sweeps sum contact forces into contact_force alone (one stream of
-  // read-modify-writes, not two); the total force takes them here.
+  // read-modify-writes, not two); the total force takes them in add_forces.
   const auto add = [&](int, std::size_t begin, std::size_t end) {
-    if (count > 1) add_spills(p, begin, end, count);
-    for (std::size_t i = begin; i < end; ++i) p.force[i] += p.contact_force[i];
+    add_spills(p, begin, end);
+    add_contact_forces(p, begin, end);
   };
-  if (ellipsoids) for_each_range(ranges, prepare, sweep, add);
+  spilled_ranges_ = count > 1 ? count : 0;
+  if (ellipsoids && defer_add) for_each_range(ranges, prepare, sweep);
+  else if (ellipsoids) for_each_range(ranges, prepare, sweep, add);
+  else if (defer_add) for_each_range(ranges, sweep);
   else for_each_range(ranges, sweep, add);
   stats.pair_contacts = stats.wall_contacts = 0;
   for (std::size_t k = 0; k < slots; ++k) {
@@ -272,8 +275,8 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
 // the members of the other ranges' halos are visited: with the particles in
 // Morton order, few of a range's pairs reach outside it, and nothing else of
 // the other thread's spill needs to cross between the cores.
-void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count) {
-  for (int r = 0; r < count; ++r) {
+void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end) const {
+  for (int r = 0; r < spilled_ranges_; ++r) {
     const Spill& s = spill_[static_cast<std::size_t>(r)];
     for (std::size_t k = 0; k < s.member.size(); ++k) {
       const std::uint32_t j = s.member[k];
@@ -282,6 +285,10 @@ void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t e
       p.torque[j] += s.entry[k].torque;
     }
   }
+}
+
+void ContactPhase::add_contact_forces(ParticleStore& p, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) p.force[i] += p.contact_force[i];
 }
 
 void ContactPhase::count_contacts(ParticleStore& p, const NeighbourList& nl) const {

@@ -37,9 +37,17 @@ struct ContactStats {
 class ContactPhase {
  public:
   void configure(ContactModel* model, std::size_t walls);
-  // The step's contacts, each thread over its ranges of particles.
+  // The step's contacts, each thread over its ranges of particles, into
+  // contact_force and torque (j sides beyond a thread's range into its
+  // spill). With defer_add the caller then runs add_forces over every range
+  // before anything reads the total force (Simulation: in the next step's
+  // first pass, one barrier fewer per step); without, run adds them itself.
   void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-           ContactStats& stats);
+           ContactStats& stats, bool defer_add);
+  // The spills' j sides onto [begin, end), then contact_force into force;
+  // ranges as in run (each particle is added once whatever the cut).
+  void add_spills(ParticleStore& p, std::size_t begin, std::size_t end) const;
+  static void add_contact_forces(ParticleStore& p, std::size_t begin, std::size_t end);
   // ParticleStore::contacts from the pairs and walls that touched at the last
   // step: for frames and monitors only, so the step's flush does not keep
   // two counts per contact that no phase reads.
@@ -144,12 +152,12 @@ class ContactPhase {
   void flush(ParticleStore& p, Sink& sink, double dt);
   void update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n);
   void prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const;
-  void add_spills(ParticleStore& p, std::size_t begin, std::size_t end, int count);
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
   std::vector<Batch> batch_;  // one per range of particles (thread)
   std::vector<Spill> spill_;  // one per range, with more than one range
+  int spilled_ranges_ = 0;    // ranges whose spills hold sums not yet added (add_spills)
   // The cut and list build the spills' halos were listed for.
   std::vector<std::size_t> halo_cut_;
   std::uint64_t halo_build_ = UINT64_MAX;

@@ -62,7 +62,7 @@ double bed_porosity(const ParticleStore& p, const Box& box, double height, doubl
 }  // namespace
 
 void Simulation::compute_monitors() {
-  complete_step();  // whole-step velocities, for the monitors and every frame
+  complete_step();  // whole-step forces and velocities, for the monitors and every frame
   double ke = 0, v2 = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const ParticleType& t = particles.types[particles.type[i]];

@@ -189,7 +189,7 @@ void Simulation::initial_forces() {
   if (contact) {
     neighbours.update(particles, box, ranges_, true, false);
     after_list_build();
-    contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
+    contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats, false);
   } else {
     balance_ranges();
   }
@@ -216,13 +216,18 @@ void Simulation::advance(std::uint64_t steps) {
   complete_step();
 }
 
+// The tail of the last step, when a reader needs the state whole.
 void Simulation::complete_step() {
-  if (!kick_deferred_) return;
-  kick_deferred_ = false;
+  if (!tail_deferred_) return;
+  tail_deferred_ = false;
   std::atomic<bool> finite{true};
   const std::size_t owned = particles.owned();
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+      if (contact) {
+        contact_phase_.add_spills(particles, begin, end);
+        ContactPhase::add_contact_forces(particles, begin, end);
+      }
       const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
       Integrator::kick(particles, b, e, 0.5 * dt, gravity);
       if (!kicked_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
@@ -233,17 +238,22 @@ void Simulation::complete_step() {
 
 void Simulation::step_once() {
   const double h = 0.5 * dt;
-  if (!ranges_.fits(particles.size(), omp_get_max_threads())) balance_ranges();
-  // The last step's deferred half kick, this step's first half kick, the
-  // drift and clearing the forces for this step's contacts, in one pass over
-  // each thread's particles. The neighbour list's moved check runs in it too
-  // (one parallel region fewer per step).
+  if (!ranges_.fits(particles.size(), omp_get_max_threads())) {
+    complete_step();  // its spills are the old cut's
+    balance_ranges();
+  }
+  // The last step's tail (its contact forces into the total force, its last
+  // half kick), this step's first half kick, the drift and clearing the
+  // forces for this step's contacts, in one pass over each thread's
+  // particles. The neighbour list's moved check runs in it too (one
+  // parallel region fewer per step).
   std::atomic<bool> finite{true}, moved{false};
   const std::size_t owned = particles.owned();
-  const bool deferred = kick_deferred_;
-  kick_deferred_ = false;
+  const bool deferred = tail_deferred_, add = deferred && contact;
+  tail_deferred_ = false;
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+      if (add) contact_phase_.add_spills(particles, begin, end);
       // In blocks that stay in the core's first-level cache from the kicks
       // to the screen.
       constexpr std::size_t block = 128;
@@ -251,6 +261,7 @@ void Simulation::step_once() {
       for (std::size_t first = begin; first < end; first += block) {
         const std::size_t last = std::min(first + block, end);
         const std::size_t b = std::min(first, owned), e = std::min(last, owned);
+        if (add) ContactPhase::add_contact_forces(particles, first, last);
         if (deferred) {
           Integrator::kick(particles, b, e, h, gravity);
           range_finite = kicked_finite(particles, b, e) && range_finite;
@@ -276,7 +287,7 @@ void Simulation::step_once() {
       if (neighbours.update(particles, box, ranges_, particles.size() != before, moved.load(std::memory_order_relaxed)))
         after_list_build();
     });
-    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
+    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats, true); });
   } else if (particles.size() != before) {
     balance_ranges();
   }
@@ -284,9 +295,9 @@ void Simulation::step_once() {
     if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
     timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
   }
-  // This step's last half kick waits for the next step's first pass, or for
+  // This step's tail waits for the next step's first pass, or for
   // complete_step().
-  kick_deferred_ = true;
+  tail_deferred_ = true;
   check_overlap(*this);
 }
 

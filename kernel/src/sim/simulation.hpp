@@ -142,8 +142,9 @@ class Simulation : public StateSource {
   std::size_t memory_bytes() const;
   // One step, or `steps` steps (public for tests, the study and the bench
   // commands); the state is whole after the last. Between steps, a step's
-  // last half kick runs in the next step's first pass: one pass over the
-  // particles fewer per step, with the same arithmetic bit for bit.
+  // tail (adding its contact forces to the total force, its last half kick)
+  // runs in the next step's first pass: one pass over the particles and one
+  // barrier fewer per step, with the same arithmetic bit for bit.
   void advance();
   void advance(std::uint64_t steps);
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
@@ -155,8 +156,8 @@ class Simulation : public StateSource {
   void timed(std::size_t phase, const std::function<void()>& work);
   void balance_ranges();
   void after_list_build();
-  void step_once();      // leaves its last half kick deferred
-  void complete_step();  // runs a deferred last half kick
+  void step_once();      // leaves its tail deferred
+  void complete_step();  // runs a deferred step tail
   Frame frame(bool final) const;
   void write_frame(bool final);
   void resume_writers();
@@ -173,9 +174,11 @@ class Simulation : public StateSource {
               ph_fluid_forces_ = 0, ph_output_ = 0;
   bool has_fluid_phase_ = false;
   bool restored_ = false;
-  // The last step's last half kick is still to run (step_once): velocities
-  // are half a step behind. complete_step() before anything reads them.
-  bool kick_deferred_ = false;
+  // The last step's tail is still to run (step_once): its contact forces are
+  // not yet in the total force, and its last half kick has not run (the
+  // velocities are half a step behind). complete_step() before anything
+  // reads them.
+  bool tail_deferred_ = false;
   // Particles were inserted since the last couple phase: their porosity
   // appeared without displacing gas (FluidSolver::reset_porosity_history).
   bool porosity_history_stale_ = false;
