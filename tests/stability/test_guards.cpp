@@ -94,3 +94,35 @@ TEST(Guards, InfiniteVelocityStopsTheNextStepInTheDrift) {
     EXPECT_NE(std::string(e.what()).find("integrate (drift)"), std::string::npos) << e.what();
   }
 }
+
+// Between steps the last step's tail (its contact forces into the total
+// force, its last half kick) is deferred into the next step's first pass,
+// which then clears the forces: a non-finite contact force must still be
+// named as the contact phase's, at the step that made it.
+TEST(Guards, NonFiniteContactForceInTheDeferredTailNamesTheContactPhase) {
+  auto sim = stability::build_scene(kScene);
+  sim->advance(3);
+  sim->step_once();  // step 4, its tail deferred
+  sim->particles.contact_force[1].x = kNaN;
+  try {
+    sim->step_once();
+    FAIL() << "no RunError";
+  } catch (const RunError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("from the contact (plugin hertz-mindlin) phase"), std::string::npos) << m;
+    EXPECT_NE(m.find("at step 4"), std::string::npos) << m;
+    EXPECT_NE(m.find("particle " + std::to_string(sim->particles.id[1])), std::string::npos) << m;
+  }
+  // The same when a reader completes the step.
+  auto read = stability::build_scene(kScene);
+  read->advance(3);
+  read->step_once();
+  read->particles.contact_force[1].x = kNaN;
+  try {
+    read->compute_monitors();
+    FAIL() << "no RunError";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("from the contact (plugin hertz-mindlin) phase"), std::string::npos)
+        << e.what();
+  }
+}

@@ -247,7 +247,7 @@ void Simulation::step_once() {
   // forces for this step's contacts, in one pass over each thread's
   // particles. The neighbour list's moved check runs in it too (one
   // parallel region fewer per step).
-  std::atomic<bool> finite{true}, moved{false};
+  std::atomic<bool> finite{true}, tail_finite{true}, moved{false};
   const std::size_t owned = particles.owned();
   const bool deferred = tail_deferred_, add = deferred && contact;
   tail_deferred_ = false;
@@ -264,7 +264,12 @@ void Simulation::step_once() {
         if (add) ContactPhase::add_contact_forces(particles, first, last);
         if (deferred) {
           Integrator::kick(particles, b, e, h, gravity);
-          range_finite = kicked_finite(particles, b, e) && range_finite;
+          // A non-finite tail stops the range before the clearing below
+          // wipes the forces that check_finite_state names it by.
+          if (!kicked_finite(particles, b, e)) {
+            tail_finite.store(false, std::memory_order_relaxed);
+            break;
+          }
         }
         Integrator::kick(particles, b, e, h, gravity);
         Integrator::drift(particles, b, e, dt);
@@ -276,6 +281,7 @@ void Simulation::step_once() {
       if (range_moved) moved.store(true, std::memory_order_relaxed);
     });
   });
+  if (!tail_finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // the last step's; throws
   ++step;
   time += dt;
   if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws

@@ -147,6 +147,8 @@ class Simulation : public StateSource {
   // barrier fewer per step, with the same arithmetic bit for bit.
   void advance();
   void advance(std::uint64_t steps);
+  // One step with its tail deferred (the run loop; public for tests).
+  void step_once();
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;
@@ -156,7 +158,6 @@ class Simulation : public StateSource {
   void timed(std::size_t phase, const std::function<void()>& work);
   void balance_ranges();
   void after_list_build();
-  void step_once();      // leaves its tail deferred
   void complete_step();  // runs a deferred step tail
   Frame frame(bool final) const;
   void write_frame(bool final);
