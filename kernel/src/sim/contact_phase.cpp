@@ -98,12 +98,12 @@ void ContactPhase::update_halos(const NeighbourList& nl, const ThreadRanges& ran
   halo_build_ = nl.builds;
   halo_cut_.clear();
   for (std::size_t r = 0; r < count; ++r) halo_cut_.push_back(ranges.end(static_cast<int>(r)));
+  const bool listed = nl.first.size() == n + 1;
   for (int r = 0; r < ranges.count(); ++r) {
     Spill& s = spill_[static_cast<std::size_t>(r)];
     s.member.clear();
     s.slot.assign(n, Spill::kNone);
     const std::size_t begin = ranges.begin(r), end = ranges.end(r);
-    const bool listed = nl.first.size() == n + 1;
     for (std::size_t k = listed ? nl.first[begin] : 0, last = listed ? nl.first[end] : 0; k < last; ++k) {
       const std::uint32_t j = nl.partner[k];
       if ((j >= begin && j < end) || s.slot[j] != Spill::kNone) continue;
@@ -129,7 +129,7 @@ void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipso
 }
 
 void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-                       ContactStats& stats, bool defer_add) {
+                       ContactStats& stats) {
   stats.max_overlap_ratio = 0;
   stats.max_overlap = 0;
   model_->begin_step(ContactContext{&p, dt});
@@ -166,16 +166,10 @@ void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, cons
     wall_contacts[k] = walls.contacts;
   };
   // The sweeps sum contact forces into contact_force alone (one stream of
-  // read-modify-writes, not two); the total force takes them in add_forces.
-  const auto add = [&](int, std::size_t begin, std::size_t end) {
-    add_spills(p, begin, end);
-    add_contact_forces(p, begin, end);
-  };
+  // read-modify-writes, not two); the caller adds them to the total force.
   spilled_ranges_ = count > 1 ? count : 0;
-  if (ellipsoids && defer_add) for_each_range(ranges, prepare, sweep);
-  else if (ellipsoids) for_each_range(ranges, prepare, sweep, add);
-  else if (defer_add) for_each_range(ranges, sweep);
-  else for_each_range(ranges, sweep, add);
+  if (ellipsoids) for_each_range(ranges, prepare, sweep);
+  else for_each_range(ranges, sweep);
   stats.pair_contacts = stats.wall_contacts = 0;
   for (std::size_t k = 0; k < slots; ++k) {
     stats.detection_failures += part[k].detection_failures;

@@ -39,13 +39,14 @@ class ContactPhase {
   void configure(ContactModel* model, std::size_t walls);
   // The step's contacts, each thread over its ranges of particles, into
   // contact_force and torque (j sides beyond a thread's range into its
-  // spill). With defer_add the caller then runs add_forces over every range
-  // before anything reads the total force (Simulation: in the next step's
-  // first pass, one barrier fewer per step); without, run adds them itself.
+  // spill). They reach the total force only when the caller then runs, for
+  // every particle range, add_spills and then add_contact_forces (the
+  // Simulation does it in the next step's first pass: no stage and no
+  // barrier of its own).
   void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-           ContactStats& stats, bool defer_add);
-  // The spills' j sides onto [begin, end), then contact_force into force;
-  // ranges as in run (each particle is added once whatever the cut).
+           ContactStats& stats);
+  // The spills' j sides onto the particles [begin, end) (each particle is
+  // added once whatever the cut), and contact_force into force.
   void add_spills(ParticleStore& p, std::size_t begin, std::size_t end) const;
   static void add_contact_forces(ParticleStore& p, std::size_t begin, std::size_t end);
   // ParticleStore::contacts from the pairs and walls that touched at the last

@@ -189,7 +189,11 @@ void Simulation::initial_forces() {
   if (contact) {
     neighbours.update(particles, box, ranges_, true, false);
     after_list_build();
-    contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats, false);
+    contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
+    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+      contact_phase_.add_spills(particles, begin, end);
+      ContactPhase::add_contact_forces(particles, begin, end);
+    });
   } else {
     balance_ranges();
   }
@@ -216,21 +220,26 @@ void Simulation::advance(std::uint64_t steps) {
   complete_step();
 }
 
+// The last step's tail for the particles [first, last) of a range whose
+// spills are added (ContactPhase::add_spills): its contact forces into the
+// total force, its last half kick. False when the kicked state is not finite.
+bool Simulation::finish_tail(std::size_t first, std::size_t last) {
+  if (contact) ContactPhase::add_contact_forces(particles, first, last);
+  const std::size_t owned = particles.owned();
+  const std::size_t b = std::min(first, owned), e = std::min(last, owned);
+  Integrator::kick(particles, b, e, 0.5 * dt, gravity);
+  return kicked_finite(particles, b, e);
+}
+
 // The tail of the last step, when a reader needs the state whole.
 void Simulation::complete_step() {
   if (!tail_deferred_) return;
   tail_deferred_ = false;
   std::atomic<bool> finite{true};
-  const std::size_t owned = particles.owned();
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      if (contact) {
-        contact_phase_.add_spills(particles, begin, end);
-        ContactPhase::add_contact_forces(particles, begin, end);
-      }
-      const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
-      Integrator::kick(particles, b, e, 0.5 * dt, gravity);
-      if (!kicked_finite(particles, b, e)) finite.store(false, std::memory_order_relaxed);
+      if (contact) contact_phase_.add_spills(particles, begin, end);
+      if (!finish_tail(begin, end)) finite.store(false, std::memory_order_relaxed);
     });
   });
   if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);
@@ -249,11 +258,11 @@ void Simulation::step_once() {
   // parallel region fewer per step).
   std::atomic<bool> finite{true}, tail_finite{true}, moved{false};
   const std::size_t owned = particles.owned();
-  const bool deferred = tail_deferred_, add = deferred && contact;
+  const bool deferred = tail_deferred_;
   tail_deferred_ = false;
   timed(ph_integrate_, [&] {
     for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      if (add) contact_phase_.add_spills(particles, begin, end);
+      if (deferred && contact) contact_phase_.add_spills(particles, begin, end);
       // In blocks that stay in the core's first-level cache from the kicks
       // to the screen.
       constexpr std::size_t block = 128;
@@ -261,15 +270,11 @@ void Simulation::step_once() {
       for (std::size_t first = begin; first < end; first += block) {
         const std::size_t last = std::min(first + block, end);
         const std::size_t b = std::min(first, owned), e = std::min(last, owned);
-        if (add) ContactPhase::add_contact_forces(particles, first, last);
-        if (deferred) {
-          Integrator::kick(particles, b, e, h, gravity);
-          // A non-finite tail stops the range before the clearing below
-          // wipes the forces that check_finite_state names it by.
-          if (!kicked_finite(particles, b, e)) {
-            tail_finite.store(false, std::memory_order_relaxed);
-            break;
-          }
+        // A non-finite tail stops the range before the clearing below wipes
+        // the forces that check_finite_state names it by.
+        if (deferred && !finish_tail(first, last)) {
+          tail_finite.store(false, std::memory_order_relaxed);
+          break;
         }
         Integrator::kick(particles, b, e, h, gravity);
         Integrator::drift(particles, b, e, dt);
@@ -293,7 +298,7 @@ void Simulation::step_once() {
       if (neighbours.update(particles, box, ranges_, particles.size() != before, moved.load(std::memory_order_relaxed)))
         after_list_build();
     });
-    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats, true); });
+    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
   } else if (particles.size() != before) {
     balance_ranges();
   }

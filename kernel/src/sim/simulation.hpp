@@ -159,6 +159,7 @@ class Simulation : public StateSource {
   void balance_ranges();
   void after_list_build();
   void complete_step();  // runs a deferred step tail
+  bool finish_tail(std::size_t first, std::size_t last);
   Frame frame(bool final) const;
   void write_frame(bool final);
   void resume_writers();
