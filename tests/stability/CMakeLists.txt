@@ -14,5 +14,7 @@ foreach(t stiffness aspect_ratio impact_speed fine_particles gas_extremes gas_in
 endforeach()
 ovoid_add_test(test_deferred_kick SOURCES test_deferred_kick.cpp LABELS integration TIMEOUT 120
                PLUGINS ${OVOID_STABILITY_PLUGINS} LIBRARIES ovoid_stability_support)
+ovoid_add_test(test_plain_steps SOURCES test_plain_steps.cpp LABELS integration TIMEOUT 120
+               PLUGINS none hertz-mindlin LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_threads SOURCES test_threads.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin LIBRARIES ovoid_stability_support)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include <gtest/gtest.h>
+
 #include <omp.h>
 
 #include "ovoid_testing.hpp"
@@ -10,6 +12,50 @@
 #include "runfile/runfile.hpp"
 
 namespace ovoid::stability {
+
+const char* const kPouredMixedBed = R"([run]
+dt = 2e-5
+steps = 1500
+seed = 3
+[domain]
+lo = 0,0,0
+hi = 0.03,0.02,0.06
+periodic = x
+walls = y-, y+, z-
+[type.grain]
+semi_axes = 0.0025,0.0012,0.0012
+density = 1000
+youngs_modulus = 1e7
+rolling_friction_dv = 0.01
+[type.ball]
+semi_axes = 0.0015,0.0015,0.0015
+density = 1000
+youngs_modulus = 1e7
+[insert.grains]
+type = grain
+count = 60
+region_lo = 0,0,0
+region_hi = 0.03,0.02,0.03
+velocity_spread = 0.5
+[insert.balls]
+type = ball
+count = 40
+region_lo = 0,0,0.03
+region_hi = 0.03,0.02,0.06
+velocity_spread = 0.5
+time = 0.01
+[contact]
+model = hertz-mindlin
+)";
+
+void expect_same_state(const Simulation& a, const Simulation& b) {
+  ASSERT_EQ(a.step, b.step);
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  EXPECT_TRUE(same_bits(a.particles.position, b.particles.position));
+  EXPECT_TRUE(same_bits(a.particles.velocity, b.particles.velocity));
+  EXPECT_TRUE(same_bits(a.particles.angular_velocity, b.particles.angular_velocity));
+  EXPECT_TRUE(same_bits(a.particles.orientation, b.particles.orientation));
+}
 
 std::unique_ptr<Simulation> build_scene(const std::string& text) {
   static PluginRegistry* registry = new PluginRegistry({ovoid::testing::plugin_dir()});

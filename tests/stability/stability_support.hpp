@@ -2,6 +2,7 @@
 // it, the mechanical energy of the particles, and `ovoid run` on run-file
 // text with its exit status, stderr and summary.json.
 #pragma once
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,19 @@
 #include "sim/simulation.hpp"
 
 namespace ovoid::stability {
+
+// Ellipsoids and spheres poured between walls, periodic in x, the spheres
+// 0.01 s (500 steps) later: contacts, walls, periodic pairs, an insertion
+// and neighbour-list builds along the way (1500 steps).
+extern const char* const kPouredMixedBed;
+
+// Same bits: NaN-safe and exact, unlike ==.
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+// The same step and particles, bit for bit (gtest expectations).
+void expect_same_state(const Simulation& a, const Simulation& b);
 
 // Both run-file passes and the first forces (one OpenMP thread).
 std::unique_ptr<Simulation> build_scene(const std::string& run_file_text);

@@ -9,47 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 
 #include "stability_support.hpp"
 
 using namespace ovoid;
 
 namespace {
-const char* kBed = R"([run]
-dt = 2e-5
-steps = 1500
-seed = 3
-[domain]
-lo = 0,0,0
-hi = 0.03,0.02,0.06
-periodic = x
-walls = y-, y+, z-
-[type.grain]
-semi_axes = 0.0025,0.0012,0.0012
-density = 1000
-youngs_modulus = 1e7
-rolling_friction_dv = 0.01
-[type.ball]
-semi_axes = 0.0015,0.0015,0.0015
-density = 1000
-youngs_modulus = 1e7
-[insert.grains]
-type = grain
-count = 60
-region_lo = 0,0,0
-region_hi = 0.03,0.02,0.03
-velocity_spread = 0.5
-[insert.balls]
-type = ball
-count = 40
-region_lo = 0,0,0.03
-region_hi = 0.03,0.02,0.06
-velocity_spread = 0.5
-time = 0.01
-[contact]
-model = hertz-mindlin
-)";
 
 const char* kGas = R"([run]
 dt = auto
@@ -80,21 +45,6 @@ superficial_velocity = 0.2
 model = di-felice
 )";
 
-// Same bits: NaN-safe and exact, unlike ==.
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-void expect_same_state(const Simulation& a, const Simulation& b) {
-  ASSERT_EQ(a.step, b.step);
-  ASSERT_EQ(a.particles.size(), b.particles.size());
-  EXPECT_TRUE(same_bits(a.particles.position, b.particles.position));
-  EXPECT_TRUE(same_bits(a.particles.velocity, b.particles.velocity));
-  EXPECT_TRUE(same_bits(a.particles.angular_velocity, b.particles.angular_velocity));
-  EXPECT_TRUE(same_bits(a.particles.orientation, b.particles.orientation));
-}
-
 // The stepwise reference: every step completed before the next.
 std::unique_ptr<Simulation> stepwise(const char* scene) {
   auto sim = stability::build_scene(scene);
@@ -104,12 +54,12 @@ std::unique_ptr<Simulation> stepwise(const char* scene) {
 }  // namespace
 
 TEST(DeferredKick, AdvanceManyStepsEqualsOneStepAtATime) {
-  for (const char* scene : {kBed, kGas}) {
+  for (const char* scene : {stability::kPouredMixedBed, kGas}) {
     const auto reference = stepwise(scene);
     auto batched = stability::build_scene(scene);
     batched->advance(batched->max_steps / 3);  // two batches: the first ends mid-run
     batched->advance(batched->max_steps - batched->step);
-    expect_same_state(*reference, *batched);
+    stability::expect_same_state(*reference, *batched);
     // The reference moved: a scene at rest would hide a dropped kick.
     double speed = 0;
     for (const Vec3& v : reference->particles.velocity) speed = std::max(speed, norm(v));
@@ -122,7 +72,7 @@ TEST(DeferredKick, RunEqualsOneStepAtATime) {
   // of the monitors every 7 steps, the settle check every 200 and the end.
   // The mean kinetic energy must be the stepwise one's: a reader that saw
   // velocities half a step behind would move it.
-  for (const char* scene : {kBed, kGas}) {
+  for (const char* scene : {stability::kPouredMixedBed, kGas}) {
     auto reference = stability::build_scene(scene);
     reference->initial_forces();  // as run() does again (its list build renumbers)
     double energy_sum = 0;
@@ -138,7 +88,7 @@ TEST(DeferredKick, RunEqualsOneStepAtATime) {
     ran->average_from = 0;
     ran->average_interval = 7;
     ran->run([](double) {});
-    expect_same_state(*reference, *ran);
+    stability::expect_same_state(*reference, *ran);
     const auto mean = std::find_if(ran->means.begin(), ran->means.end(),
                                    [](const Simulation::Mean& m) { return m.name == "kinetic_energy"; });
     ASSERT_NE(mean, ran->means.end());

@@ -128,56 +128,73 @@ void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipso
   }
 }
 
-void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-                       ContactStats& stats) {
-  stats.max_overlap_ratio = 0;
-  stats.max_overlap = 0;
-  model_->begin_step(ContactContext{&p, dt});
+void ContactPhase::prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box,
+                                 const ThreadRanges& ranges) {
   const std::size_t n = p.size();
-  const bool ellipsoids = tabulate_types(p);
-  prepared_.resize(ellipsoids ? n : 0);
-  if (ellipsoids) travel_.resize(n, 0.0);  // a size change comes with a list rebuild, which resets the gaps
+  ellipsoids_ = tabulate_types(p);
+  prepared_.resize(ellipsoids_ ? n : 0);
+  if (ellipsoids_) travel_.resize(n, 0.0);  // a size change comes with a list rebuild, which resets the gaps
   wall_list_.update(p, box, nl.skin, nl.builds, width_);
   const int count = ranges.count();
   const auto slots = static_cast<std::size_t>(count);
   if (batch_.size() < slots) batch_.resize(slots);
+  if (range_stats_.size() < slots) range_stats_.resize(slots);
   if (count > 1 && spill_.size() < slots) spill_.resize(slots);
   if (count > 1) update_halos(nl, ranges, n);
-  std::vector<ContactStats> part(slots);
-  std::vector<std::uint64_t> pair_contacts(slots, 0), wall_contacts(slots, 0);
-  // Each range is swept chunk by chunk, pairs then walls; its particles' i
-  // sides are its own, and j sides outside it go to its spill (with several
-  // ranges), added after all ranges are done.
-  const auto prepare = [&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); };
-  const auto sweep = [&](int r, std::size_t begin, std::size_t end) {
-    const auto k = static_cast<std::size_t>(r);
-    if (count > 1) prefetch_halo(p, r, ellipsoids);
-    ContactStats local;  // on this thread's stack: part[] share cache lines
-    Sink pairs{batch_[k], count > 1 ? spill_for(r) : nullptr, nl.history.data(), false, !nl.shift.empty(),
-               begin, end};
-    pairs.batch.clear();
-    this->pairs(p, nl, begin, end, pairs, local, dt, ellipsoids);
-    flush(p, pairs, dt);
-    Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, false, begin, end};
-    wall_range(p, box, begin, end, walls, local, dt);
-    flush(p, walls, dt);
-    part[k] = local;
-    pair_contacts[k] = pairs.contacts;
-    wall_contacts[k] = walls.contacts;
-  };
-  // The sweeps sum contact forces into contact_force alone (one stream of
-  // read-modify-writes, not two); the caller adds them to the total force.
+  // Each range's j sides outside it go to its spill (with several ranges),
+  // added by the caller after all ranges are swept.
   spilled_ranges_ = count > 1 ? count : 0;
-  if (ellipsoids) for_each_range(ranges, prepare, sweep);
-  else for_each_range(ranges, sweep);
+}
+
+void ContactPhase::begin_step(const ParticleStore& p, double dt) { model_->begin_step(ContactContext{&p, dt}); }
+
+// One range, chunk by chunk, pairs then walls; its particles' i sides are
+// its own, and j sides outside it go to its spill (with several ranges). The
+// sweeps sum contact forces into contact_force alone (one stream of
+// read-modify-writes, not two); the caller adds them to the total force.
+void ContactPhase::sweep_range(ParticleStore& p, NeighbourList& nl, const Box& box, int range, std::size_t begin,
+                               std::size_t end, double dt) {
+  const auto k = static_cast<std::size_t>(range);
+  const bool spilled = spilled_ranges_ > 0;
+  if (spilled) prefetch_halo(p, range, ellipsoids_);
+  ContactStats local;  // in registers and on this thread's stack until the end
+  Sink pairs{batch_[k], spilled ? spill_for(range) : nullptr, nl.history.data(), false, !nl.shift.empty(),
+             begin, end};
+  pairs.batch.clear();
+  this->pairs(p, nl, begin, end, pairs, local, dt, ellipsoids_);
+  flush(p, pairs, dt);
+  Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, false, begin, end};
+  wall_range(p, box, begin, end, walls, local, dt);
+  flush(p, walls, dt);
+  RangeStats& out = range_stats_[k];
+  local.detection_failures += out.step.detection_failures;
+  local.pair_contacts = pairs.contacts;
+  out.step = local;
+  out.wall_contacts = walls.contacts;
+}
+
+void ContactPhase::end_step(ContactStats& stats) {
   stats.pair_contacts = stats.wall_contacts = 0;
-  for (std::size_t k = 0; k < slots; ++k) {
-    stats.detection_failures += part[k].detection_failures;
-    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, part[k].max_overlap_ratio);
-    stats.max_overlap = std::max(stats.max_overlap, part[k].max_overlap);
-    stats.pair_contacts += pair_contacts[k];
-    stats.wall_contacts += wall_contacts[k];
+  stats.max_overlap_ratio = stats.max_overlap = 0;
+  for (RangeStats& r : range_stats_) {
+    stats.detection_failures += r.step.detection_failures;
+    stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, r.step.max_overlap_ratio);
+    stats.max_overlap = std::max(stats.max_overlap, r.step.max_overlap);
+    stats.pair_contacts += r.step.pair_contacts;
+    stats.wall_contacts += r.wall_contacts;
+    r = RangeStats{};
   }
+}
+
+void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
+                       ContactStats& stats) {
+  begin_step(p, dt);
+  prepare_steps(p, nl, box, ranges);
+  const auto prepare = [&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); };
+  const auto sweep = [&](int r, std::size_t begin, std::size_t end) { sweep_range(p, nl, box, r, begin, end, dt); };
+  if (ellipsoids_) for_each_range(ranges, prepare, sweep);
+  else for_each_range(ranges, sweep);
+  end_step(stats);
 }
 
 namespace {

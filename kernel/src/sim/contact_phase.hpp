@@ -45,6 +45,23 @@ class ContactPhase {
   // barrier of its own).
   void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
            ContactStats& stats);
+  // run() in its parts, for a caller that runs many steps in one parallel
+  // region (Simulation::run_plain_steps). prepare_steps: the tables, halos
+  // and sizes that change only with the store, the list or the cut (once
+  // for all such steps); begin_step: the model's, once per step, before any
+  // range is swept; prepare_range (ellipsoid scenes, needs_prepare()) for
+  // every range, then a barrier, then sweep_range for every range; end_step
+  // gathers the step's figures into stats.
+  void prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box, const ThreadRanges& ranges);
+  void begin_step(const ParticleStore& p, double dt);
+  bool needs_prepare() const { return ellipsoids_; }
+  void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
+  void sweep_range(ParticleStore& p, NeighbourList& nl, const Box& box, int range, std::size_t begin,
+                   std::size_t end, double dt);
+  void end_step(ContactStats& stats);
+  // This step's largest overlap / smallest semi-axis in a range (after its
+  // sweep_range).
+  double overlap_ratio(int range) const { return range_stats_[static_cast<std::size_t>(range)].step.max_overlap_ratio; }
   // The spills' j sides onto the particles [begin, end) (each particle is
   // added once whatever the cut), and contact_force into force.
   void add_spills(ParticleStore& p, std::size_t begin, std::size_t end) const;
@@ -146,13 +163,20 @@ class ContactPhase {
                               const Vec3* shift, Batch& b, double& max_ratio, double& max_overlap) const;
   std::size_t candidate_block(const NeighbourList& nl, std::size_t i, std::size_t end, Batch& b) const;
   bool tabulate_types(const ParticleStore& p);
-  void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
   Spill* spill_for(int range);
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void flush(ParticleStore& p, Sink& sink, double dt);
   void update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n);
   void prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const;
+  // One range's figures of the last sweep (detection_failures: summed over
+  // the sweeps since the last end_step). A line each: every thread writes its own.
+  struct alignas(64) RangeStats {
+    ContactStats step;
+    std::uint64_t wall_contacts = 0;
+  };
+  std::vector<RangeStats> range_stats_;
+  bool ellipsoids_ = false;  // some type is not a sphere (prepare_steps)
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;

@@ -93,30 +93,6 @@ void Simulation::insert_due() {
   }
 }
 
-namespace {
-double component_sum(Vec3 v) { return v.x + v.y + v.z; }
-double component_sum(const Quat& q) { return q.w + q.x + q.y + q.z; }
-// True when the sum of all components of a[i] and b[i] is finite for every
-// i in [begin, end): inf - inf is NaN too, so one sum screens them all.
-template <class A, class B>
-bool sums_finite(const A* a, const B* b, std::size_t begin, std::size_t end) {
-  unsigned bad = 0;  // an integer reduction: GCC does not vectorise one of bools
-  #pragma omp simd reduction(| : bad)
-  for (std::size_t i = begin; i < end; ++i) bad |= !std::isfinite(component_sum(a[i]) + component_sum(b[i]));
-  return bad == 0;
-}
-// Every force, torque and gas quantity of the step ends in the kick's
-// velocities, so screening those finds any non-finite state;
-// check_finite_state then names where it began.
-bool kicked_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
-  return sums_finite(p.velocity.data(), p.angular_velocity.data(), begin, end);
-}
-// After the drift, before the neighbour and couple phases bin the positions.
-bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) {
-  return sums_finite(p.position.data(), p.orientation.data(), begin, end);
-}
-}  // namespace
-
 // One range of particles per thread, cut at equal shares of particles plus
 // candidate pairs; recut after each neighbour-list build.
 void Simulation::balance_ranges() {
@@ -213,105 +189,6 @@ void Simulation::after_list_build() {
   balance_ranges();
 }
 
-void Simulation::advance() { advance(1); }
-
-void Simulation::advance(std::uint64_t steps) {
-  for (std::uint64_t k = 0; k < steps; ++k) step_once();
-  complete_step();
-}
-
-// The last step's tail for the particles [first, last) of a range whose
-// spills are added (ContactPhase::add_spills): its contact forces into the
-// total force, its last half kick. False when the kicked state is not finite.
-bool Simulation::finish_tail(std::size_t first, std::size_t last) {
-  if (contact) ContactPhase::add_contact_forces(particles, first, last);
-  const std::size_t owned = particles.owned();
-  const std::size_t b = std::min(first, owned), e = std::min(last, owned);
-  Integrator::kick(particles, b, e, 0.5 * dt, gravity);
-  return kicked_finite(particles, b, e);
-}
-
-// The tail of the last step, when a reader needs the state whole.
-void Simulation::complete_step() {
-  if (!tail_deferred_) return;
-  tail_deferred_ = false;
-  std::atomic<bool> finite{true};
-  timed(ph_integrate_, [&] {
-    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      if (contact) contact_phase_.add_spills(particles, begin, end);
-      if (!finish_tail(begin, end)) finite.store(false, std::memory_order_relaxed);
-    });
-  });
-  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);
-}
-
-void Simulation::step_once() {
-  const double h = 0.5 * dt;
-  if (!ranges_.fits(particles.size(), omp_get_max_threads())) {
-    complete_step();  // its spills are the old cut's
-    balance_ranges();
-  }
-  // The last step's tail (its contact forces into the total force, its last
-  // half kick), this step's first half kick, the drift and clearing the
-  // forces for this step's contacts, in one pass over each thread's
-  // particles. The neighbour list's moved check runs in it too (one
-  // parallel region fewer per step).
-  std::atomic<bool> finite{true}, tail_finite{true}, moved{false};
-  const std::size_t owned = particles.owned();
-  const bool deferred = tail_deferred_;
-  tail_deferred_ = false;
-  timed(ph_integrate_, [&] {
-    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      if (deferred && contact) contact_phase_.add_spills(particles, begin, end);
-      // In blocks that stay in the core's first-level cache from the kicks
-      // to the screen.
-      constexpr std::size_t block = 128;
-      bool range_finite = true, range_moved = false;
-      for (std::size_t first = begin; first < end; first += block) {
-        const std::size_t last = std::min(first + block, end);
-        const std::size_t b = std::min(first, owned), e = std::min(last, owned);
-        // A non-finite tail stops the range before the clearing below wipes
-        // the forces that check_finite_state names it by.
-        if (deferred && !finish_tail(first, last)) {
-          tail_finite.store(false, std::memory_order_relaxed);
-          break;
-        }
-        Integrator::kick(particles, b, e, h, gravity);
-        Integrator::drift(particles, b, e, dt);
-        particles.clear_forces(first, last);
-        range_finite = drifted_finite(particles, b, e) && range_finite;
-        if (contact && !range_moved) range_moved = neighbours.moved_beyond_half_skin(particles, first, last);
-      }
-      if (!range_finite) finite.store(false, std::memory_order_relaxed);
-      if (range_moved) moved.store(true, std::memory_order_relaxed);
-    });
-  });
-  if (!tail_finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // the last step's; throws
-  ++step;
-  time += dt;
-  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
-  const std::size_t before = particles.size();
-  insert_due();
-  if (particles.size() != before) particles.clear_forces();
-  if (contact) {
-    timed(ph_neighbour_, [&] {
-      if (neighbours.update(particles, box, ranges_, particles.size() != before, moved.load(std::memory_order_relaxed)))
-        after_list_build();
-    });
-    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
-  } else if (particles.size() != before) {
-    balance_ranges();
-  }
-  if (has_fluid_phase_) {
-    if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
-    timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
-  }
-  // This step's tail waits for the next step's first pass, or for
-  // complete_step().
-  tail_deferred_ = true;
-  check_overlap(*this);
-}
-
 Frame Simulation::frame(bool final) const {
   return Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, final, this};
 }
@@ -369,7 +246,7 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     // Every reader of the state between steps (frames, means, the settle
     // check) goes through compute_monitors(), which completes the step.
     while (!done()) {
-      step_once();
+      advance_deferred(steps_to_next_event());
       const bool stopping = stop_requested && stop_requested();
       if (stopping) status = "interrupted";  // the final frame below is this step's
       if (!writers.empty() && !stopping) {
@@ -405,6 +282,25 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
   wall_seconds = seconds_since(t0);
   progress(1.0);
   return status;
+}
+
+// Steps until the run loop has work between steps: a frame, a sample of the
+// means, the progress and settle check, the end of the run; at most
+// kBatch, so that a stop request is seen within that many steps.
+std::uint64_t Simulation::steps_to_next_event() const {
+  constexpr std::uint64_t kBatch = 25, kCheck = 200;
+  const auto to_multiple = [this](std::uint64_t m) { return m - step % m; };
+  std::uint64_t k = std::min(kBatch, to_multiple(kCheck));
+  for (const auto& w : writers) k = std::min(k, to_multiple(w.interval));
+  if (average_from >= 0) k = std::min(k, to_multiple(average_interval));
+  if (max_steps > 0) k = std::min(k, max_steps > step ? max_steps - step : 1);
+  if (end_time > 0) {
+    // done() at time >= end_time - dt/2; stop two steps short of it (time
+    // sums dt step by step) and go on one step at a time
+    const double left = (end_time - 0.5 * dt - time) / dt;
+    k = std::min(k, left > 3 ? static_cast<std::uint64_t>(left) - 2 : 1);
+  }
+  return std::max<std::uint64_t>(k, 1);
 }
 
 void Simulation::accumulate_means() {

@@ -4,6 +4,7 @@
 //   fluid (every coupling_interval steps), fluid_forces, integrate (second
 //   half kick), output. Each phase is timed.
 #pragma once
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -127,6 +128,7 @@ class Simulation : public StateSource {
   double wall_seconds = 0;
   double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;
+  std::uint64_t plain_steps = 0;  // steps run many to a parallel region (sim/step.cpp)
   GuardState guards;           // run-time guards (sim/guards.hpp)
 
   // plugins (objects die before the registry that made them)
@@ -160,6 +162,17 @@ class Simulation : public StateSource {
   void after_list_build();
   void complete_step();  // runs a deferred step tail
   bool finish_tail(std::size_t first, std::size_t last);
+  // What a step's first pass found, for the rest of the step (sim/step.cpp).
+  struct StepFlags {
+    std::atomic<bool> finite{true}, tail_finite{true}, moved{false};
+  };
+  void first_pass(std::size_t begin, std::size_t end, bool deferred, StepFlags& flags);
+  void rest_of_step(const StepFlags& flags);
+  // `steps` steps, the last one's tail deferred.
+  void advance_deferred(std::uint64_t steps);
+  bool plain_steps_allowed() const;
+  std::uint64_t run_plain_steps(std::uint64_t steps);
+  std::uint64_t steps_to_next_event() const;
   Frame frame(bool final) const;
   void write_frame(bool final);
   void resume_writers();
