@@ -1,7 +1,8 @@
 // DEM throughput benchmark: builds a scene from a run file, runs it until it
 // has settled (run.settle_speed), then times `steps` steps `repeats` times and
 // prints particle-steps per second (median, min, max) and memory per particle.
-//   bench_dem RUNFILE [steps=2000] [repeats=5] [threads=1]
+//   bench_dem RUNFILE [steps=2000] [repeats=5] [threads=1] [section.key=value ...]
+// The last arguments override run-file keys, as ovoid run --set does.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,7 +18,7 @@ using namespace ovoid;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_dem RUNFILE [steps] [repeats] [threads]\n");
+    std::fprintf(stderr, "usage: bench_dem RUNFILE [steps] [repeats] [threads] [section.key=value ...]\n");
     return 2;
   }
   const int steps = argc > 2 ? std::stoi(argv[2]) : 2000;
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   std::printf("%s\n", set_threads(threads).summary.c_str());
   try {
     PluginRegistry registry(PluginRegistry::search_path({}));
-    const RawRunFile file = read_run_file(argv[1], {});
+    const RawRunFile file = read_run_file(argv[1], std::vector<std::string>(argv + std::min(argc, 5), argv + argc));
     auto sim = Simulation::build(file, registry, RunOptions{});
     sim->initial_forces();
     const auto t0 = std::chrono::steady_clock::now();
@@ -57,8 +58,9 @@ int main(int argc, char** argv) {
                 threads, rates[rates.size() / 2], rates.front(), rates.back(), repeats, steps,
                 static_cast<double>(sim->memory_bytes()) / sim->particles.size());
     for (const auto& p : sim->phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
-    std::printf("  neighbour-list builds %llu in %d steps\n",
-                static_cast<unsigned long long>(sim->neighbours.builds - builds_before), repeats * steps);
+    std::printf("  neighbour-list builds %llu in %d steps; measured recuts %llu in all\n",
+                static_cast<unsigned long long>(sim->neighbours.builds - builds_before), repeats * steps,
+                static_cast<unsigned long long>(sim->measured_recuts));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dem: %s\n", e.what());
     return 1;

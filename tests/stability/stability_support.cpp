@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +48,51 @@ time = 0.01
 [contact]
 model = hertz-mindlin
 )";
+
+const char* const kSettledMixedBed = R"([run]
+dt = 2e-5
+end_time = 1
+seed = 3
+[domain]
+lo = 0,0,0
+hi = 0.04,0.02,0.1
+periodic = x
+walls = y-, y+, z-
+[type.grain]
+semi_axes = 0.0025,0.0012,0.0012
+density = 1000
+youngs_modulus = 1e7
+rolling_friction_dv = 0.01
+[type.ball]
+semi_axes = 0.0015,0.0015,0.0015
+density = 1000
+youngs_modulus = 1e7
+[insert.grains]
+type = grain
+count = 180
+region_lo = 0,0,0
+region_hi = 0.04,0.02,0.07
+velocity_spread = 0.2
+[insert.balls]
+type = ball
+count = 120
+region_lo = 0,0,0
+region_hi = 0.04,0.02,0.07
+velocity_spread = 0.2
+[contact]
+model = hertz-mindlin
+)";
+
+const std::string& settled_mixed_bed_state() {
+  static const std::string state = [] {
+    auto sim = build_scene(kSettledMixedBed);
+    sim->advance(12000);
+    std::ostringstream out;
+    sim->save(out);
+    return out.str();
+  }();
+  return state;
+}
 
 void expect_same_state(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.step, b.step);

@@ -17,6 +17,11 @@ namespace ovoid::stability {
 // 0.01 s (500 steps) later: contacts, walls, periodic pairs, an insertion
 // and neighbour-list builds along the way (1500 steps).
 extern const char* const kPouredMixedBed;
+// 180 ellipsoids and 120 spheres poured between walls, periodic in x, and
+// its checkpoint after 12000 steps on one thread (made once per test
+// program): a settled bed with many contacts, walls and periodic pairs.
+extern const char* const kSettledMixedBed;
+const std::string& settled_mixed_bed_state();
 
 // Same bits: NaN-safe and exact, unlike ==.
 template <class T>

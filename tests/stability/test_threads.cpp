@@ -15,49 +15,14 @@
 
 using namespace ovoid;
 
-namespace {
-const char* kBed = R"([run]
-dt = 2e-5
-end_time = 1
-seed = 3
-[domain]
-lo = 0,0,0
-hi = 0.04,0.02,0.1
-periodic = x
-walls = y-, y+, z-
-[type.grain]
-semi_axes = 0.0025,0.0012,0.0012
-density = 1000
-youngs_modulus = 1e7
-rolling_friction_dv = 0.01
-[type.ball]
-semi_axes = 0.0015,0.0015,0.0015
-density = 1000
-youngs_modulus = 1e7
-[insert.grains]
-type = grain
-count = 180
-region_lo = 0,0,0
-region_hi = 0.04,0.02,0.07
-velocity_spread = 0.2
-[insert.balls]
-type = ball
-count = 120
-region_lo = 0,0,0
-region_hi = 0.04,0.02,0.07
-velocity_spread = 0.2
-[contact]
-model = hertz-mindlin
-)";
-}  // namespace
 
 TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
   omp_set_num_threads(1);
-  auto one = stability::build_scene(kBed);
-  for (int s = 0; s < 12000; ++s) one->advance();  // settling: many contacts, walls, periodic pairs
-  std::stringstream state;
-  one->save(state);
-  auto two = stability::build_scene(kBed);
+  auto one = stability::build_scene(stability::kSettledMixedBed);
+  std::stringstream state(stability::settled_mixed_bed_state());
+  one->restore(state);
+  state.seekg(0);
+  auto two = stability::build_scene(stability::kSettledMixedBed);
   two->restore(state);
   // Three steps: the spills' sums must start from zero at every step, not
   // only after a restore.

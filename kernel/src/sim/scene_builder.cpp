@@ -299,6 +299,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->overlap_stop_ratio = run.real("overlap_stop_ratio");
   sim->rng.seed(static_cast<std::uint64_t>(run.integer("seed")));
   sim->restart_from = run.text("restart");
+  sim->balance_by_time = run.text("thread_balance") == "measured";
   sim->average_from = run.has("average_from") ? run.real("average_from") : -1;
   sim->average_interval = static_cast<std::uint64_t>(run.integer("average_interval"));
   sim->name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");

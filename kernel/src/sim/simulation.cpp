@@ -101,6 +101,8 @@ void Simulation::balance_ranges() {
   ranges_.balance(n, listed ? neighbours.first.data() : nullptr,
                   listed && neighbours.active.size() == neighbours.pairs() ? neighbours.active.data() : nullptr,
                   omp_get_max_threads());
+  busy_seconds_.assign(static_cast<std::size_t>(ranges_.count()), 0.0);  // timed on the old cut
+  busy_steps_ = 0;
 }
 
 void Simulation::couple_and_solve() {

@@ -129,6 +129,10 @@ class Simulation : public StateSource {
   double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;
   std::uint64_t plain_steps = 0;  // steps run many to a parallel region (sim/step.cpp)
+  // [run] thread_balance = measured: plain steps time each thread and recut
+  // the ranges by its speed (Simulation::rebalance_by_time); recuts counted.
+  bool balance_by_time = false;
+  std::uint64_t measured_recuts = 0;
   GuardState guards;           // run-time guards (sim/guards.hpp)
 
   // plugins (objects die before the registry that made them)
@@ -151,6 +155,11 @@ class Simulation : public StateSource {
   void advance(std::uint64_t steps);
   // One step with its tail deferred (the run loop; public for tests).
   void step_once();
+  // Recuts the thread ranges with shares of the work in proportion to these
+  // speeds, one per thread (ThreadRanges::set_speeds; thread_balance =
+  // measured calls it; public for tests), after completing the step.
+  void set_thread_speeds(std::vector<double> speeds);
+  const ThreadRanges& thread_ranges() const { return ranges_; }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;
@@ -172,6 +181,11 @@ class Simulation : public StateSource {
   void advance_deferred(std::uint64_t steps);
   bool plain_steps_allowed() const;
   std::uint64_t run_plain_steps(std::uint64_t steps);
+  void rebalance_by_time();
+  // Per range, the seconds its thread spent in the plain steps' work (not
+  // waiting at barriers) since the last cut, and the steps they cover.
+  std::vector<double> busy_seconds_;
+  std::uint64_t busy_steps_ = 0;
   std::uint64_t steps_to_next_event() const;
   Frame frame(bool final) const;
   void write_frame(bool final);

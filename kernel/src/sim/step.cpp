@@ -20,6 +20,10 @@ namespace ovoid {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+// Plain steps timed per thread between two recuts (thread_balance = measured):
+// a few tens of milliseconds, long against the clock's reading, short
+// against a run.
+constexpr std::uint64_t kBalanceWindow = 200;
 double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 double component_sum(Vec3 v) { return v.x + v.y + v.z; }
@@ -54,7 +58,11 @@ void Simulation::advance(std::uint64_t steps) {
 
 void Simulation::advance_deferred(std::uint64_t steps) {
   while (steps > 0) {
-    const std::uint64_t done = plain_steps_allowed() ? run_plain_steps(steps) : 0;
+    // A window of measured steps ends a region, so advance(n) can recut too.
+    const std::uint64_t plain =
+        balance_by_time ? std::min(steps, kBalanceWindow - std::min(busy_steps_, kBalanceWindow - 1)) : steps;
+    const std::uint64_t done = plain_steps_allowed() ? run_plain_steps(plain) : 0;
+    if (done > 0 && balance_by_time) rebalance_by_time();
     if (done > 0) {
       steps -= done;
     } else {
@@ -195,6 +203,7 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
   bool first_pass_only = false;   // the last step stopped after its first pass
   double first_pass_seconds = 0, contact_seconds = 0;
   double worst = 0;               // largest overlap ratio of the steps
+  bool measured = false;          // each thread timed its own range (thread_balance = measured)
   const auto stopped = [&flags] {
     return !flags.finite.load(std::memory_order_relaxed) || !flags.tail_finite.load(std::memory_order_relaxed) ||
            flags.moved.load(std::memory_order_relaxed);
@@ -204,9 +213,21 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
     const SubnormalsFlushed flushed;
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
     const bool books = t == 0;
+    // The thread's time in its work, not at the barriers, of the whole steps.
+    const bool measure = balance_by_time && nt == count && busy_seconds_.size() == static_cast<std::size_t>(count);
+    double busy = 0, step_busy = 0;
+    const auto work = [&](auto&& run) {
+      if (!measure) return run();
+      const auto a = Clock::now();
+      run();
+      step_busy += seconds_between(a, Clock::now());
+    };
     for (std::uint64_t s = 0; s < steps; ++s) {
       const auto t0 = Clock::now();
-      for (int r = t; r < count; r += nt) first_pass(ranges_.begin(r), ranges_.end(r), s > 0 || deferred_at_start, flags);
+      step_busy = 0;
+      work([&] {
+        for (int r = t; r < count; r += nt) first_pass(ranges_.begin(r), ranges_.end(r), s > 0 || deferred_at_start, flags);
+      });
       #pragma omp barrier
       // Every thread reads the same flags: none is written again before the
       // next step's first pass, which no thread starts before all are here.
@@ -228,15 +249,20 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
       #pragma omp barrier
       if (model_failed.load(std::memory_order_relaxed)) break;
       if (prepare) {
-        for (int r = t; r < count; r += nt) contact_phase_.prepare_range(particles, ranges_.begin(r), ranges_.end(r), dt);
+        work([&] {
+          for (int r = t; r < count; r += nt) contact_phase_.prepare_range(particles, ranges_.begin(r), ranges_.end(r), dt);
+        });
         #pragma omp barrier
       }
-      for (int r = t; r < count; r += nt) {
-        contact_phase_.sweep_range(particles, neighbours, box, r, ranges_.begin(r), ranges_.end(r), dt);
-        const double ratio = contact_phase_.overlap_ratio(r);
-        worst = std::max(worst, ratio);
-        if (ratio > overlap_stop_ratio) overlapped.store(true, std::memory_order_relaxed);
-      }
+      work([&] {
+        for (int r = t; r < count; r += nt) {
+          contact_phase_.sweep_range(particles, neighbours, box, r, ranges_.begin(r), ranges_.end(r), dt);
+          const double ratio = contact_phase_.overlap_ratio(r);
+          worst = std::max(worst, ratio);
+          if (ratio > overlap_stop_ratio) overlapped.store(true, std::memory_order_relaxed);
+        }
+      });
+      busy += step_busy;
       #pragma omp barrier
       if (books) {
         ++done;
@@ -246,7 +272,10 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
       }
       if (overlapped.load(std::memory_order_relaxed)) break;
     }
+    if (measure) busy_seconds_[static_cast<std::size_t>(t)] += busy;
+    if (books) measured = measure;
   }
+  if (measured) busy_steps_ += done;
   phases[ph_integrate_].seconds += first_pass_seconds;
   phases[ph_contact_].seconds += contact_seconds;
   guards.worst_overlap_ratio = std::max(guards.worst_overlap_ratio, worst);
@@ -260,6 +289,28 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
   tail_deferred_ = true;
   check_overlap(*this);  // throws when the last step overlapped too far
   return done;
+}
+
+// thread_balance = measured: after a window of plain steps, the ranges are
+// recut so that each thread's share of the work is in proportion to the
+// speed it showed, when that promises a step at least 1 % shorter. This
+// evens out cores of unequal speed (a shared or throttled host, big and
+// little cores) and the cost model's errors; the cut then depends on
+// timings, so runs do not repeat bit for bit.
+void Simulation::rebalance_by_time() {
+  if (busy_steps_ < kBalanceWindow) return;
+  auto speeds = speeds_for_even_time(ranges_.work(), busy_seconds_, 0.01);
+  std::fill(busy_seconds_.begin(), busy_seconds_.end(), 0.0);
+  busy_steps_ = 0;
+  if (!speeds) return;
+  set_thread_speeds(std::move(*speeds));
+  ++measured_recuts;
+}
+
+void Simulation::set_thread_speeds(std::vector<double> speeds) {
+  complete_step();  // the deferred tail's spills are keyed by the old cut
+  ranges_.set_speeds(std::move(speeds));
+  balance_ranges();
 }
 
 }  // namespace ovoid

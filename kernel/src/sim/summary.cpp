@@ -1,6 +1,7 @@
 #include "sim/summary.hpp"
 
 #include <map>
+#include <numeric>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,15 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["wall_seconds"] = sim.wall_seconds;
   j["particles"] = sim.particles.size();
   j["threads"] = options.threads;
+  j["thread_balance"] = sim.balance_by_time ? "measured" : "work";
+  if (sim.balance_by_time) {
+    j["measured_recuts"] = sim.measured_recuts;
+    const auto& work = sim.thread_ranges().work();
+    const double total = std::accumulate(work.begin(), work.end(), 0.0);
+    std::vector<double> shares;  // of the work units, per thread, at the last cut
+    for (const auto w : work) shares.push_back(total > 0 ? static_cast<double>(w) / total : 0.0);
+    j["thread_work_shares"] = shares;
+  }
   const double ps = sim.wall_seconds > 0 ? static_cast<double>(sim.particles.size()) * sim.step / sim.wall_seconds : 0;
   j["particle_steps_per_second"] = ps;
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();

@@ -9,19 +9,23 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace ovoid {
 
 class ThreadRanges {
  public:
-  // Cuts [0, n) into `threads` ranges of about equal work. pair_prefix: the
-  // neighbour list's first[] (n + 1 entries), the candidate pairs listed
-  // under each particle; touching: per pair, whether it touched at the last
-  // step (the list carries that over). Null: particles only. The weights are
-  // the measured costs on the seed beds, in units of one candidate's first
-  // pass (~3-10 ns): a particle's integration, wall checks and list check
-  // about 4, a touching pair's geometry, law and flush about 10 more.
+  // Cuts [0, n) into `threads` ranges of about equal time: range t gets a
+  // share of the work in proportion to thread t's speed (equal shares
+  // without set_speeds). pair_prefix: the neighbour list's first[] (n + 1 entries),
+  // the candidate pairs listed under each particle; touching: per pair,
+  // whether it touched at the last step (the list carries that over). Null:
+  // particles only. The weights are the measured costs on the seed beds, in
+  // units of one candidate's first pass (~3-10 ns): a particle's
+  // integration, wall checks and list check about 4, a touching pair's
+  // geometry, law and flush about 10 more.
   void balance(std::size_t n, const std::uint32_t* pair_prefix, const std::uint8_t* touching, int threads) {
     constexpr std::uint64_t kParticle = 4, kContact = 10;
     const auto work = [&](std::size_t i) {
@@ -35,17 +39,34 @@ class ThreadRanges {
     threads = std::max(threads, 1);
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < n; ++i) total += work(i);
+    const bool by_speed = speed_.size() == static_cast<std::size_t>(threads);
+    std::vector<double> ends(static_cast<std::size_t>(threads));  // cumulative speed at each range's end
+    double speed_sum = 0;
+    for (int t = 0; t < threads; ++t)
+      ends[static_cast<std::size_t>(t)] = speed_sum += by_speed ? speed_[static_cast<std::size_t>(t)] : 1.0;
     cut_.assign(static_cast<std::size_t>(threads) + 1, n);
     cut_[0] = 0;
+    work_.assign(static_cast<std::size_t>(threads), 0);
     std::size_t i = 0;
     std::uint64_t done = 0;  // work of [0, i)
-    for (int t = 1; t < threads; ++t) {
-      const std::uint64_t share = total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
+    for (int t = 0; t < threads; ++t) {
+      const auto share = !by_speed || t + 1 == threads
+                             ? total * static_cast<std::uint64_t>(t + 1) / static_cast<std::uint64_t>(threads)
+                             : static_cast<std::uint64_t>(static_cast<double>(total) *
+                                                          ends[static_cast<std::size_t>(t)] / speed_sum);
+      const std::uint64_t before = done;
       while (i < n && done < share) done += work(i++);
-      cut_[static_cast<std::size_t>(t)] = i;
+      if (t + 1 < threads) cut_[static_cast<std::size_t>(t) + 1] = i;
+      work_[static_cast<std::size_t>(t)] = done - before;
     }
     n_ = n;
   }
+  // Relative speeds of the threads (thread_balance = measured), > 0, one per
+  // thread; equal shares when empty or for another thread count. Takes
+  // effect at the next balance().
+  void set_speeds(std::vector<double> speeds) { speed_ = std::move(speeds); }
+  // The work units of each range at the last balance().
+  const std::vector<std::uint64_t>& work() const { return work_; }
   int count() const { return static_cast<int>(cut_.size()) - 1; }
   std::size_t begin(int r) const { return cut_[static_cast<std::size_t>(r)]; }
   std::size_t end(int r) const { return cut_[static_cast<std::size_t>(r) + 1]; }
@@ -54,7 +75,31 @@ class ThreadRanges {
 
  private:
   std::vector<std::size_t> cut_;
+  std::vector<std::uint64_t> work_;
+  std::vector<double> speed_;
   std::size_t n_ = 0;
 };
+
+// thread_balance = measured: from each range's work units and its thread's
+// busy seconds over the same steps, the speeds (work units per second) that
+// ThreadRanges::set_speeds cuts by. None when the slowest thread is within
+// `tolerance` (a fraction) of the time all would take with shares by speed,
+// or when a range has no work or no time to learn from.
+inline std::optional<std::vector<double>> speeds_for_even_time(const std::vector<std::uint64_t>& work,
+                                                                const std::vector<double>& busy, double tolerance) {
+  if (work.size() != busy.size() || work.empty()) return std::nullopt;
+  std::vector<double> speed(work.size());
+  double slowest = 0, capacity = 0, total = 0;
+  for (std::size_t r = 0; r < work.size(); ++r) {
+    const auto w = static_cast<double>(work[r]);
+    if (!(w > 0 && busy[r] > 0)) return std::nullopt;
+    speed[r] = w / busy[r];
+    slowest = std::max(slowest, busy[r]);
+    capacity += speed[r];
+    total += w;
+  }
+  if (slowest <= (1 + tolerance) * total / capacity) return std::nullopt;
+  return speed;
+}
 
 }  // namespace ovoid
