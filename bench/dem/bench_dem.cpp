@@ -58,9 +58,14 @@ int main(int argc, char** argv) {
                 threads, rates[rates.size() / 2], rates.front(), rates.back(), repeats, steps,
                 static_cast<double>(sim->memory_bytes()) / sim->particles.size());
     for (const auto& p : sim->phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
-    std::printf("  neighbour-list builds %llu in %d steps; measured recuts %llu in all\n",
+    std::printf("  neighbour-list builds %llu in %d steps; measured recuts %llu in all; work shares",
                 static_cast<unsigned long long>(sim->neighbours.builds - builds_before), repeats * steps,
                 static_cast<unsigned long long>(sim->measured_recuts));
+    const auto& work = sim->thread_ranges().work();
+    double total = 0;
+    for (const auto w : work) total += static_cast<double>(w);
+    for (const auto w : work) std::printf(" %.3f", static_cast<double>(w) / total);
+    std::printf("\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dem: %s\n", e.what());
     return 1;

@@ -132,8 +132,40 @@ TEST(MeasuredBalance, TheSummaryReportsTheModeAndABadModeNamesTheChoices) {
   double total = 0;
   for (const auto& s : measured.summary["thread_work_shares"]) total += s.get<double>();
   EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_EQ(stability::warning_with(measured.summary, "thread_balance"), "");
   const auto bad = stability::run_text(stability::kPouredMixedBed, {"run.thread_balance=fast", "run.steps=50"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("thread_balance"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("measured"), std::string::npos) << bad.err;
+}
+
+TEST(MeasuredBalance, AGasSceneWarnsThatItHasNoEffect) {
+  // A column of gas through a few grains: the steps couple to the gas, so
+  // none is a plain step and nothing is timed.
+  const auto gas = stability::run_text(R"([run]
+dt = 2e-5
+steps = 20
+thread_balance = measured
+[domain]
+lo = 0,0,0
+hi = 0.01,0.01,0.04
+[type.grain]
+semi_axes = 0.001,0.001,0.001
+density = 1000
+[insert.grains]
+type = grain
+count = 10
+region_lo = 0,0,0
+region_hi = 0.01,0.01,0.02
+[contact]
+model = hertz-mindlin
+[fluid]
+model = plug-flow
+cells_z = 8
+superficial_velocity = 0.1
+[drag]
+model = di-felice
+)");
+  ASSERT_EQ(gas.status, 0) << gas.err;
+  EXPECT_NE(stability::warning_with(gas.summary, "thread_balance = measured has no effect"), "") << gas.summary.dump();
 }
