@@ -59,18 +59,24 @@ void expect_same_forces(Simulation& one, Simulation& two) {
 }  // namespace
 
 TEST(MeasuredBalance, SpeedsAreWorkPerBusySecondWhenTheSlowestThreadWaitsLonger) {
-  // 300 and 100 units in 3 s and 2 s: speeds 100 and 50 units/s; cut by
-  // them, each thread would take 400 / 150 = 2.67 s, 11 % less than 3 s.
-  const auto speeds = speeds_for_even_time({300, 100}, {3.0, 2.0}, 0.01);
+  // 300 and 100 units done in 3 s and 2 s: speeds 100 and 50 units/s. On a
+  // cut of 300 and 100 the threads take 3 s and 2 s; cut by speed, each
+  // would take 400 / 150 = 2.67 s, 11 % less than 3 s.
+  const auto speeds = speeds_for_even_time({300, 100}, {300.0, 100.0}, {3.0, 2.0}, 0.01);
   ASSERT_TRUE(speeds.has_value());
   EXPECT_DOUBLE_EQ((*speeds)[0], 100.0);
   EXPECT_DOUBLE_EQ((*speeds)[1], 50.0);
+  // The same speeds, learnt on that cut, judge another: on 200 and 200 the
+  // slow thread would take 4 s against an even 2.67 s.
+  EXPECT_TRUE(speeds_for_even_time({200, 200}, {300.0, 100.0}, {3.0, 2.0}, 0.01).has_value());
+  // Already cut by speed (267 and 133 units): within the tolerance.
+  EXPECT_FALSE(speeds_for_even_time({267, 133}, {300.0, 100.0}, {3.0, 2.0}, 0.01).has_value());
   // Within the tolerance: 2.02 s against an even 2.01 s is 0.5 % longer.
-  EXPECT_FALSE(speeds_for_even_time({200, 200}, {2.0, 2.02}, 0.01).has_value());
-  EXPECT_TRUE(speeds_for_even_time({200, 200}, {2.0, 2.1}, 0.01).has_value());
-  // Nothing to learn from a range without work or time.
-  EXPECT_FALSE(speeds_for_even_time({200, 0}, {2.0, 1.0}, 0.01).has_value());
-  EXPECT_FALSE(speeds_for_even_time({200, 200}, {2.0, 0.0}, 0.01).has_value());
+  EXPECT_FALSE(speeds_for_even_time({200, 200}, {200.0, 200.0}, {2.0, 2.02}, 0.01).has_value());
+  EXPECT_TRUE(speeds_for_even_time({200, 200}, {200.0, 200.0}, {2.0, 2.1}, 0.01).has_value());
+  // Nothing to learn from a thread without work or time.
+  EXPECT_FALSE(speeds_for_even_time({200, 200}, {200.0, 0.0}, {2.0, 1.0}, 0.01).has_value());
+  EXPECT_FALSE(speeds_for_even_time({200, 200}, {200.0, 200.0}, {2.0, 0.0}, 0.01).has_value());
 }
 
 TEST(MeasuredBalance, TheCutGivesEachThreadWorkInProportionToItsSpeed) {

@@ -101,8 +101,12 @@ void Simulation::balance_ranges() {
   ranges_.balance(n, listed ? neighbours.first.data() : nullptr,
                   listed && neighbours.active.size() == neighbours.pairs() ? neighbours.active.data() : nullptr,
                   omp_get_max_threads());
-  busy_seconds_.assign(static_cast<std::size_t>(ranges_.count()), 0.0);  // timed on the old cut
-  busy_steps_ = 0;
+  const auto count = static_cast<std::size_t>(ranges_.count());
+  if (busy_seconds_.size() != count) {  // another thread count: start timing anew
+    busy_seconds_.assign(count, 0.0);
+    busy_work_.assign(count, 0.0);
+    busy_steps_ = 0;
+  }
 }
 
 void Simulation::couple_and_solve() {

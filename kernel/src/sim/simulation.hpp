@@ -182,9 +182,11 @@ class Simulation : public StateSource {
   bool plain_steps_allowed() const;
   std::uint64_t run_plain_steps(std::uint64_t steps);
   void rebalance_by_time();
-  // Per range, the seconds its thread spent in the plain steps' work (not
-  // waiting at barriers) since the last cut, and the steps they cover.
-  std::vector<double> busy_seconds_;
+  // Per thread, since the last measured recut: the seconds it spent in the
+  // plain steps' work (not waiting at barriers), and the work units it did
+  // in them (its range's work each step, whatever cuts the list builds
+  // made); and the steps they cover.
+  std::vector<double> busy_seconds_, busy_work_;
   std::uint64_t busy_steps_ = 0;
   std::uint64_t steps_to_next_event() const;
   Frame frame(bool final) const;

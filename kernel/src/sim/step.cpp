@@ -275,7 +275,11 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
     if (measure) busy_seconds_[static_cast<std::size_t>(t)] += busy;
     if (books) measured = measure;
   }
-  if (measured) busy_steps_ += done;
+  if (measured) {
+    busy_steps_ += done;
+    for (int r = 0; r < count; ++r)
+      busy_work_[static_cast<std::size_t>(r)] += static_cast<double>(ranges_.work()[static_cast<std::size_t>(r)] * done);
+  }
   phases[ph_integrate_].seconds += first_pass_seconds;
   phases[ph_contact_].seconds += contact_seconds;
   guards.worst_overlap_ratio = std::max(guards.worst_overlap_ratio, worst);
@@ -299,8 +303,9 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
 // timings, so runs do not repeat bit for bit.
 void Simulation::rebalance_by_time() {
   if (busy_steps_ < kBalanceWindow) return;
-  auto speeds = speeds_for_even_time(ranges_.work(), busy_seconds_, 0.01);
+  auto speeds = speeds_for_even_time(ranges_.work(), busy_work_, busy_seconds_, 0.01);
   std::fill(busy_seconds_.begin(), busy_seconds_.end(), 0.0);
+  std::fill(busy_work_.begin(), busy_work_.end(), 0.0);
   busy_steps_ = 0;
   if (!speeds) return;
   set_thread_speeds(std::move(*speeds));

@@ -80,21 +80,24 @@ class ThreadRanges {
   std::size_t n_ = 0;
 };
 
-// thread_balance = measured: from each range's work units and its thread's
-// busy seconds over the same steps, the speeds (work units per second) that
-// ThreadRanges::set_speeds cuts by. None when the slowest thread is within
+// thread_balance = measured: from the work units each thread has done (on
+// any cuts) and its busy seconds doing them, the speeds (work units per
+// second) that ThreadRanges::set_speeds cuts by. None when, on the current
+// cut (`cut_work`, per range), the slowest thread would be within
 // `tolerance` (a fraction) of the time all would take with shares by speed,
-// or when a range has no work or no time to learn from.
-inline std::optional<std::vector<double>> speeds_for_even_time(const std::vector<std::uint64_t>& work,
+// or when a thread has no work or no time to learn from.
+inline std::optional<std::vector<double>> speeds_for_even_time(const std::vector<std::uint64_t>& cut_work,
+                                                                const std::vector<double>& done_work,
                                                                 const std::vector<double>& busy, double tolerance) {
-  if (work.size() != busy.size() || work.empty()) return std::nullopt;
-  std::vector<double> speed(work.size());
+  const std::size_t n = cut_work.size();
+  if (n == 0 || done_work.size() != n || busy.size() != n) return std::nullopt;
+  std::vector<double> speed(n);
   double slowest = 0, capacity = 0, total = 0;
-  for (std::size_t r = 0; r < work.size(); ++r) {
-    const auto w = static_cast<double>(work[r]);
-    if (!(w > 0 && busy[r] > 0)) return std::nullopt;
-    speed[r] = w / busy[r];
-    slowest = std::max(slowest, busy[r]);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!(done_work[r] > 0 && busy[r] > 0)) return std::nullopt;
+    speed[r] = done_work[r] / busy[r];
+    const auto w = static_cast<double>(cut_work[r]);
+    slowest = std::max(slowest, w / speed[r]);
     capacity += speed[r];
     total += w;
   }
