@@ -61,10 +61,7 @@ int main(int argc, char** argv) {
     std::printf("  neighbour-list builds %llu in %d steps; measured recuts %llu in all; work shares",
                 static_cast<unsigned long long>(sim->neighbours.builds - builds_before), repeats * steps,
                 static_cast<unsigned long long>(sim->measured_recuts));
-    const auto& work = sim->thread_ranges().work();
-    double total = 0;
-    for (const auto w : work) total += static_cast<double>(w);
-    for (const auto w : work) std::printf(" %.3f", static_cast<double>(w) / total);
+    for (const double share : sim->thread_ranges().work_shares()) std::printf(" %.3f", share);
     std::printf("\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dem: %s\n", e.what());

@@ -94,6 +94,16 @@ const std::string& settled_mixed_bed_state() {
   return state;
 }
 
+std::pair<std::unique_ptr<Simulation>, std::unique_ptr<Simulation>> settled_mixed_bed_pair() {
+  auto one = build_scene(kSettledMixedBed);
+  auto two = build_scene(kSettledMixedBed);
+  std::istringstream state(settled_mixed_bed_state());
+  one->restore(state);
+  state.seekg(0);
+  two->restore(state);
+  return {std::move(one), std::move(two)};
+}
+
 void expect_same_state(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.step, b.step);
   ASSERT_EQ(a.particles.size(), b.particles.size());

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,8 @@ extern const char* const kPouredMixedBed;
 // program): a settled bed with many contacts, walls and periodic pairs.
 extern const char* const kSettledMixedBed;
 const std::string& settled_mixed_bed_state();
+// Two scenes restored from that checkpoint (one OpenMP thread set).
+std::pair<std::unique_ptr<Simulation>, std::unique_ptr<Simulation>> settled_mixed_bed_pair();
 
 // Same bits: NaN-safe and exact, unlike ==.
 template <class T>

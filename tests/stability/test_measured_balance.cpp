@@ -9,9 +9,6 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <numeric>
-#include <sstream>
-#include <utility>
 
 #include "sim/thread_ranges.hpp"
 #include "stability_support.hpp"
@@ -19,21 +16,7 @@
 using namespace ovoid;
 
 namespace {
-double share_of_first(const ThreadRanges& ranges) {
-  const auto& work = ranges.work();
-  return static_cast<double>(work.front()) / static_cast<double>(std::accumulate(work.begin(), work.end(), 0ull));
-}
-
-// Two copies of the settled bed (one thread set).
-std::pair<std::unique_ptr<Simulation>, std::unique_ptr<Simulation>> settled_pair() {
-  auto one = stability::build_scene(stability::kSettledMixedBed);
-  auto two = stability::build_scene(stability::kSettledMixedBed);
-  std::stringstream state(stability::settled_mixed_bed_state());
-  one->restore(state);
-  state.seekg(0);
-  two->restore(state);
-  return {std::move(one), std::move(two)};
-}
+double share_of_first(const ThreadRanges& ranges) { return ranges.work_shares().front(); }
 
 // Per particle the same contact count, and force and torque to 1e-12 of the largest.
 void expect_same_forces(Simulation& one, Simulation& two) {
@@ -94,7 +77,7 @@ TEST(MeasuredBalance, TheCutGivesEachThreadWorkInProportionToItsSpeed) {
 }
 
 TEST(MeasuredBalance, ARecutInTheMiddleOfARunKeepsTheOneThreadContactForces) {
-  auto [one, two] = settled_pair();
+  auto [one, two] = stability::settled_mixed_bed_pair();
   omp_set_num_threads(2);
   two->step_once();  // its tail deferred, its spills pending on the cut of equal shares
   const double equal_share = share_of_first(two->thread_ranges());
@@ -112,7 +95,7 @@ TEST(MeasuredBalance, RunsWithTimedRecutsKeepThePhysicsToRoundOff) {
   // them must leave the forces as the one-thread steps have them, to
   // round-off grown over 600 steps (1e-6 of the largest force; a lost
   // contact force is of order one).
-  auto [one, two] = settled_pair();
+  auto [one, two] = stability::settled_mixed_bed_pair();
   two->balance_by_time = true;
   omp_set_num_threads(2);
   two->advance(600);

@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <numeric>
-#include <sstream>
 
 #include "stability_support.hpp"
 
@@ -17,13 +16,7 @@ using namespace ovoid;
 
 
 TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
-  omp_set_num_threads(1);
-  auto one = stability::build_scene(stability::kSettledMixedBed);
-  std::stringstream state(stability::settled_mixed_bed_state());
-  one->restore(state);
-  state.seekg(0);
-  auto two = stability::build_scene(stability::kSettledMixedBed);
-  two->restore(state);
+  auto [one, two] = stability::settled_mixed_bed_pair();
   // Three steps: the spills' sums must start from zero at every step, not
   // only after a restore.
   one->advance(3);

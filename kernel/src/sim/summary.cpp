@@ -1,7 +1,6 @@
 #include "sim/summary.hpp"
 
 #include <map>
-#include <numeric>
 
 #include <nlohmann/json.hpp>
 
@@ -23,11 +22,7 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["thread_balance"] = sim.balance_by_time ? "measured" : "work";
   if (sim.balance_by_time) {
     j["measured_recuts"] = sim.measured_recuts;
-    const auto& work = sim.thread_ranges().work();
-    const double total = std::accumulate(work.begin(), work.end(), 0.0);
-    std::vector<double> shares;  // of the work units, per thread, at the last cut
-    for (const auto w : work) shares.push_back(total > 0 ? static_cast<double>(w) / total : 0.0);
-    j["thread_work_shares"] = shares;
+    j["thread_work_shares"] = sim.thread_ranges().work_shares();  // per thread, at the last cut
   }
   const double ps = sim.wall_seconds > 0 ? static_cast<double>(sim.particles.size()) * sim.step / sim.wall_seconds : 0;
   j["particle_steps_per_second"] = ps;

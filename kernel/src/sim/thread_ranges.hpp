@@ -19,10 +19,10 @@ class ThreadRanges {
  public:
   // Cuts [0, n) into `threads` ranges of about equal time: range t gets a
   // share of the work in proportion to thread t's speed (equal shares
-  // without set_speeds). pair_prefix: the neighbour list's first[] (n + 1 entries),
-  // the candidate pairs listed under each particle; touching: per pair,
-  // whether it touched at the last step (the list carries that over). Null:
-  // particles only. The weights are the measured costs on the seed beds, in
+  // without set_speeds). pair_prefix: the neighbour list's first[] (n + 1
+  // entries), the candidate pairs listed under each particle; touching: per
+  // pair, whether it touched at the last step (the list carries that over).
+  // Null: particles only. The weights are the measured costs on the seed beds, in
   // units of one candidate's first pass (~3-10 ns): a particle's
   // integration, wall checks and list check about 4, a touching pair's
   // geometry, law and flush about 10 more.
@@ -65,8 +65,15 @@ class ThreadRanges {
   // thread; equal shares when empty or for another thread count. Takes
   // effect at the next balance().
   void set_speeds(std::vector<double> speeds) { speed_ = std::move(speeds); }
-  // The work units of each range at the last balance().
+  // The work units of each range at the last balance(), and as fractions.
   const std::vector<std::uint64_t>& work() const { return work_; }
+  std::vector<double> work_shares() const {
+    double total = 0;
+    for (const auto w : work_) total += static_cast<double>(w);
+    std::vector<double> shares;
+    for (const auto w : work_) shares.push_back(total > 0 ? static_cast<double>(w) / total : 0.0);
+    return shares;
+  }
   int count() const { return static_cast<int>(cut_.size()) - 1; }
   std::size_t begin(int r) const { return cut_[static_cast<std::size_t>(r)]; }
   std::size_t end(int r) const { return cut_[static_cast<std::size_t>(r) + 1]; }
