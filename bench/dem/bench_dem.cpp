@@ -4,18 +4,23 @@
 //   bench_dem RUNFILE [steps=2000] [repeats=5] [threads=1|scaling] [section.key=value ...]
 // The last arguments override run-file keys, as ovoid run --set does.
 //
-// threads = scaling: each of `repeats` rounds times one block on one thread
-// pinned to each CPU of the process in turn, then one block on all of them,
-// on the same settled bed. The ratios are taken within a round, so a host
-// whose speed drifts over minutes (a shared cloud host) compares like with
-// like.
+// threads = scaling: rounds on the same settled bed, each timing one block on
+// one thread pinned to each CPU of the process in turn, one block of as many
+// independent beds side by side (one thread each, one per CPU: what the host
+// gives that many busy cores), then one block on all the CPUs, after timing
+// a cache line's round trip between the first two CPUs. The ratios
+// are taken within a round, so a host whose speed drifts over minutes (a
+// shared cloud host) compares like with like.
 #include <pthread.h>
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <omp.h>
@@ -50,6 +55,34 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The time a cache line takes to go from `a` to `b` and back (ns), as two
+// threads pinned there hand a counter to each other: what each line of state
+// that one core writes and the other reads costs. A shared host may place
+// the two vCPUs on near or far cores, and this changes by minutes.
+double core_round_trip_ns(int a, int b) {
+  constexpr long kTrips = 20000;  // timed, after as many to warm up
+  alignas(64) std::atomic<long> turn{0};
+  std::thread other([&] {
+    pin_this_thread(b);
+    for (long k = 0; k < 2 * kTrips; ++k) {
+      while (turn.load(std::memory_order_acquire) != 2 * k + 1) {
+      }
+      turn.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  pin_this_thread(a);
+  auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < 2 * kTrips; ++k) {
+    if (k == kTrips) t0 = std::chrono::steady_clock::now();
+    turn.store(2 * k + 1, std::memory_order_release);
+    while (turn.load(std::memory_order_acquire) != 2 * k + 2) {
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  other.join();
+  return 1e9 * wall / kTrips;
 }
 
 // particle-steps per second of `steps` steps, run as a run steps between frames
@@ -96,12 +129,38 @@ void fixed_threads(Simulation& sim, int steps, int repeats, int threads) {
               static_cast<double>(sim.memory_bytes()) / sim.particles.size());
 }
 
-void scaling_rounds(Simulation& sim, int steps, int repeats, const std::vector<int>& cpus) {
+// One thread on each CPU, each stepping its own bed at once: what the host
+// gives that many busy cores, with nothing shared between them but the host.
+double side_by_side(const std::vector<Simulation*>& beds, const std::vector<int>& cpus, int steps) {
+  std::vector<double> rates(cpus.size(), 0.0);
+  std::vector<std::exception_ptr> errors(cpus.size());
+  std::vector<std::thread> runners;
+  for (std::size_t c = 0; c < cpus.size(); ++c)
+    runners.emplace_back([&, c] {
+      try {
+        pin_this_thread(cpus[c]);
+        omp_set_num_threads(1);  // this thread's own setting
+        rates[c] = timed_block(*beds[c], steps);
+      } catch (...) {
+        errors[c] = std::current_exception();
+      }
+    });
+  for (auto& r : runners) r.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  double sum = 0;
+  for (const double r : rates) sum += r;
+  return sum;
+}
+
+void scaling_rounds(Simulation& sim, const std::vector<Simulation*>& beds, int steps, int repeats,
+                    const std::vector<int>& cpus) {
   const int all = static_cast<int>(cpus.size());
   std::vector<std::vector<double>> one(cpus.size());
-  std::vector<double> many, vs_fastest, vs_mean;
+  std::vector<double> many, vs_fastest, vs_mean, host_share, vs_beds, trip;
   for (int r = 0; r < repeats; ++r) {
-    std::printf("round %d: one thread", r + 1);
+    trip.push_back(core_round_trip_ns(cpus[0], cpus[1]));
+    std::printf("round %d: cpu%d-cpu%d round trip %.0f ns; one thread", r + 1, cpus[0], cpus[1], trip.back());
     double fastest = 0, sum = 0;
     for (std::size_t c = 0; c < cpus.size(); ++c) {
       omp_set_num_threads(1);
@@ -112,20 +171,25 @@ void scaling_rounds(Simulation& sim, int steps, int repeats, const std::vector<i
       sum += rate;
       std::printf(" cpu%d %.3g", cpus[c], rate);
     }
+    const double beds_rate = side_by_side(beds, cpus, steps);
     set_threads(all);  // pins the team again, the calling thread to the first CPU
     const double rate = timed_block(sim, steps);
     many.push_back(rate);
     vs_fastest.push_back(rate / fastest);
     vs_mean.push_back(rate * all / sum);
-    std::printf("; %d threads %.3g: %.2fx the fastest CPU, %.2fx their mean\n", all, rate, vs_fastest.back(),
-                vs_mean.back());
+    host_share.push_back(beds_rate / sum);
+    vs_beds.push_back(rate / beds_rate);
+    std::printf("; %d threads %.3g: %.2fx the fastest CPU, %.2fx their mean; %d beds side by side %.3g in all "
+                "(%.2f of the one-thread runs), %d threads on one bed %.2f of that\n",
+                all, rate, vs_fastest.back(), vs_mean.back(), all, beds_rate, host_share.back(), all, vs_beds.back());
   }
   std::printf("medians of %d rounds of %d steps a block:", repeats, steps);
   for (std::size_t c = 0; c < cpus.size(); ++c) std::printf(" one thread on cpu%d %.3g,", cpus[c], median(one[c]));
   std::printf(" %d threads %.3g; %d threads against the fastest CPU of the round %.2fx, against their mean %.2fx; "
-              "memory %.0f bytes/particle\n",
-              all, median(many), all, median(vs_fastest), median(vs_mean),
-              static_cast<double>(sim.memory_bytes()) / sim.particles.size());
+              "%d beds side by side %.2f of the one-thread runs, %d threads on one bed %.2f of the beds side by side; "
+              "cpu%d-cpu%d round trip %.0f ns; memory %.0f bytes/particle\n",
+              all, median(many), all, median(vs_fastest), median(vs_mean), all, median(host_share), all,
+              median(vs_beds), cpus[0], cpus[1], median(trip), static_cast<double>(sim.memory_bytes()) / sim.particles.size());
 }
 
 }  // namespace
@@ -151,11 +215,18 @@ int main(int argc, char** argv) {
     auto sim = Simulation::build(file, registry, RunOptions{});
     settle(*sim, argv[1]);
     const std::uint64_t builds_before = sim->neighbours.builds;
+    std::vector<std::unique_ptr<Simulation>> others;  // the side-by-side beds after the first
+    std::vector<Simulation*> beds{sim.get()};
+    for (std::size_t c = 1; scaling && c < cpus.size(); ++c) {
+      others.push_back(Simulation::build(file, registry, RunOptions{}));
+      settle(*others.back(), argv[1]);
+      beds.push_back(others.back().get());
+    }
     if (scaling)
-      scaling_rounds(*sim, steps, repeats, cpus);
+      scaling_rounds(*sim, beds, steps, repeats, cpus);
     else
       fixed_threads(*sim, steps, repeats, threads);
-    const long blocks = scaling ? static_cast<long>(cpus.size() + 1) : 1;
+    const long blocks = scaling ? static_cast<long>(cpus.size() + 2) : 1;  // one thread on each CPU, side by side, all
     print_footer(*sim, builds_before, blocks * repeats * steps);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dem: %s\n", e.what());
