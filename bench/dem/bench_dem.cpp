@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -49,6 +50,13 @@ void pin_this_thread(int cpu) {
   CPU_ZERO(&one);
   CPU_SET(cpu, &one);
   pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+}
+
+// A positive whole number, or 0 when `text` is not one.
+int positive(const char* text) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && v > 0 && v <= 1000000000L ? static_cast<int>(v) : 0;
 }
 
 double median(std::vector<double> v) {
@@ -200,14 +208,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<int> cpus = process_cpus();  // before set_threads pins this thread
-  const int steps = argc > 2 ? std::stoi(argv[2]) : 2000;
-  const int repeats = argc > 3 ? std::stoi(argv[3]) : 5;
+  const int steps = argc > 2 ? positive(argv[2]) : 2000;
+  const int repeats = argc > 3 ? positive(argv[3]) : 5;
   const bool scaling = argc > 4 && std::string(argv[4]) == "scaling";
+  const int asked = argc > 4 && !scaling ? positive(argv[4]) : 1;
+  if (steps == 0 || repeats == 0 || asked == 0) {
+    std::fprintf(stderr, "bench_dem: steps, repeats and threads must be positive whole numbers (threads may be "
+                         "'scaling'); got %s %s %s\n", argc > 2 ? argv[2] : "-", argc > 3 ? argv[3] : "-",
+                 argc > 4 ? argv[4] : "-");
+    return 2;
+  }
   if (scaling && cpus.size() < 2) {
     std::fprintf(stderr, "bench_dem: scaling needs at least 2 CPUs, the process may use %zu\n", cpus.size());
     return 2;
   }
-  const int threads = scaling ? static_cast<int>(cpus.size()) : argc > 4 ? std::stoi(argv[4]) : 1;
+  const int threads = scaling ? static_cast<int>(cpus.size()) : asked;
   std::printf("%s\n", set_threads(threads).summary.c_str());
   try {
     PluginRegistry registry(PluginRegistry::search_path({}));
@@ -230,7 +245,7 @@ int main(int argc, char** argv) {
     print_footer(*sim, builds_before, blocks * repeats * steps);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dem: %s\n", e.what());
-    return 1;
+    return 2;  // as ovoid run: a run file or plugin it cannot use
   }
   return 0;
 }
