@@ -11,15 +11,13 @@
 // a cache line's round trip between the first two CPUs. The ratios
 // are taken within a round, so a host whose speed drifts over minutes (a
 // shared cloud host) compares like with like.
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,23 +32,6 @@
 using namespace ovoid;
 
 namespace {
-
-std::vector<int> process_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(0, sizeof set, &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
-}
-
-void pin_this_thread(int cpu) {
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(cpu, &one);
-  pthread_setaffinity_np(pthread_self(), sizeof one, &one);
-}
 
 // A positive whole number, or 0 when `text` is not one.
 int positive(const char* text) {
@@ -130,10 +111,10 @@ void print_footer(const Simulation& sim, std::uint64_t builds_before, long timed
 void fixed_threads(Simulation& sim, int steps, int repeats, int threads) {
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) rates.push_back(timed_block(sim, steps));
-  std::sort(rates.begin(), rates.end());
+  const auto [slowest, fastest] = std::minmax_element(rates.begin(), rates.end());
   std::printf("threads %d: particle-steps/s median %.3g (min %.3g, max %.3g) over %d x %d steps; "
               "memory %.0f bytes/particle\n",
-              threads, median(rates), rates.front(), rates.back(), repeats, steps,
+              threads, median(rates), *slowest, *fastest, repeats, steps,
               static_cast<double>(sim.memory_bytes()) / sim.particles.size());
 }
 
@@ -207,7 +188,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_dem RUNFILE [steps] [repeats] [threads|scaling] [section.key=value ...]\n");
     return 2;
   }
-  const std::vector<int> cpus = process_cpus();  // before set_threads pins this thread
+  const std::vector<int>& cpus = process_cpus();  // before set_threads pins this thread
   const int steps = argc > 2 ? positive(argv[2]) : 2000;
   const int repeats = argc > 3 ? positive(argv[3]) : 5;
   const bool scaling = argc > 4 && std::string(argv[4]) == "scaling";
@@ -224,19 +205,27 @@ int main(int argc, char** argv) {
   }
   const int threads = scaling ? static_cast<int>(cpus.size()) : asked;
   std::printf("%s\n", set_threads(threads).summary.c_str());
+  std::unique_ptr<PluginRegistry> registry;  // outlives the scenes: it holds their plugins loaded
+  std::unique_ptr<Simulation> sim;
+  std::vector<std::unique_ptr<Simulation>> others;  // the side-by-side beds after the first
   try {
-    PluginRegistry registry(PluginRegistry::search_path({}));
+    registry = std::make_unique<PluginRegistry>(PluginRegistry::search_path({}));
     const RawRunFile file = read_run_file(argv[1], std::vector<std::string>(argv + std::min(argc, 5), argv + argc));
-    auto sim = Simulation::build(file, registry, RunOptions{});
+    sim = Simulation::build(file, *registry, RunOptions{});
+    for (std::size_t c = 1; scaling && c < cpus.size(); ++c)
+      others.push_back(Simulation::build(file, *registry, RunOptions{}));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_dem: %s\n", e.what());
+    return 2;  // as ovoid run: a run file or plugin it cannot use
+  }
+  try {
     settle(*sim, argv[1]);
-    const std::uint64_t builds_before = sim->neighbours.builds;
-    std::vector<std::unique_ptr<Simulation>> others;  // the side-by-side beds after the first
     std::vector<Simulation*> beds{sim.get()};
-    for (std::size_t c = 1; scaling && c < cpus.size(); ++c) {
-      others.push_back(Simulation::build(file, registry, RunOptions{}));
-      settle(*others.back(), argv[1]);
-      beds.push_back(others.back().get());
+    for (auto& other : others) {
+      settle(*other, argv[1]);
+      beds.push_back(other.get());
     }
+    const std::uint64_t builds_before = sim->neighbours.builds;
     if (scaling)
       scaling_rounds(*sim, beds, steps, repeats, cpus);
     else
@@ -244,8 +233,8 @@ int main(int argc, char** argv) {
     const long blocks = scaling ? static_cast<long>(cpus.size() + 2) : 1;  // one thread on each CPU, side by side, all
     print_footer(*sim, builds_before, blocks * repeats * steps);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_dem: %s\n", e.what());
-    return 2;  // as ovoid run: a run file or plugin it cannot use
+    std::fprintf(stderr, "bench_dem: the run failed: %s\n", e.what());
+    return 1;  // as ovoid run: a failure during the run
   }
   return 0;
 }

@@ -16,10 +16,9 @@ const char* user_placement() {
     if (std::getenv(name)) return name;
   return nullptr;
 }
+}  // namespace
 
-// The process's CPUs as they were at the first call: once bound, the calling
-// thread's own mask is a single CPU.
-const std::vector<int>& allowed_cpus() {
+const std::vector<int>& process_cpus() {
   static const std::vector<int> cpus = [] {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -31,7 +30,13 @@ const std::vector<int>& allowed_cpus() {
   }();
   return cpus;
 }
-}  // namespace
+
+bool pin_this_thread(int cpu) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  return pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0;
+}
 
 ThreadBinding set_threads(int threads) {
   ThreadBinding b;
@@ -45,7 +50,7 @@ ThreadBinding set_threads(int threads) {
     b.summary = std::to_string(threads) + " threads placed by " + name;
     return b;
   }
-  const std::vector<int>& cpus = allowed_cpus();
+  const std::vector<int>& cpus = process_cpus();
   if (cpus.size() < static_cast<std::size_t>(threads)) {
     b.summary = std::to_string(threads) + " threads on " + std::to_string(cpus.size()) +
                 " CPUs: not bound (fewer CPUs than threads)";
@@ -54,12 +59,7 @@ ThreadBinding set_threads(int threads) {
   int failed = 0;
   // libgomp keeps this team's threads for the later regions of the same size.
   #pragma omp parallel num_threads(threads) reduction(+ : failed)
-  {
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cpus[static_cast<std::size_t>(omp_get_thread_num())], &one);
-    failed += pthread_setaffinity_np(pthread_self(), sizeof one, &one) != 0;
-  }
+  failed += !pin_this_thread(cpus[static_cast<std::size_t>(omp_get_thread_num())]);
   b.bound = failed == 0;
   std::string list;
   for (int t = 0; t < threads; ++t) list += (t ? "," : "") + std::to_string(cpus[static_cast<std::size_t>(t)]);

@@ -5,6 +5,7 @@
 // ~20 % of a sphere bed's two-thread speed (docs/performance.md).
 #pragma once
 #include <string>
+#include <vector>
 
 namespace ovoid {
 
@@ -20,5 +21,12 @@ struct ThreadBinding {
 // (OMP_PROC_BIND, OMP_PLACES or GOMP_CPU_AFFINITY set), with one thread, or
 // when there are fewer CPUs than threads.
 ThreadBinding set_threads(int threads);
+
+// The CPUs the process may run on, as they were at the first call (once a
+// thread is bound, its own mask is a single CPU).
+const std::vector<int>& process_cpus();
+
+// Binds the calling thread to one CPU; false when the system refuses.
+bool pin_this_thread(int cpu);
 
 }  // namespace ovoid
