@@ -33,10 +33,12 @@ void expect_same_forces(Simulation& one, Simulation& two) {
   ASSERT_GT(one.contact_stats.pair_contacts, 300u);
   EXPECT_EQ(one.contact_stats.pair_contacts, two.contact_stats.pair_contacts);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a.contacts[i], b.contacts[i]) << i;
-    EXPECT_LE(norm(a.contact_force[i] - b.contact_force[i]), 1e-12 * largest_force) << i;
-    EXPECT_LE(norm(a.force[i] - b.force[i]), 1e-12 * largest_force) << i;
-    EXPECT_LE(norm(a.torque[i] - b.torque[i]), 1e-12 * largest_torque) << i;
+    const std::size_t k = b.index_of(a.id[i]);  // the runs may number the particles apart
+    ASSERT_LT(k, b.size()) << "particle " << a.id[i] << " is missing";
+    EXPECT_EQ(a.contacts[i], b.contacts[k]) << i;
+    EXPECT_LE(norm(a.contact_force[i] - b.contact_force[k]), 1e-12 * largest_force) << i;
+    EXPECT_LE(norm(a.force[i] - b.force[k]), 1e-12 * largest_force) << i;
+    EXPECT_LE(norm(a.torque[i] - b.torque[k]), 1e-12 * largest_torque) << i;
   }
 }
 }  // namespace
@@ -105,8 +107,10 @@ TEST(MeasuredBalance, RunsWithTimedRecutsKeepThePhysicsToRoundOff) {
   two->compute_monitors();
   double largest = 0, worst = 0;
   for (std::size_t i = 0; i < one->particles.size(); ++i) {
+    const std::size_t k = two->particles.index_of(one->particles.id[i]);
+    ASSERT_LT(k, two->particles.size());
     largest = std::max(largest, norm(one->particles.contact_force[i]));
-    worst = std::max(worst, norm(one->particles.contact_force[i] - two->particles.contact_force[i]));
+    worst = std::max(worst, norm(one->particles.contact_force[i] - two->particles.contact_force[k]));
   }
   std::printf("measured recuts %llu; largest contact-force difference %.3g of the largest force\n",
               static_cast<unsigned long long>(two->measured_recuts), worst / largest);

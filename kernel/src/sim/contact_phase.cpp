@@ -324,6 +324,7 @@ std::size_t ContactPhase::Spill::bytes() const {
 namespace ovoid {
 
 void ContactPhase::renumber_particles(const std::vector<std::uint32_t>& order) {
+  halo_build_ = UINT64_MAX;  // the halos are in the old indices
   wall_list_.renumber_particles(order);
   renumber(travel_, order);
 }
