@@ -8,7 +8,8 @@
 // one thread pinned to each CPU of the process in turn, one block of as many
 // independent beds side by side (one thread each, one per CPU: what the host
 // gives that many busy cores), then one block on all the CPUs, after timing
-// a cache line's round trip between the first two CPUs. The ratios
+// a cache line's round trip between the first two CPUs and a barrier of all
+// the threads (libgomp's and the step loop's). The ratios
 // are taken within a round, so a host whose speed drifts over minutes (a
 // shared cloud host) compares like with like.
 #include <algorithm>
@@ -27,6 +28,7 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/simulation.hpp"
+#include "sim/spin_barrier.hpp"
 #include "sim/thread_binding.hpp"
 
 using namespace ovoid;
@@ -72,6 +74,36 @@ double core_round_trip_ns(int a, int b) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   other.join();
   return 1e9 * wall / kTrips;
+}
+
+// What one barrier of a team of `threads` costs (ns): libgomp's `omp
+// barrier` and the step loop's SpinBarrier, each over the same count of
+// meetings, the team pinned as set_threads left it.
+struct BarrierCost {
+  double omp_ns = 0, spin_ns = 0;
+};
+BarrierCost barrier_cost(int threads) {
+  constexpr int kMeetings = 20000;
+  BarrierCost cost;
+  SpinBarrier spin(threads);
+  #pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    for (int k = 0; k < kMeetings / 10; ++k) spin.wait(t);  // warm up
+    #pragma omp barrier
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kMeetings; ++k) {
+      #pragma omp barrier
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kMeetings; ++k) spin.wait(t);
+    const auto t2 = std::chrono::steady_clock::now();
+    if (t == 0) {
+      cost.omp_ns = 1e9 * std::chrono::duration<double>(t1 - t0).count() / kMeetings;
+      cost.spin_ns = 1e9 * std::chrono::duration<double>(t2 - t1).count() / kMeetings;
+    }
+  }
+  return cost;
 }
 
 // particle-steps per second of `steps` steps, run as a run steps between frames
@@ -146,7 +178,7 @@ void scaling_rounds(Simulation& sim, const std::vector<Simulation*>& beds, int s
                     const std::vector<int>& cpus) {
   const int all = static_cast<int>(cpus.size());
   std::vector<std::vector<double>> one(cpus.size());
-  std::vector<double> many, vs_fastest, vs_mean, host_share, vs_beds, trip;
+  std::vector<double> many, vs_fastest, vs_mean, host_share, vs_beds, trip, omp_barrier, spin_barrier;
   for (int r = 0; r < repeats; ++r) {
     trip.push_back(core_round_trip_ns(cpus[0], cpus[1]));
     std::printf("round %d: cpu%d-cpu%d round trip %.0f ns; one thread", r + 1, cpus[0], cpus[1], trip.back());
@@ -162,6 +194,9 @@ void scaling_rounds(Simulation& sim, const std::vector<Simulation*>& beds, int s
     }
     const double beds_rate = side_by_side(beds, cpus, steps);
     set_threads(all);  // pins the team again, the calling thread to the first CPU
+    const BarrierCost barrier = barrier_cost(all);
+    omp_barrier.push_back(barrier.omp_ns);
+    spin_barrier.push_back(barrier.spin_ns);
     const double rate = timed_block(sim, steps);
     many.push_back(rate);
     vs_fastest.push_back(rate / fastest);
@@ -169,16 +204,20 @@ void scaling_rounds(Simulation& sim, const std::vector<Simulation*>& beds, int s
     host_share.push_back(beds_rate / sum);
     vs_beds.push_back(rate / beds_rate);
     std::printf("; %d threads %.3g: %.2fx the fastest CPU, %.2fx their mean; %d beds side by side %.3g in all "
-                "(%.2f of the one-thread runs), %d threads on one bed %.2f of that\n",
-                all, rate, vs_fastest.back(), vs_mean.back(), all, beds_rate, host_share.back(), all, vs_beds.back());
+                "(%.2f of the one-thread runs), %d threads on one bed %.2f of that; a barrier: omp %.0f ns, "
+                "spin %.0f ns\n",
+                all, rate, vs_fastest.back(), vs_mean.back(), all, beds_rate, host_share.back(), all, vs_beds.back(),
+                barrier.omp_ns, barrier.spin_ns);
   }
   std::printf("medians of %d rounds of %d steps a block:", repeats, steps);
   for (std::size_t c = 0; c < cpus.size(); ++c) std::printf(" one thread on cpu%d %.3g,", cpus[c], median(one[c]));
   std::printf(" %d threads %.3g; %d threads against the fastest CPU of the round %.2fx, against their mean %.2fx; "
               "%d beds side by side %.2f of the one-thread runs, %d threads on one bed %.2f of the beds side by side; "
-              "cpu%d-cpu%d round trip %.0f ns; memory %.0f bytes/particle\n",
+              "cpu%d-cpu%d round trip %.0f ns; a barrier of %d threads: omp %.0f ns, spin %.0f ns; "
+              "memory %.0f bytes/particle\n",
               all, median(many), all, median(vs_fastest), median(vs_mean), all, median(host_share), all,
-              median(vs_beds), cpus[0], cpus[1], median(trip), static_cast<double>(sim.memory_bytes()) / sim.particles.size());
+              median(vs_beds), cpus[0], cpus[1], median(trip), all, median(omp_barrier), median(spin_barrier),
+              static_cast<double>(sim.memory_bytes()) / sim.particles.size());
 }
 
 }  // namespace

@@ -9,12 +9,14 @@
 #include <cmath>
 #include <chrono>
 #include <exception>
+#include <optional>
 
 #include "sim/float_mode.hpp"
 #include "sim/guards.hpp"
 #include "sim/integrator.hpp"
 #include "sim/range_loop.hpp"
 #include "sim/simulation.hpp"
+#include "sim/spin_barrier.hpp"
 
 namespace ovoid {
 
@@ -208,10 +210,13 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
     return !flags.finite.load(std::memory_order_relaxed) || !flags.tail_finite.load(std::memory_order_relaxed) ||
            flags.moved.load(std::memory_order_relaxed);
   };
+  std::optional<SpinBarrier> barrier;  // for the team the region gets
   #pragma omp parallel num_threads(count) reduction(max : worst)
   {
     const SubnormalsFlushed flushed;
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    #pragma omp single
+    barrier.emplace(nt);
     const bool books = t == 0;
     // The thread's time in its work, not at the barriers, of the whole steps.
     const bool measure = balance_by_time && nt == count && busy_seconds_.size() == static_cast<std::size_t>(count);
@@ -228,7 +233,7 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
       work([&] {
         for (int r = t; r < count; r += nt) first_pass(ranges_.begin(r), ranges_.end(r), s > 0 || deferred_at_start, flags);
       });
-      #pragma omp barrier
+      barrier->wait(t);
       // Every thread reads the same flags: none is written again before the
       // next step's first pass, which no thread starts before all are here.
       if (stopped()) {
@@ -246,13 +251,13 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
           model_failed.store(true, std::memory_order_relaxed);
         }
       }
-      #pragma omp barrier
+      barrier->wait(t);
       if (model_failed.load(std::memory_order_relaxed)) break;
       if (prepare) {
         work([&] {
           for (int r = t; r < count; r += nt) contact_phase_.prepare_range(particles, ranges_.begin(r), ranges_.end(r), dt);
         });
-        #pragma omp barrier
+        barrier->wait(t);
       }
       work([&] {
         for (int r = t; r < count; r += nt) {
@@ -263,7 +268,7 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
         }
       });
       busy += step_busy;
-      #pragma omp barrier
+      barrier->wait(t);
       if (books) {
         ++done;
         const auto t2 = Clock::now();
