@@ -7,7 +7,6 @@
 
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
-#include "sim/range_borders.hpp"
 #include "sim/range_loop.hpp"
 
 namespace ovoid {
@@ -188,22 +187,12 @@ void Simulation::initial_forces() {
 
 // The list build renumbered the particles (near in space, near in memory):
 // the other per-particle state follows, and the thread ranges are recut.
-// Then each range's border particles are grouped at its ends (range_borders.hpp).
 void Simulation::after_list_build() {
-  renumber_others(neighbours.renumbered);
+  if (!neighbours.renumbered.empty()) {
+    contact_phase_.renumber_particles(neighbours.renumbered);
+    coupling_.renumber_particles(neighbours.renumbered);
+  }
   balance_ranges();
-  const std::vector<std::uint32_t> grouped = border_order(neighbours, ranges_, particles.size());
-  if (grouped.empty()) return;
-  particles.reorder(grouped);
-  neighbours.renumber(grouped);
-  renumber_others(grouped);
-}
-
-// The per-particle state outside the store and the list follows a renumbering.
-void Simulation::renumber_others(const std::vector<std::uint32_t>& order) {
-  if (order.empty()) return;
-  contact_phase_.renumber_particles(order);
-  coupling_.renumber_particles(order);
 }
 
 Frame Simulation::frame(bool final) const {
