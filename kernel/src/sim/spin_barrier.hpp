@@ -34,6 +34,7 @@ class SpinBarrier {
     flags_ = std::vector<Flag>(static_cast<std::size_t>(threads_) * static_cast<std::size_t>(rounds_ > 0 ? rounds_ : 1));
     passed_ = std::vector<Passed>(static_cast<std::size_t>(threads_));
   }
+  int threads() const { return threads_; }
   SpinBarrier(const SpinBarrier&) = delete;
   SpinBarrier& operator=(const SpinBarrier&) = delete;
 

@@ -9,14 +9,12 @@
 #include <cmath>
 #include <chrono>
 #include <exception>
-#include <optional>
 
 #include "sim/float_mode.hpp"
 #include "sim/guards.hpp"
 #include "sim/integrator.hpp"
 #include "sim/range_loop.hpp"
 #include "sim/simulation.hpp"
-#include "sim/spin_barrier.hpp"
 
 namespace ovoid {
 
@@ -210,13 +208,11 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
     return !flags.finite.load(std::memory_order_relaxed) || !flags.tail_finite.load(std::memory_order_relaxed) ||
            flags.moved.load(std::memory_order_relaxed);
   };
-  std::optional<SpinBarrier> barrier;  // for the team the region gets
+  SpinBarrier barrier(count);
   #pragma omp parallel num_threads(count) reduction(max : worst)
   {
     const SubnormalsFlushed flushed;
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-    #pragma omp single
-    barrier.emplace(nt);
     const bool books = t == 0;
     // The thread's time in its work, not at the barriers, of the whole steps.
     const bool measure = balance_by_time && nt == count && busy_seconds_.size() == static_cast<std::size_t>(count);
@@ -233,7 +229,7 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
       work([&] {
         for (int r = t; r < count; r += nt) first_pass(ranges_.begin(r), ranges_.end(r), s > 0 || deferred_at_start, flags);
       });
-      barrier->wait(t);
+      team_barrier(barrier, nt, t);
       // Every thread reads the same flags: none is written again before the
       // next step's first pass, which no thread starts before all are here.
       if (stopped()) {
@@ -251,13 +247,13 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
           model_failed.store(true, std::memory_order_relaxed);
         }
       }
-      barrier->wait(t);
+      team_barrier(barrier, nt, t);
       if (model_failed.load(std::memory_order_relaxed)) break;
       if (prepare) {
         work([&] {
           for (int r = t; r < count; r += nt) contact_phase_.prepare_range(particles, ranges_.begin(r), ranges_.end(r), dt);
         });
-        barrier->wait(t);
+        team_barrier(barrier, nt, t);
       }
       work([&] {
         for (int r = t; r < count; r += nt) {
@@ -268,7 +264,7 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
         }
       });
       busy += step_busy;
-      barrier->wait(t);
+      team_barrier(barrier, nt, t);
       if (books) {
         ++done;
         const auto t2 = Clock::now();
