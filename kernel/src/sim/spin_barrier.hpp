@@ -73,7 +73,7 @@ class SpinBarrier {
 #endif
   }
   int threads_ = 1;
-  int spins_before_yield_;  // ~100 us (a step's work) with a CPU per thread
+  int spins_before_yield_;  // tens of us (a stage of a step) with a CPU per thread
   int rounds_ = 0;
   std::vector<Flag> flags_;
   std::vector<Passed> passed_;
