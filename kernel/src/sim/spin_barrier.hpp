@@ -1,12 +1,13 @@
-// The barrier of the step loop (Simulation::run_plain_steps), which meets
-// three or four times a step.
+// The kernel's barrier between the stages of a parallel region: the plain
+// steps' loop (Simulation::run_plain_steps, three or four a step) and
+// for_each_range (sim/range_loop.hpp, through team_barrier).
 //
 // Why not `#pragma omp barrier`: libgomp's barrier wakes the waiting threads
 // through a futex system call every time, even when none sleeps. On the
-// virtual machines this code is measured on that costs ~1.3 us a barrier
-// with one thread and ~1.5 us with two, against ~0.25 us for the barrier
-// below with two threads on distant cores (bench_dem ... scaling prints both):
-// 4-6 us of a sphere bed's ~120 us step.
+// virtual machine this code is measured on that costs 1.4-1.6 us a barrier,
+// with one thread or two, against 0.15-0.22 us for the barrier below with
+// two threads on distant cores (bench_dem ... scaling prints both): 4-6 us
+// of a sphere bed's ~120 us step.
 //
 // A dissemination barrier: in round r, thread t raises the flag of thread
 // (t + 2^r) mod n and waits for its own, so after ceil(log2 n) rounds every
