@@ -20,3 +20,5 @@ ovoid_add_test(test_measured_balance SOURCES test_measured_balance.cpp LABELS in
                PLUGINS none hertz-mindlin plug-flow di-felice LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_threads SOURCES test_threads.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin LIBRARIES ovoid_stability_support)
+ovoid_add_test(test_range_borders SOURCES test_range_borders.cpp LABELS integration TIMEOUT 120
+               PLUGINS none hertz-mindlin LIBRARIES ovoid_stability_support)

@@ -1,7 +1,8 @@
 // One and two threads give the same contact forces: the contact phase cuts
 // the particles into thread ranges, and each thread adds the j sides beyond
 // its range through a spill. Reference: the one-thread step from the same
-// state (restored from one checkpoint), three steps on; per particle the contact count must
+// state (restored from one checkpoint), three steps on; per particle (matched
+// by id) the contact count must
 // be equal and force and torque equal to round-off (1e-12 of the largest), in
 // a poured bed of ellipsoids and spheres with a periodic axis and walls.
 #include <gtest/gtest.h>
@@ -40,9 +41,13 @@ TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
   const std::uint64_t counted = std::accumulate(a.contacts.begin(), a.contacts.end(), std::uint64_t{0});
   EXPECT_EQ(counted, 2 * one->contact_stats.pair_contacts + one->contact_stats.wall_contacts);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a.contacts[i], b.contacts[i]) << i;
-    EXPECT_LE(norm(a.contact_force[i] - b.contact_force[i]), 1e-12 * largest_force) << i;
-    EXPECT_LE(norm(a.force[i] - b.force[i]), 1e-12 * largest_force) << i;
-    EXPECT_LE(norm(a.torque[i] - b.torque[i]), 1e-12 * largest_torque) << i;
+    // The two-thread run groups each range's border particles at its ends
+    // (a renumbering at its new cut): the same particle, by id.
+    const std::size_t k = b.index_of(a.id[i]);
+    ASSERT_LT(k, b.size()) << "particle " << a.id[i] << " is missing";
+    EXPECT_EQ(a.contacts[i], b.contacts[k]) << i;
+    EXPECT_LE(norm(a.contact_force[i] - b.contact_force[k]), 1e-12 * largest_force) << i;
+    EXPECT_LE(norm(a.force[i] - b.force[k]), 1e-12 * largest_force) << i;
+    EXPECT_LE(norm(a.torque[i] - b.torque[k]), 1e-12 * largest_torque) << i;
   }
 }

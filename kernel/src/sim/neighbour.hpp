@@ -49,6 +49,10 @@ class NeighbourList {
   std::vector<std::uint32_t> renumbered;
 
   std::size_t pairs() const { return partner.size(); }
+  // Follows a renumbering of the particles between builds (new index k is
+  // old index order[k]; ParticleStore::reorder): every pair keeps its owner,
+  // history and checks, its partners ascending again.
+  void renumber(const std::vector<std::uint32_t>& order);
   void save(std::ostream& out) const;  // the whole list: a restart continues bit-for-bit
   void load(std::istream& in);
   std::size_t bytes() const;

@@ -7,6 +7,7 @@
 
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
+#include "sim/range_borders.hpp"
 #include "sim/range_loop.hpp"
 
 namespace ovoid {
@@ -107,6 +108,7 @@ void Simulation::balance_ranges() {
     busy_work_.assign(count, 0.0);
     busy_steps_ = 0;
   }
+  if (listed) group_borders();
 }
 
 void Simulation::couple_and_solve() {
@@ -188,11 +190,26 @@ void Simulation::initial_forces() {
 // The list build renumbered the particles (near in space, near in memory):
 // the other per-particle state follows, and the thread ranges are recut.
 void Simulation::after_list_build() {
-  if (!neighbours.renumbered.empty()) {
-    contact_phase_.renumber_particles(neighbours.renumbered);
-    coupling_.renumber_particles(neighbours.renumbered);
-  }
+  renumber_others(neighbours.renumbered);
   balance_ranges();
+}
+
+// After a new cut, each range's border particles are grouped at its ends
+// (range_borders.hpp), whether the cut came with a list build or not (a
+// new thread count, a measured recut).
+void Simulation::group_borders() {
+  const std::vector<std::uint32_t> grouped = border_order(neighbours, ranges_, particles.size());
+  if (grouped.empty()) return;
+  particles.reorder(grouped);
+  neighbours.renumber(grouped);
+  renumber_others(grouped);
+}
+
+// The per-particle state outside the store and the list follows a renumbering.
+void Simulation::renumber_others(const std::vector<std::uint32_t>& order) {
+  if (order.empty()) return;
+  contact_phase_.renumber_particles(order);
+  coupling_.renumber_particles(order);
 }
 
 Frame Simulation::frame(bool final) const {

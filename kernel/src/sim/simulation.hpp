@@ -169,6 +169,8 @@ class Simulation : public StateSource {
   void timed(std::size_t phase, const std::function<void()>& work);
   void balance_ranges();
   void after_list_build();
+  void group_borders();
+  void renumber_others(const std::vector<std::uint32_t>& order);
   void complete_step();  // runs a deferred step tail
   bool finish_tail(std::size_t first, std::size_t last);
   // What a step's first pass found, for the rest of the step (sim/step.cpp).

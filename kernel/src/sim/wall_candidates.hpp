@@ -25,9 +25,11 @@ class WallCandidates {
   std::vector<double> history;       // width doubles per candidate
   std::vector<std::uint8_t> active;  // candidate touched last step
 
-  // Follows a renumbering of the particles (new index k was order[k]): the
-  // next update, which a list build always brings, carries each particle's
-  // history from its old index.
+  // Follows a renumbering of the particles (new index k was order[k]). A
+  // current list is permuted at once, candidates and history unchanged (a
+  // renumbering between list builds, which no update follows); otherwise
+  // (within a list build, or before the first update) the next update
+  // carries each particle's history from its old index.
   void renumber_particles(const std::vector<std::uint32_t>& order);
   // Checkpoints hold the history dense, particle-major (n * walls slots), so
   // the file does not depend on where the list was cut.
