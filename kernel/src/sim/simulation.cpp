@@ -96,7 +96,7 @@ void Simulation::insert_due() {
 
 // One range of particles per thread, cut at equal shares of particles plus
 // candidate pairs; recut after each neighbour-list build.
-void Simulation::balance_ranges() {
+void Simulation::balance_ranges(bool group) {
   const std::size_t n = particles.size();
   const bool listed = contact && neighbours.first.size() == n + 1;
   ranges_.balance(n, listed ? neighbours.first.data() : nullptr,
@@ -108,7 +108,7 @@ void Simulation::balance_ranges() {
     busy_work_.assign(count, 0.0);
     busy_steps_ = 0;
   }
-  if (listed) group_borders();
+  if (listed && group) group_borders();
 }
 
 void Simulation::couple_and_solve() {
@@ -189,9 +189,23 @@ void Simulation::initial_forces() {
 
 // The list build renumbered the particles (near in space, near in memory):
 // the other per-particle state follows, and the thread ranges are recut.
+// A list that the fastest particle will outlive by only a few steps (a pour,
+// a bubbling bed) is not worth grouping: the grouping costs about as much as
+// ~50 steps gain from it (0.2 ms for the 2,400-sphere bench bed against
+// ~4 us a step on far vCPUs). The guess is from the state alone, so a
+// restarted run decides as the uninterrupted one did.
 void Simulation::after_list_build() {
   renumber_others(neighbours.renumbered);
-  balance_ranges();
+  constexpr double kGroupingPaysAfter = 100;  // steps the list is expected to last
+  balance_ranges(list_outlasts(kGroupingPaysAfter));
+}
+
+// True when no particle moves half the skin, at its present speed, in
+// `steps` steps: the list is expected to last that long.
+bool Simulation::list_outlasts(double steps) const {
+  double fastest2 = 0;
+  for (std::size_t i = 0; i < particles.owned(); ++i) fastest2 = std::max(fastest2, norm2(particles.velocity[i]));
+  return std::sqrt(fastest2) * dt * steps < 0.5 * neighbours.skin;
 }
 
 // After a new cut, each range's border particles are grouped at its ends

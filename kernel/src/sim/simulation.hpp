@@ -167,9 +167,11 @@ class Simulation : public StateSource {
  private:
   Simulation() = default;
   void timed(std::size_t phase, const std::function<void()>& work);
-  void balance_ranges();
+  // A new cut; `group`: then group each range's border particles at its ends.
+  void balance_ranges(bool group = true);
   void after_list_build();
   void group_borders();
+  bool list_outlasts(double steps) const;
   void renumber_others(const std::vector<std::uint32_t>& order);
   void complete_step();  // runs a deferred step tail
   bool finish_tail(std::size_t first, std::size_t last);
