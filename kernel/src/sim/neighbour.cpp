@@ -112,29 +112,15 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   if (n == 0 || first.size() != n + 1) return;
   std::vector<std::uint32_t> now(n);  // old index -> new index
   for (std::size_t k = 0; k < n; ++k) now[order[k]] = static_cast<std::uint32_t>(k);
-  // Where each new pair slot takes its pair from: rows in the new order,
-  // each row's partners ascending in the new indices.
-  std::vector<std::uint32_t> from, new_first(n + 1, 0);
-  from.reserve(partner.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t row = from.size();
-    for (std::uint32_t o = first[order[k]]; o < first[order[k] + 1]; ++o) from.push_back(o);
-    std::sort(from.begin() + static_cast<std::ptrdiff_t>(row), from.end(),
+  // Rows in the new order, each row's partners ascending in the new indices.
+  std::vector<std::uint32_t> from = renumber_rows(first, order);
+  for (std::size_t k = 0; k < n; ++k)
+    std::sort(from.begin() + first[k], from.begin() + first[k + 1],
               [&](std::uint32_t a, std::uint32_t b) { return now[partner[a]] < now[partner[b]]; });
-    new_first[k + 1] = static_cast<std::uint32_t>(from.size());
-  }
-  const auto gather = [&](auto& v, std::size_t w) {
-    if (v.empty()) return;
-    auto out = v;
-    for (std::size_t s = 0; s < from.size(); ++s)
-      std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(from[s] * w), w, out.begin() + static_cast<std::ptrdiff_t>(s * w));
-    v.swap(out);
-  };
-  gather(shift, 1); gather(history, static_cast<std::size_t>(width)); gather(lambda, 1);
-  gather(active, 1); gather(gap, 1); gather(travel_at_gap, 1);
-  gather(partner, 1);
+  ovoid::renumber(shift, from); ovoid::renumber(history, from, static_cast<std::size_t>(width));
+  ovoid::renumber(lambda, from); ovoid::renumber(active, from); ovoid::renumber(gap, from);
+  ovoid::renumber(travel_at_gap, from); ovoid::renumber(partner, from);
   for (auto& j : partner) j = now[j];
-  first.swap(new_first);
   ovoid::renumber(reference_, order);
 }
 

@@ -19,4 +19,20 @@ void renumber(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::s
   v.swap(out);
 }
 
+// Per-particle rows of entries in compressed form (particle i holds entries
+// [first[i], first[i + 1])), the rows taken in the new order: `first`
+// becomes the new rows' starts; returns, for each new entry slot, the old
+// entry it takes, for renumber(values, slots, width) of each per-entry array.
+inline std::vector<std::uint32_t> renumber_rows(std::vector<std::uint32_t>& first,
+                                                const std::vector<std::uint32_t>& order) {
+  std::vector<std::uint32_t> slots, new_first(order.size() + 1, 0);
+  slots.reserve(first.empty() ? 0 : first.back());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    for (std::uint32_t o = first[order[k]]; o < first[order[k] + 1]; ++o) slots.push_back(o);
+    new_first[k + 1] = static_cast<std::uint32_t>(slots.size());
+  }
+  first.swap(new_first);
+  return slots;
+}
+
 }  // namespace ovoid

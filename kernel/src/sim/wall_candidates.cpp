@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sim/binary_io.hpp"
+#include "sim/renumber.hpp"
 
 namespace ovoid {
 
@@ -50,26 +51,13 @@ void WallCandidates::update(const ParticleStore& p, const Box& box, double skin,
 }
 
 void WallCandidates::renumber_particles(const std::vector<std::uint32_t>& order) {
-  const std::size_t n = order.size(), w_ = history.size() / std::max<std::size_t>(wall.size(), 1);
-  if (!loaded_ && old_index_.empty() && first.size() == n + 1) {
+  if (!loaded_ && old_index_.empty() && first.size() == order.size() + 1) {
     // A current list (a renumbering between list builds: a new cut's
     // grouping): its rows follow their particles now, so the candidates and
     // their history stay exactly what they were.
-    std::vector<std::uint32_t> new_first(n + 1, 0), new_wall;
-    std::vector<double> new_history;
-    std::vector<std::uint8_t> new_active;
-    new_wall.reserve(wall.size()); new_history.reserve(history.size()); new_active.reserve(active.size());
-    for (std::size_t k = 0; k < n; ++k) {
-      new_first[k] = static_cast<std::uint32_t>(new_wall.size());
-      for (std::uint32_t o = first[order[k]]; o < first[order[k] + 1]; ++o) {
-        new_wall.push_back(wall[o]);
-        new_active.push_back(active[o]);
-        new_history.insert(new_history.end(), history.begin() + static_cast<std::ptrdiff_t>(o * w_),
-                           history.begin() + static_cast<std::ptrdiff_t>((o + 1) * w_));
-      }
-    }
-    new_first[n] = static_cast<std::uint32_t>(new_wall.size());
-    first.swap(new_first); wall.swap(new_wall); history.swap(new_history); active.swap(new_active);
+    const std::size_t width = wall.empty() ? 0 : history.size() / wall.size();
+    const std::vector<std::uint32_t> from = renumber_rows(first, order);
+    renumber(wall, from); renumber(active, from); renumber(history, from, width);
     return;
   }
   if (old_index_.empty()) {
