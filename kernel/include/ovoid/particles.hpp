@@ -84,6 +84,12 @@ class ParticleStore {
   // Renumbers the particles: local index k then holds the particle that was
   // at order[k] (a permutation of [0, size())); ids stay with the particles.
   void reorder(const std::vector<std::uint32_t>& order);
+  // Keeps the particles at the local indices `kept` (ascending), in that
+  // order, and drops the others (particles that left the domain).
+  void retain(const std::vector<std::uint32_t>& kept);
+  // Particles ever added: ids run from 0 to added() - 1, so added() - size()
+  // is the number removed.
+  std::uint64_t added() const { return next_id_; }
 
   const ParticleType& type_of(std::size_t i) const { return types[type[i]]; }
   // Local index of the particle with this id; size() if there is none.

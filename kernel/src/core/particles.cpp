@@ -86,6 +86,18 @@ void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
   renumber(gas_velocity, order); renumber(porosity, order);
 }
 
+void ParticleStore::retain(const std::vector<std::uint32_t>& kept) {
+  if (kept.empty()) {  // renumber() leaves arrays alone for an empty order
+    for (auto* v : {&position, &velocity, &angular_velocity, &force, &torque, &contact_force, &fluid_force,
+                    &gas_velocity})
+      v->clear();
+    id.clear(); type.clear(); orientation.clear(); contacts.clear(); drag_coefficient.clear(); porosity.clear();
+  } else {
+    reorder(kept);
+  }
+  owned_ = kept.size();  // no ghosts yet: every particle is owned
+}
+
 std::size_t ParticleStore::index_of(std::uint64_t particle_id) const {
   return static_cast<std::size_t>(std::find(id.begin(), id.end(), particle_id) - id.begin());
 }

@@ -31,11 +31,12 @@ Quat rotation_onto(Vec3 a, Vec3 b) {
   return normalized(Quat{1 + c, x.x, x.y, x.z});
 }
 
+}  // namespace
+
 void warn(Simulation& sim, const std::string& message) {
   spdlog::warn("{}", message);
   sim.warnings.push_back(message);
 }
-}  // namespace
 
 double terminal_velocity(const Simulation& sim, DragLaw& law, std::uint32_t t, int axis) {
   const double g = norm(sim.gravity);

@@ -38,7 +38,11 @@ struct GuardState {
   bool lag_warned = false;                 // particles crossed half a cell in one fluid step
   std::uint64_t drag_clamps_at_build = 0;  // the drag law's own clamp count after the guards' probes
   double worst_overlap_ratio = 0;          // largest overlap / smallest semi-axis seen
+  bool outflow_warned = false;             // particles left through an open face (removed)
 };
+
+// A warning: logged, and kept for summary.json's warning_messages.
+void warn(Simulation& sim, const std::string& message);
 
 // Terminal velocity (m/s) of type index t falling through still gas at
 // porosity 1 with body axis `axis` (0, 1, 2) along gravity, from the drag law:

@@ -124,6 +124,39 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   ovoid::renumber(reference_, order);
 }
 
+// The rows of the kept particles, each without the pairs whose partner was
+// dropped. `kept` ascends, so the partners stay ascending in the new indices.
+void NeighbourList::retain(const std::vector<std::uint32_t>& kept) {
+  const std::size_t n = first.empty() ? 0 : first.size() - 1;
+  if (kept.size() == n && (n == 0 || kept.back() == n - 1)) return;  // nothing dropped
+  const std::uint32_t gone = UINT32_MAX;
+  std::vector<std::uint32_t> now(n, gone);  // old index -> new index
+  for (std::size_t k = 0; k < kept.size(); ++k) now[kept[k]] = static_cast<std::uint32_t>(k);
+  std::vector<std::uint32_t> slots, new_first(kept.size() + 1, 0);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    for (std::uint32_t o = first[kept[k]]; o < first[kept[k] + 1]; ++o)
+      if (now[partner[o]] != gone) slots.push_back(o);
+    new_first[k + 1] = static_cast<std::uint32_t>(slots.size());
+  }
+  first.swap(new_first);
+  auto take = [&](auto& v, std::size_t w = 1) {
+    if (v.empty()) return;
+    std::remove_reference_t<decltype(v)> out(slots.size() * w);
+    for (std::size_t s = 0; s < slots.size(); ++s)
+      std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(slots[s] * w), w, out.begin() + static_cast<std::ptrdiff_t>(s * w));
+    v.swap(out);
+  };
+  take(partner); take(shift); take(history, static_cast<std::size_t>(width)); take(lambda); take(active);
+  take(gap); take(travel_at_gap);
+  for (auto& j : partner) j = now[j];
+  if (reference_.size() == n) {
+    std::vector<Vec3> reference(kept.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) reference[k] = reference_[kept[k]];
+    reference_.swap(reference);
+  }
+  renumbered.clear();
+}
+
 NeighbourList::Grid NeighbourList::grid_for(const ParticleStore& p, const Box& box) const {
   Grid g;
   double rmax = 0;

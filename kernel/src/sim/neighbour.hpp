@@ -53,6 +53,9 @@ class NeighbourList {
   // old index order[k]; ParticleStore::reorder): every pair keeps its owner,
   // history and checks, its partners ascending again.
   void renumber(const std::vector<std::uint32_t>& order);
+  // Follows ParticleStore::retain(kept) between builds: the kept particles'
+  // pairs among themselves stay, with their history and checks.
+  void retain(const std::vector<std::uint32_t>& kept);
   void save(std::ostream& out) const;  // the whole list: a restart continues bit-for-bit
   void load(std::istream& in);
   std::size_t bytes() const;

@@ -202,6 +202,9 @@ class Simulation : public StateSource {
   void save_writers(std::ostream& out) const;
   void load_writers(std::istream& in);
   void couple_and_solve();
+  // Removes the particles whose centres are beyond an open face (sim/outflow.cpp);
+  // true when it removed any.
+  bool remove_escaped();
   ContactPhase contact_phase_;
   ThreadRanges ranges_;  // each thread's particles in every per-particle loop of a step
   Coupling coupling_;

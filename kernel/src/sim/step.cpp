@@ -148,21 +148,25 @@ void Simulation::rest_of_step(const StepFlags& flags) {
   ++step;
   time += dt;
   if (!flags.finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
+  // An escape is looked for where it matters: before a list build (a
+  // particle that leaves moves far) and before the gas sees the particles.
+  const bool couples_now = has_fluid_phase_ && step % static_cast<std::uint64_t>(coupling_interval) == 0;
+  const bool removed = (flags.moved.load(std::memory_order_relaxed) || couples_now) && remove_escaped();
   const std::size_t before = particles.size();
   insert_due();
   if (particles.size() != before) particles.clear_forces();
   if (contact) {
     timed(ph_neighbour_, [&] {
-      if (neighbours.update(particles, box, ranges_, particles.size() != before,
+      if (neighbours.update(particles, box, ranges_, removed || particles.size() != before,
                             flags.moved.load(std::memory_order_relaxed)))
         after_list_build();
     });
     timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
-  } else if (particles.size() != before) {
+  } else if (removed || particles.size() != before) {
     balance_ranges();
   }
   if (has_fluid_phase_) {
-    if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
+    if (couples_now) couple_and_solve();
     timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
   }
   // This step's tail waits for the next step's first pass, or for

@@ -18,6 +18,7 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["dt_reason"] = sim.dt_reason;
   j["wall_seconds"] = sim.wall_seconds;
   j["particles"] = sim.particles.size();
+  j["particles_removed"] = sim.particles.added() - sim.particles.size();  // left through an open face
   j["threads"] = options.threads;
   j["thread_balance"] = sim.balance_by_time ? "measured" : "work";
   if (sim.balance_by_time) {
