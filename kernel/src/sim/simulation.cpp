@@ -191,8 +191,7 @@ void Simulation::initial_forces() {
 // the other per-particle state follows, and the thread ranges are recut.
 // A list that the fastest particle will outlive by only a few steps (a pour,
 // a bubbling bed) is not worth grouping: the grouping costs about as much as
-// ~50 steps gain from it (0.2 ms for the 2,400-sphere bench bed against
-// ~4 us a step on far vCPUs). The guess is from the state alone, so a
+// some tens of steps gain from it. The guess is from the state alone, so a
 // restarted run decides as the uninterrupted one did.
 void Simulation::after_list_build() {
   renumber_others(neighbours.renumbered);

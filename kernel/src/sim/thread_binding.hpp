@@ -1,8 +1,7 @@
 // The kernel's OpenMP threads, each kept on one CPU. A thread sweeps the same
 // range of particles every step (ThreadRanges), so its particles stay in its
-// core's cache, unless the scheduler moves it to the other core; on the
-// two-core reference machine unbound threads were moved often enough to cost
-// ~20 % of a sphere bed's two-thread speed (docs/performance.md).
+// core's cache, unless the scheduler moves it to another core, which then
+// reloads the range from memory (docs/performance.md).
 #pragma once
 #include <string>
 #include <vector>
