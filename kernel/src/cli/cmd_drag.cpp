@@ -118,7 +118,33 @@ Row evaluate(DragLaw& law, const ParticleStore& store, const DragRequest& r, dou
   const double w = re * r.gas.viscosity / (r.gas.density * dv * r.porosity);
   const double k = particle_k(law, store, w, r.angle_deg * pi / 180, r.porosity, r.gas);
   const double area = 0.25 * pi * dv * dv;
-  return {2 * k * w / (r.gas.density * w * w * area), k, w};
+  // C_D = 2 K w / (rho_f w^2 A_ref), with w cancelled: w^2 overflows first
+  return {2 * k / (r.gas.density * w * area), k, w};
+}
+
+// The Re values come from the command line: a law that gives no finite drag
+// at one (far above its fitted range K overflows) was asked a bad question.
+Row evaluate_at(DragLaw& law, const std::string& law_name, const ParticleStore& store, const DragRequest& r,
+                double re) {
+  std::ostringstream where;
+  where << "--re " << re << ": ";
+  const double w = re * r.gas.viscosity / (r.gas.density * store.types[0].d_v * r.porosity);
+  if (!std::isfinite(w * w)) {  // a law squares the slip speed: no finite drag is possible
+    std::ostringstream msg;
+    msg << where.str() << "the slip speed it means, " << w << " m/s, cannot be squared in double precision; give Re "
+        << "below " << re / w * 1e150 << " (a slip speed below 1e150 m/s)";
+    throw InputError(msg.str());
+  }
+  Row row;
+  try {
+    row = evaluate(law, store, r, re);
+  } catch (const RunError& e) {
+    throw InputError(where.str() + e.what() + "; give Re values the law can evaluate");
+  }
+  if (!std::isfinite(row.cd))
+    throw InputError(where.str() + law_name + " gives C_D = " + std::to_string(row.cd) +
+                     "; give Re values the law can evaluate");
+  return row;
 }
 
 int run_drag(const DragRequest& r) {
@@ -141,17 +167,20 @@ int run_drag(const DragRequest& r) {
   ParticleStore store;
   store.types.push_back(ParticleType::make("probe", r.axes[0], r.axes[1], r.axes[2], 1000, Material{}));
   store.add(0, Vec3{});
-  std::cout << std::setprecision(10);
-  std::cout << (r.compare ? "re," + join(names, ",") : std::string("re,cd,k_kg_per_s,slip_m_per_s")) << "\n";
+  // the whole table first: a value refused halfway leaves no half table
+  std::ostringstream table;
+  table << std::setprecision(10);
+  table << (r.compare ? "re," + join(names, ",") : std::string("re,cd,k_kg_per_s,slip_m_per_s")) << "\n";
   for (double re : r.re) {
-    std::cout << re;
-    for (auto& law : laws) {
-      const Row row = evaluate(*law, store, r, re);
-      std::cout << "," << row.cd;
-      if (!r.compare) std::cout << "," << row.k << "," << row.slip;
+    table << re;
+    for (std::size_t l = 0; l < laws.size(); ++l) {
+      const Row row = evaluate_at(*laws[l], names[l], store, r, re);
+      table << "," << row.cd;
+      if (!r.compare) table << "," << row.k << "," << row.slip;
     }
-    std::cout << "\n";
+    table << "\n";
   }
+  std::cout << table.str();
   return 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <mutex>
 
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
@@ -47,14 +48,21 @@ std::string check_exports(const std::string& path) {
   }
   return "";
 }
+// Every library opened is kept loaded until the process exits, whichever
+// registry opened it (registry.hpp says why). Opening a file again only
+// raises the loader's count of it.
+void keep_loaded(std::unique_ptr<boost::dll::shared_library> lib) {
+  static std::mutex guard;
+  // never destroyed: not even at exit may a library be unloaded before
+  // another static's destructor (or a pending exception) is done with it
+  static auto* kept = new std::vector<std::unique_ptr<boost::dll::shared_library>>;
+  const std::lock_guard<std::mutex> lock(guard);
+  kept->push_back(std::move(lib));
+}
 }  // namespace
 
 PluginRegistry::PluginRegistry(std::vector<std::string> search_dirs) : dirs_(std::move(search_dirs)) {}
-PluginRegistry::~PluginRegistry() {
-  // Entries point into the libraries: drop them first, then the libraries.
-  by_file_.clear();
-  libraries_.clear();
-}
+PluginRegistry::~PluginRegistry() = default;
 
 std::vector<std::string> PluginRegistry::search_path(const std::vector<std::string>& cli_dirs) {
   std::vector<std::string> dirs = cli_dirs;
@@ -105,7 +113,7 @@ const PluginEntry* PluginRegistry::load_file(const std::string& path, std::strin
     problem = path + " was built for ovoid plugin API " + std::to_string(version) +
               " but this ovoid has API " + std::to_string(api_version) +
               ": rebuild the plugin against this ovoid's headers";
-    libraries_.push_back(std::move(lib));  // keep: never unload a library we opened
+    keep_loaded(std::move(lib));  // never unload a library we opened
     return nullptr;
   }
   const PluginInfo& info = lib->get_alias<const PluginInfo>("ovoid_plugin");
@@ -121,10 +129,10 @@ const PluginEntry* PluginRegistry::load_file(const std::string& path, std::strin
   if (entry->name != expected) {
     problem = path + " declares the name '" + entry->name + "' but its file says '" + expected +
               "': rename the file to " + kPrefix + entry->name + kSuffix;
-    libraries_.push_back(std::move(lib));
+    keep_loaded(std::move(lib));
     return nullptr;
   }
-  libraries_.push_back(std::move(lib));
+  keep_loaded(std::move(lib));
   const PluginEntry* raw = entry.get();
   by_file_[path] = std::move(entry);
   return raw;

@@ -4,8 +4,11 @@
 // the build or install this executable belongs to (../lib/ovoid/plugins).
 // The current directory is never searched implicitly.
 //
-// Every loaded library stays loaded for the life of the registry; the registry
-// must outlive every object it created (main owns it).
+// Every library opened stays loaded for the life of the process, not of the
+// registry: an exception thrown by a plugin carries its vtable and type_info
+// out of the library, and a registry local to a command is destroyed while
+// that exception unwinds to the command's catch. Objects a plugin created
+// must still die before the registry that made them (their entries).
 #pragma once
 #include <map>
 #include <memory>
@@ -15,8 +18,6 @@
 #include "ovoid/errors.hpp"
 #include "ovoid/params.hpp"
 #include "ovoid/plugin.hpp"
-
-namespace boost::dll { class shared_library; }
 
 namespace ovoid {
 
@@ -71,7 +72,6 @@ class PluginRegistry {
   std::vector<std::string> dirs_;
   std::vector<std::string> problems_;
   std::map<std::string, std::unique_ptr<PluginEntry>> by_file_;
-  std::vector<std::unique_ptr<boost::dll::shared_library>> libraries_;
 };
 
 }  // namespace ovoid
