@@ -12,8 +12,12 @@ function(ovoid_add_plugin name)
   else()
     target_link_libraries(${target} PRIVATE ovoid::ovoid ${ARG_LIBRARIES})
   endif()
+  # No RUNPATH: ovoid, which loads the plugin, has libovoid loaded already,
+  # and the rest comes from the system's folders (an out-of-tree build would
+  # otherwise get CMake's padded one, whose empty entries mean the current
+  # folder).
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME "ovoid-${name}"
-                        CXX_VISIBILITY_PRESET hidden)
+                        CXX_VISIBILITY_PRESET hidden SKIP_BUILD_RPATH ON)
   # as ovoid's own code: std::sqrt without errno, so a branch-free force law
   # runs its contacts in vector lanes
   target_compile_options(${target} PRIVATE -fno-math-errno)

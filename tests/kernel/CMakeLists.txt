@@ -17,6 +17,8 @@ add_dependencies(test_kernel_plugins ${OVOID_BAD_TARGETS})
 target_compile_definitions(test_kernel_plugins PRIVATE OVOID_BAD_PLUGIN_DIR="${OVOID_BAD_PLUGIN_DIR}")
 
 ovoid_add_test(test_kernel_plugin_lifetime SOURCES test_plugin_lifetime.cpp LABELS unit PLUGINS wen-yu)
+ovoid_add_test(test_kernel_cli_safety SOURCES test_cli_safety.cpp LABELS integration
+               PLUGINS hertz-mindlin series vtk checkpoint)
 ovoid_add_test(test_kernel_runfile SOURCES test_runfile.cpp LABELS unit PLUGINS none hertz-mindlin)
 ovoid_add_test(test_kernel_params SOURCES test_params.cpp LABELS unit)
 ovoid_add_test(test_kernel_periodic SOURCES test_periodic.cpp LABELS unit PLUGINS hertz-mindlin none)

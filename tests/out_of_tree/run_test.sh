@@ -23,4 +23,21 @@ listing=$(OVOID_PLUGIN_PATH="$work/build" "$ovoid" plugins --json)
 grep -q '"name": "stokes"' <<<"$listing"
 # never from the current directory implicitly
 (cd "$work/build" && ! "$ovoid" describe stokes >/dev/null 2>&1)
-echo "out-of-tree plugin: built, found and described"
+# no installed binary, nor the plugin built out of tree, searches the
+# current folder for libraries: no empty RUNPATH entry, none relative
+for f in "$ovoid" "$work"/prefix/lib*/libovoid.so* "$work"/prefix/lib*/ovoid/plugins/*.so "$work"/build/*.so; do
+  paths=$(readelf -d "$f" | grep -E '\((RUNPATH|RPATH)\)' | sed 's/.*\[\(.*\)\]/\1/' || true)
+  [ -z "$paths" ] && continue
+  if [[ "$paths" == :* || "$paths" == *: || "$paths" == *::* ]]; then
+    echo "$f: empty search path entry in '$paths'" >&2; exit 1
+  fi
+  IFS=: read -r -a entries <<<"$paths"
+  for e in "${entries[@]}"; do
+    case "$e" in /*|'$ORIGIN'*) ;; *) echo "$f: relative search path entry '$e'" >&2; exit 1 ;; esac
+  done
+done
+# and a library planted in the current folder is not loaded
+mkdir "$work/planted"
+echo "planted, not a library" > "$work/planted/libfmt.so.9"
+(cd "$work/planted" && "$ovoid" --version >/dev/null)
+echo "out-of-tree plugin: built, found and described; no search path reaches the current folder"

@@ -76,6 +76,20 @@ inline pid_t start_run(const std::string& file, const std::string& out) {
   return pid;
 }
 
+// A checkpoint of an older format made from one of this build's. Format 5
+// is the magic (8 bytes), the format (u32), the body's size and checksum (two
+// u64), then the body: the scene it belongs to (gravity, lo, hi: 72 bytes;
+// periodic flags: 3; walls, particles, seed: 24), then what format 4 held
+// after its format field. Format 3 is format 4 without the writer states (in
+// a scene without any, a count of 0: the last 8 bytes).
+inline std::string older_format(const std::string& current, char format) {
+  const std::size_t body = 8 + 4 + 8 + 8, scene = 72 + 3 + 24;
+  std::string old = current.substr(0, 12) + current.substr(body + scene);
+  old[8] = format;  // little-endian u32 after the magic
+  if (format == 3) old.resize(old.size() - 8);
+  return old;
+}
+
 inline std::size_t lines_in(const std::string& path) {
   boost::system::error_code ec;
   if (!boost::filesystem::exists(path, ec)) return 0;

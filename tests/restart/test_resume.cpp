@@ -162,25 +162,27 @@ TEST(Resume, ExtendedRunInAnotherFolderReportsTheWholeRun) {
       << "the other report is restored";
 }
 
-// Checkpoints of format 3 (before writer states) still restore and continue
-// bit-for-bit. Format 4 only appends the writer states, so a format 3 file is
-// a format 4 one of a scene without writer states (its last 8 bytes: a count
-// of 0) cut short, with 3 in its format field.
+// Checkpoints of formats 3 (before writer states) and 4 (before the seal
+// and the scene) still restore and continue bit-for-bit; they are made from
+// a format 5 one (older_format, restart_support.hpp).
 TEST(Resume, Format3CheckpointStillContinues) {
   const std::string dir = temp_dir("resume-format3");
   ASSERT_EQ(run_ovoid({"run", scene(dir, "600", "600"), "--out", dir + "/first", "--quiet"}).status, 0);
-  std::string bytes = read_file(checkpoint_at(dir + "/first", 600));
-  ASSERT_GT(bytes.size(), 20u);
+  const std::string bytes = read_file(checkpoint_at(dir + "/first", 600));
+  ASSERT_GT(bytes.size(), 200u);
   ASSERT_EQ(bytes.substr(bytes.size() - 8), std::string(8, '\0')) << "no writer state in this scene";
-  bytes.resize(bytes.size() - 8);
-  bytes[8] = 3;  // the format field (little-endian u32) after the 8-byte magic
   fs::create_directories(dir + "/old");
-  write_file(checkpoint_at(dir + "/old", 600), bytes);
+  write_file(checkpoint_at(dir + "/old", 600), older_format(bytes, 3));
+  fs::create_directories(dir + "/format4");
+  write_file(checkpoint_at(dir + "/format4", 600), older_format(bytes, 4));
   const std::string file = scene(dir, "1200", "600");
   ASSERT_EQ(run_ovoid({"run", file, "--out", dir + "/straight", "--quiet"}).status, 0);
-  const auto cont = run_ovoid({"run", file, "--out", dir + "/cont", "--quiet", "--restart", dir + "/old"});
-  ASSERT_EQ(cont.status, 0) << cont.err;
-  EXPECT_TRUE(read_file(checkpoint_at(dir + "/cont", 1200)) == read_file(checkpoint_at(dir + "/straight", 1200)));
+  for (const char* old : {"old", "format4"}) {
+    const std::string out = dir + "/cont-" + old;
+    const auto cont = run_ovoid({"run", file, "--out", out, "--quiet", "--restart", dir + "/" + old});
+    ASSERT_EQ(cont.status, 0) << old << ": " << cont.err;
+    EXPECT_TRUE(read_file(checkpoint_at(out, 1200)) == read_file(checkpoint_at(dir + "/straight", 1200))) << old;
+  }
   // writers the old checkpoint knows nothing of start empty
   const auto with_writers =
       run_ovoid({"run", writers_scene(dir, "700"), "--out", dir + "/writers", "--quiet", "--restart", dir + "/old"});

@@ -57,7 +57,8 @@ std::unique_ptr<Plugin> make_plugin_any(const std::string& kind, const std::stri
   return registry().create(e, ParamSet(kind, e.params, values), ctx);
 }
 
-CommandResult run_ovoid(const std::vector<std::string>& args, const std::map<std::string, std::string>& env) {
+CommandResult run_ovoid(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                        const std::string& cwd) {
   const std::string dir = temp_dir("ovoid-cmd");
   const std::string out = dir + "/out", err = dir + "/err";
   const pid_t pid = fork();
@@ -69,6 +70,7 @@ CommandResult run_ovoid(const std::vector<std::string>& args, const std::map<std
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) _exit(127);
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
     execv(bin.c_str(), argv.data());
     _exit(127);
   }

@@ -37,9 +37,10 @@ struct CommandResult {
   std::string out;  // stdout
   std::string err;  // stderr
 };
-// Runs bin/ovoid with the arguments (no shell), capturing both streams.
+// Runs bin/ovoid with the arguments (no shell), capturing both streams; in
+// the folder `cwd` when one is given.
 CommandResult run_ovoid(const std::vector<std::string>& args,
-                        const std::map<std::string, std::string>& env = {});
+                        const std::map<std::string, std::string>& env = {}, const std::string& cwd = "");
 
 // A fresh empty folder under the system temp dir, removed at process exit.
 std::string temp_dir(const std::string& stem);

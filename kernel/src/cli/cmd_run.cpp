@@ -1,20 +1,24 @@
 // ovoid run / ovoid check.
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 
 #include <boost/filesystem.hpp>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include "cli/options.hpp"
+#include "ovoid/files.hpp"
+#include "core/text.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
+#include "sim/binary_io.hpp"
 #include "sim/simulation.hpp"
+#include "sim/stop_signals.hpp"
 #include "sim/thread_binding.hpp"
 #include "sim/summary.hpp"
 
@@ -35,31 +39,24 @@ void add_common(po::options_description& d, Common& c) {
       ("plugin-path", po::value(&c.plugin_paths)->composing(), "folder to search for plugins first (repeatable)");
 }
 
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp.string(), std::ios::trunc);
-    out << text;
-    if (!out) throw RunError("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
-// A folder means its newest complete checkpoint (temporary files are ignored).
-std::string checkpoint_file(const std::string& path) {
+// A file means itself; a folder its checkpoints, newest first (temporary
+// files are ignored).
+std::vector<std::string> checkpoint_files(const std::string& path) {
   boost::system::error_code ec;
   if (!fs::is_directory(path, ec)) {
     if (!fs::is_regular_file(path, ec)) throw InputError("--restart " + path + ": no such checkpoint file or folder");
-    return path;
+    return {path};
   }
-  std::string best;
+  std::vector<std::string> found;
   for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.rfind("checkpoint-", 0) == 0 && it->path().extension() == ".ovoid" && name > fs::path(best).filename().string())
-      best = it->path().string();
+    if (name.rfind("checkpoint-", 0) == 0 && it->path().extension() == ".ovoid") found.push_back(it->path().string());
   }
-  if (best.empty()) throw InputError("--restart " + path + ": the folder holds no checkpoint-*.ovoid file");
-  return best;
+  if (found.empty()) throw InputError("--restart " + path + ": the folder holds no checkpoint-*.ovoid file");
+  std::sort(found.begin(), found.end(), [](const std::string& a, const std::string& b) {
+    return fs::path(a).filename() > fs::path(b).filename();  // steps are zero-padded
+  });
+  return found;
 }
 
 fs::path checkpoint_folder(const std::string& path) {
@@ -73,29 +70,35 @@ bool same_folder(fs::path a, const fs::path& b) {
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec) && !ec;
 }
 
-void restore_checkpoint(Simulation& sim, const std::string& path) {
-  const std::string file = checkpoint_file(path);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("--restart " + file + ": cannot be read");
-  try {
-    sim.restore(in);
-  } catch (const InputError& e) {
-    throw InputError("--restart " + file + ": " + e.what());
+// Restores the newest checkpoint of `path` that is whole: one that is
+// truncated or damaged (a run killed while the disk was full, a copy cut
+// short) is passed over for the next older one, with a warning. Each try
+// starts from a scene built anew, as a failed one may have read part of its
+// state already. Anything else wrong (a contradicting run file) is refused.
+void restore_checkpoint(std::unique_ptr<Simulation>& sim, const std::string& path,
+                        const std::function<std::unique_ptr<Simulation>()>& rebuild) {
+  const std::vector<std::string> files = checkpoint_files(path);
+  std::vector<std::string> passed_over;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    std::ifstream in(files[k], std::ios::binary);
+    try {
+      if (!in) throw InputError("cannot be read");
+      sim->restore(in);
+      for (const auto& w : passed_over) sim->warnings.push_back(w + "; restarted from " + files[k] + " instead");
+      return;
+    } catch (const DamagedCheckpoint& e) {
+      if (k + 1 == files.size() || files.size() == 1) {
+        std::string msg = "--restart " + files[k] + ": " + e.what();
+        if (!passed_over.empty()) msg += " (and every newer one: " + join(passed_over, "; ") + ")";
+        throw InputError(msg);
+      }
+      passed_over.push_back(files[k] + ": " + e.what());
+      sim = rebuild();
+    } catch (const InputError& e) {
+      throw InputError("--restart " + files[k] + ": " + e.what());
+    }
   }
 }
-
-// SIGINT / SIGTERM: the first ends the run after the current step, with its
-// final frame, checkpoint and summary; the handler then steps aside, so a
-// second signal stops the process at once.
-std::atomic<int> stop_signal{0};
-static_assert(std::atomic<int>::is_always_lock_free, "a signal handler may only touch lock-free atomics");
-
-extern "C" void on_stop_signal(int sig) {
-  stop_signal.store(sig);
-  std::signal(sig, SIG_DFL);
-}
-
-const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 std::string human_seconds(double s) {
   std::ostringstream o;
@@ -152,7 +155,13 @@ int cmd_run(const Args& args) {
   if (!parse_args(args, desc, pos, vm, "Runs a scenario.", help)) return 2;
   if (help) return 0;
   if (c.file.empty()) { std::cerr << "ovoid run: give the run file\n"; return 2; }
-  if (threads < 1) { std::cerr << "ovoid run: --threads must be at least 1\n"; return 2; }
+  if (const std::string bad = thread_count_problem(threads); !bad.empty()) {
+    std::cerr << "ovoid run: --threads " << bad << "\n";
+    return 2;
+  }
+  // From here on a stop signal ends the run with its summary, even one that
+  // comes while the scene is built (sim/stop_signals.hpp).
+  stop::install();
   const ThreadBinding binding = set_threads(threads);
   PluginRegistry registry(PluginRegistry::search_path(c.plugin_paths));
   std::unique_ptr<Simulation> sim;
@@ -162,8 +171,7 @@ int cmd_run(const Args& args) {
   fs::path dir;
   try {
     const RawRunFile file = read_run_file(c.file, c.sets);
-    const std::string stem = fs::path(c.file).stem().string();
-    dir = out.empty() ? fs::path("out") / stem : fs::path(out);
+    dir = out.empty() ? fs::path(default_output_dir(c.file)) : fs::path(out);
     boost::system::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + dir.string() + " exists and is not a folder");
@@ -182,7 +190,8 @@ int cmd_run(const Args& args) {
     if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
-    if (!restart.empty()) restore_checkpoint(*sim, restart);
+    if (!restart.empty())
+      restore_checkpoint(sim, restart, [&] { return Simulation::build(file, registry, options); });
   } catch (const InputError& e) {
     std::cerr << "ovoid run: " << e.what() << "\n";
     return 2;
@@ -201,10 +210,8 @@ int cmd_run(const Args& args) {
   };
   std::string status;
   int code = 0;
-  stop_signal.store(0);
-  sim->stop_requested = [] { return stop_signal.load(std::memory_order_relaxed) != 0; };
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  sim->stop_requested = stop::requested;
+  sim->skip_final_output = stop::cut_short;
   try {
     status = sim->run(progress);
   } catch (const InputError& e) {
@@ -214,15 +221,20 @@ int cmd_run(const Args& args) {
     status = std::string("error: ") + e.what();
     code = 1;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
-  write_atomically(dir / "summary.json", summary_json(*sim, status, options));
+  const bool cut_short = stop::cut_short();
+  if (cut_short)
+    sim->warnings.push_back("a second stop signal came while the run was ending: what was left of its final frame "
+                            "and checkpoint was not written");
+  // a signal now is still the same request: the summary is written regardless
+  replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
+  stop::release();
   if (status == "interrupted") {  // the shell's convention: 128 + the signal
-    const int sig = stop_signal.load();
-    std::cerr << "ovoid run: interrupted by " << signal_name(sig) << " at step " << sim->step << ", t = " << sim->time
-              << " s\n(summary, final frame and, with [output.checkpoint], a checkpoint to --restart from are in "
-              << dir.string() << ")\n";
+    const int sig = stop::first_signal();
+    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << sim->step << ", t = " << sim->time
+              << " s\n(summary" << (cut_short ? "" : ", final frame and, with [output.checkpoint], a checkpoint to "
+                                                    "--restart from")
+              << " in " << dir.string() << ")\n";
     return 128 + sig;
   }
   if (code != 0) {

@@ -1,10 +1,10 @@
 // ovoid study: error against run time over a sweep of one run-file value.
-#include <fstream>
 #include <iostream>
 
 #include <boost/filesystem.hpp>
 
 #include "cli/options.hpp"
+#include "ovoid/files.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/thread_binding.hpp"
@@ -16,9 +16,7 @@ namespace ovoid::cli {
 
 namespace {
 void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path.string(), std::ios::trunc);
-  out << text;
-  if (!out) throw RunError("cannot write " + path.string());
+  replace_file_atomically(path.string(), text);  // never through a planted link
 }
 }  // namespace
 
@@ -52,7 +50,10 @@ int cmd_study(const Args& args) {
   if (!parse_args(args, desc, pos, vm, about, help)) return 2;
   if (help) return 0;
   if (file_path.empty()) { std::cerr << "ovoid study: give the run file\n"; return 2; }
-  if (o.threads < 1) { std::cerr << "ovoid study: --threads must be at least 1\n"; return 2; }
+  if (const std::string bad = thread_count_problem(o.threads); !bad.empty()) {
+    std::cerr << "ovoid study: --threads " << bad << "\n";
+    return 2;
+  }
   set_threads(o.threads);
   PluginRegistry registry(PluginRegistry::search_path(plugin_paths));
   RawRunFile file;
@@ -62,7 +63,7 @@ int cmd_study(const Args& args) {
     file = read_run_file(file_path, o.sets);
     plan = study::make_plan(file, o);
     study::check_runs(file, registry, plan, o);
-    dir = out.empty() ? fs::path("out") / (fs::path(file_path).stem().string() + "-study") : fs::path(out);
+    dir = out.empty() ? fs::path(default_output_dir(file_path, "-study")) : fs::path(out);
     boost::system::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + dir.string() + " exists and is not a folder");

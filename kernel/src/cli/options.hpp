@@ -19,4 +19,10 @@ bool parse_args(const Args& args, const po::options_description& desc,
                 const po::positional_options_description& pos, po::variables_map& vm,
                 const std::string& usage, bool& help);
 
+// The default output folder, out/<run name><suffix>: the run name is the run
+// file's name less its extension and any leading dots, so an empty, ".",
+// ".." or hidden name ("...ini", ".ini", ".x.ini") never reaches out of out/
+// or hides the folder; "run" when nothing is left.
+std::string default_output_dir(const std::string& run_file, const std::string& suffix = "");
+
 }  // namespace ovoid::cli

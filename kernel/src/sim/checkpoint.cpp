@@ -4,19 +4,22 @@
 // exact order with contact history and warm starts, wall history, cells,
 // plugin internals, time, step, random state, which insertions are done and
 // the writers' own states (format 4 on; an older checkpoint has none, and its
-// writers start empty).
+// writers start empty). Format 5 seals the body with its size and checksum
+// and opens it with the scene it was written by (sim/checkpoint_checks.hpp).
 #include <sstream>
 #include <stdexcept>
 
 #include "sim/binary_io.hpp"
+#include "sim/checkpoint_checks.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
 
 namespace {
 const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
-// 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states
-const std::uint32_t kFormat = 4;
+// 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states;
+// 5: the body behind its size and checksum, opened by the scene it belongs to
+const std::uint32_t kFormat = 5;
 const std::uint32_t kOldestFormat = 2;
 
 void put_types(std::ostream& out, const ParticleStore& p) {
@@ -133,12 +136,20 @@ void Simulation::load_writers(std::istream& in) {
   }
 }
 
-void Simulation::save(std::ostream& out) const {
+std::uint64_t Simulation::planned_particles() const {
+  std::uint64_t n = scene_particles;
+  for (const auto& ins : insertions) n += ins.count;
+  return n;
+}
+
+void Simulation::save(std::ostream& sealed) const {
   // Frames come after compute_monitors(), which completes the step: a
   // checkpoint half a kick behind would restart wrong without a sign.
   if (tail_deferred_) throw std::logic_error("Simulation::save with the last step's tail deferred");
-  out.write(kMagic, sizeof kMagic);
-  io::put(out, kFormat);
+  sealed.write(kMagic, sizeof kMagic);
+  io::put(sealed, kFormat);
+  std::ostringstream out;
+  checkpoint::put_scene(out, *this);
   put_types(out, particles);
   io::put(out, step); io::put(out, time); io::put(out, dt);
   std::ostringstream r;
@@ -166,17 +177,23 @@ void Simulation::save(std::ostream& out) const {
     io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
   }
   save_writers(out);  // last: format 3 is format 4 without it
+  checkpoint::put_sealed(sealed, out.str());
 }
 
-void Simulation::restore(std::istream& in) {
+void Simulation::restore(std::istream& file) {
   char magic[8] = {};
-  in.read(magic, sizeof magic);
-  if (!in || !std::equal(magic, magic + 8, kMagic)) throw InputError("not an ovoid checkpoint (bad header)");
+  file.read(magic, sizeof magic);
+  if (!file || !std::equal(magic, magic + 8, kMagic)) throw InputError("not an ovoid checkpoint (bad header)");
   std::uint32_t format = 0;
-  io::get(in, format);
+  io::get(file, format);
   if (format < kOldestFormat || format > kFormat)
     throw InputError("checkpoint format " + std::to_string(format) + " is not one this ovoid reads (" +
                      std::to_string(kOldestFormat) + " to " + std::to_string(kFormat) + ")");
+  // From format 5 the body is read whole and its checksum checked before any
+  // of it is used; older files are read as they come.
+  std::istringstream body(format >= 5 ? checkpoint::get_sealed(file) : std::string());
+  std::istream& in = format >= 5 ? static_cast<std::istream&>(body) : file;
+  if (format >= 5) checkpoint::check_scene(in, *this);
   check_types(in, particles);
   if (fluid && cells) {  // let the solver size its internals, then overwrite them
     FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
@@ -222,6 +239,9 @@ void Simulation::restore(std::istream& in) {
     io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
   }
   if (format >= 4) load_writers(in);
+  if (format >= 5 && io::bytes_left(in) != 0)
+    throw DamagedCheckpoint("checkpoint has data after its last part: it is damaged or of another build");
+  checkpoint::check_particles(*this);
   setup_phases();
   restored_ = true;
 }

@@ -297,7 +297,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->max_steps = run.has("steps") ? static_cast<std::uint64_t>(run.integer("steps")) : 0;
   sim->settle_speed = run.real("settle_speed");
   sim->overlap_stop_ratio = run.real("overlap_stop_ratio");
-  sim->rng.seed(static_cast<std::uint64_t>(run.integer("seed")));
+  sim->seed = static_cast<std::uint64_t>(run.integer("seed"));
+  sim->rng.seed(sim->seed);
   sim->restart_from = run.text("restart");
   sim->balance_by_time = run.text("thread_balance") == "measured";
   sim->average_from = run.has("average_from") ? run.real("average_from") : -1;
@@ -314,6 +315,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   b.ctx.gravity = sim->gravity;
   b.types();
   b.placements();
+  sim->scene_particles = sim->particles.size();
   b.physics();
   if (sim->fluid && sim->cells) {
     b.ctx.gas_density = sim->gas.density;

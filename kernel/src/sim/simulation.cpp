@@ -235,11 +235,13 @@ void Simulation::write_frame(bool final) {
   timed(ph_output_, [&] {
     compute_monitors();
     const Frame f = frame(final);
-    for (auto& w : writers)
+    for (auto& w : writers) {
+      if (final && skip_final_output && skip_final_output()) break;
       if (w.writer && (final || step % w.interval == 0)) {
         keep_state_before_frame(w);
         w.writer->write(f);
       }
+    }
   });
 }
 
@@ -257,6 +259,7 @@ void Simulation::finish_writers(const std::string& status, bool failed) {
   const Frame last = frame(true);
   for (auto& w : writers) {
     if (!w.writer) continue;
+    if (skip_final_output && skip_final_output()) break;
     try {
       keep_state_before_frame(w);
       w.writer->finish(last, status);

@@ -81,13 +81,20 @@ class Simulation : public StateSource {
   // completed one does) or throws RunError after calling writers' finish.
   std::string run(const std::function<void(double)>& progress);
   // Polled once per step; empty: never stop early (set by `ovoid run` for
-  // SIGINT and SIGTERM).
+  // SIGINT, SIGTERM and SIGHUP).
   std::function<bool()> stop_requested;
+  // Polled before each writer's final frame and finish; true skips what is
+  // left of them (`ovoid run` on a later second signal, sim/stop_signals.hpp).
+  std::function<bool()> skip_final_output;
   // Checkpoints: the whole state, binary (StateSource::save), and restoring it
   // into a scene built from the same run file. After restore(), run()
   // continues from the checkpoint's step: it calls the writers' resume and
   // hands them that step's frame again (writer.hpp).
   void save(std::ostream& out) const override;
+  // Throws DamagedCheckpoint (sim/binary_io.hpp) for a file that is not whole
+  // (`--restart DIR` then tries an older one; the Simulation must be built
+  // anew), InputError for one the run file contradicts or whose state is
+  // not one to go on from.
   void restore(std::istream& in);
 
   // --- state (read by the summary, tests and writers) ---
@@ -113,6 +120,10 @@ class Simulation : public StateSource {
   NeighbourList neighbours;
   Figures monitors;            // latest monitors
   std::string name;
+  std::uint64_t seed = 0;             // [run] seed
+  std::uint64_t scene_particles = 0;  // placed by [particle.*] sections
+  // All the scene's particles: [particle.*] and every [insert.*] count.
+  std::uint64_t planned_particles() const;
   std::string restart_from;    // [run] restart, resolved; "" when none
   // Time averages of the monitors from average_from (s; < 0: off), sampled
   // every average_interval steps: what converges in a chaotic fluidized bed.

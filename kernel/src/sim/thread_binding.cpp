@@ -3,7 +3,9 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include <omp.h>
@@ -29,6 +31,19 @@ const std::vector<int>& process_cpus() {
     return found;
   }();
   return cpus;
+}
+
+int max_threads() {
+  const std::size_t cpus = std::max<std::size_t>(process_cpus().size(), 1);
+  return static_cast<int>(kThreadsPerCpu * cpus);
+}
+
+std::string thread_count_problem(int threads) {
+  if (threads >= 1 && threads <= max_threads()) return "";
+  const std::size_t cpus = std::max<std::size_t>(process_cpus().size(), 1);
+  return std::to_string(threads) + " threads: accepted are 1 to " + std::to_string(max_threads()) + " (" +
+         std::to_string(kThreadsPerCpu) + " per CPU this process may use, of which there " +
+         (cpus == 1 ? "is 1" : "are " + std::to_string(cpus)) + ")";
 }
 
 bool pin_this_thread(int cpu) {

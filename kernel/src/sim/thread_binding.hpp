@@ -22,6 +22,14 @@ struct ThreadBinding {
 // when there are fewer CPUs than threads.
 ThreadBinding set_threads(int threads);
 
+// Thread counts a run accepts: 1 to kThreadsPerCpu per CPU the process may
+// run on. More only slow a run down, and far more end in libgomp's own abort
+// when it cannot create them (no summary). Returns "" when `threads` is
+// accepted, else what is accepted and why, for the `--threads` message.
+constexpr int kThreadsPerCpu = 4;
+int max_threads();
+std::string thread_count_problem(int threads);
+
 // The CPUs the process may run on, as they were at the first call (once a
 // thread is bound, its own mask is a single CPU).
 const std::vector<int>& process_cpus();

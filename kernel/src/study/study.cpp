@@ -11,6 +11,7 @@
 
 #include "core/text.hpp"
 #include "ovoid/errors.hpp"
+#include "ovoid/files.hpp"
 #include "sim/kernel_sections.hpp"
 #include "sim/simulation.hpp"
 #include "sim/summary.hpp"
@@ -100,9 +101,7 @@ void parse_reference(const RawRunFile& file, const StudyOptions& o, StudyPlan& p
 }
 
 void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  out << text;
-  if (!out) throw RunError("cannot write " + path);
+  replace_file_atomically(path, text);  // never through a planted link
 }
 
 RawRunFile at_value(const RawRunFile& file, const StudyPlan& plan, std::size_t i) {

@@ -42,7 +42,8 @@ class CheckpointWriter : public ovoid::Writer {
     char name[64];
     std::snprintf(name, sizeof name, "checkpoint-%09llu.ovoid", static_cast<unsigned long long>(f.step));
     const std::string path = dir_ + "/" + name;
-    ovoid::output::replace_file_atomically(path, out.str());
+    // on disk before the rename: a machine that stops keeps a whole checkpoint under the name
+    ovoid::output::replace_file_atomically(path, out.str(), /*durable=*/true);
     written_.emplace_back(f.step, path);
     while (written_.size() > keep_) {
       std::remove(written_.front().second.c_str());

@@ -84,10 +84,8 @@ SeriesWriter::SeriesWriter(const ParamSet& params, const PluginContext& ctx) : l
 }
 
 void SeriesWriter::open(const char* mode) {
-  file_.reset(std::fopen(path_.c_str(), mode));
-  if (!file_)
-    throw RunError(std::string(*mode == 'a' ? "cannot append to " : "cannot create ") + path_ + ": " +
-                   std::strerror(errno));
+  // never through a link planted under the file's name (ovoid/files.hpp)
+  file_.reset(*mode == 'a' ? append_output_file(path_) : create_output_file(path_));
 }
 
 void SeriesWriter::put(const std::string& text) {
