@@ -19,11 +19,6 @@ set(OVOID_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/ovoid/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(OVOID_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${OVOID_PLUGIN_SUBDIR}")
-# No binary may search the folder a user runs it from: CMake pads a build
-# RUNPATH with ':' (empty entries, which the loader takes as the current
-# folder) to rewrite it in place at install. Without that builtin rewrite an
-# install relinks instead, and no RUNPATH holds an empty entry.
-set(CMAKE_NO_BUILTIN_CHRPATH ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)

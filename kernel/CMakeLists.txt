@@ -22,9 +22,11 @@ target_include_directories(ovoid_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(ovoid_cli PRIVATE OVOID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ovoid_cli PRIVATE ovoid_kernel Boost::filesystem Boost::program_options nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)
-# bin/ovoid finds lib/libovoid.so in the build tree and in an install.
+# bin/ovoid finds lib/libovoid.so in the build tree and in an install, by
+# the same RUNPATH: one that CMake would rewrite at install it pads with ':'
+# in the build tree, and an empty entry means the current folder.
 set_target_properties(ovoid_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"
-                      BUILD_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+                      BUILD_WITH_INSTALL_RPATH ON)
 
 install(TARGETS ovoid_kernel EXPORT ovoidTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
