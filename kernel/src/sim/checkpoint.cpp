@@ -67,11 +67,14 @@ std::string saved_state(const Plugin& p) {
 }
 
 // A state the plugin cannot read stops the restart with `what` named; a
-// plugin's own InputError already says what is wrong.
+// plugin's own InputError already says what is wrong, the state I/O's
+// (ovoid/state_io.hpp) does not say whose state it was.
 void restore_state(Plugin& p, const std::string& blob, const std::string& what) {
   std::istringstream s(blob);
   try {
     p.load_state(s);
+  } catch (const DamagedState& e) {
+    throw InputError(what + " cannot be restored: " + e.what());
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
