@@ -13,7 +13,10 @@
 #include <unistd.h>
 
 #include "ovoid_testing.hpp"
+#include "plugins/registry.hpp"
 #include "restart_support.hpp"
+#include "runfile/runfile.hpp"
+#include "sim/simulation.hpp"
 #include "sim/stop_signals.hpp"
 
 using namespace ovoid::testing;
@@ -109,4 +112,31 @@ TEST(StopSignals, PolicyOfLaterSignals) {
   EXPECT_EQ(on_signal(1, 1.01 * grace), Action::cut_short);  // summary at once
   EXPECT_EQ(on_signal(2, 0.5 * grace), Action::ignore);
   EXPECT_EQ(on_signal(2, 1.01 * grace), Action::end_now);
+}
+
+// What a later second signal does to the run itself: the final frame and the
+// writers' finish (here the final checkpoint) are skipped, the run still
+// returns "interrupted" for its summary. Against the same run stopped by one
+// signal, which writes both.
+TEST(StopSignals, CutShortSkipsTheFinalFrameAndCheckpoint) {
+  using namespace ovoid;
+  static PluginRegistry* registry = new PluginRegistry({plugin_dir()});
+  for (const bool cut : {false, true}) {
+    const std::string dir = temp_dir("cut");
+    std::string text = read_file(scene(dir, "100000", "1000000"));
+    const std::string file = write_file(dir + "/cut.ini", text + "[output.series]\ninterval = 1000\n");
+    RunOptions options;
+    options.output_dir = dir + "/out";
+    boost::filesystem::create_directories(options.output_dir);
+    auto sim = Simulation::build(read_run_file(file, {}), *registry, options);
+    sim->stop_requested = [] { return true; };
+    sim->skip_final_output = [cut] { return cut; };
+    EXPECT_EQ(sim->run([](double) {}), "interrupted");
+    ASSERT_GT(sim->step, 0u);
+    // the checkpoint of the last step (the one of step 0 is written either way)
+    EXPECT_EQ(boost::filesystem::exists(checkpoint_at(options.output_dir, static_cast<int>(sim->step))), !cut)
+        << (cut ? "cut short" : "one signal");
+    // series.csv: its header and the row of step 0, and with one signal the final row too
+    EXPECT_EQ(lines_in(options.output_dir + "/series.csv"), cut ? 2u : 3u);
+  }
 }
