@@ -20,6 +20,18 @@ struct Box {
   std::vector<Wall> walls;
 
   Vec3 length() const { return hi - lo; }
+  // The name of a box face: "x-", "x+", ... (axis 0..2, upper side or not).
+  static const char* face_name(int axis, bool upper) {
+    static const char* names[3][2] = {{"x-", "x+"}, {"y-", "y+"}, {"z-", "z+"}};
+    return names[axis][upper ? 1 : 0];
+  }
+  // A face that is neither periodic nor a wall: particles leave through it.
+  bool is_open(int axis, bool upper) const {
+    if (periodic[static_cast<std::size_t>(axis)]) return false;
+    for (const Wall& w : walls)
+      if (w.name == face_name(axis, upper)) return false;
+    return true;
+  }
   // Shift that brings b next to a under the minimum image convention.
   Vec3 image_shift(Vec3 a, Vec3 b) const {
     Vec3 s;

@@ -135,8 +135,10 @@ void check_particles(const Simulation& sim) {
     else
       for (int k = 0; k < 3 && bad.empty(); ++k)
         // a particle pressed into a wall lies a little past the face; one
-        // bounding diameter past it is no state a run reaches
-        if (x[k] < sim.box.lo[k] - 2 * r || x[k] > sim.box.hi[k] + 2 * r)
+        // bounding diameter past it is no state a run reaches. Beyond an
+        // open face a particle is on its way out (removed at the next check).
+        if ((x[k] < sim.box.lo[k] - 2 * r && !sim.box.is_open(k, false)) ||
+            (x[k] > sim.box.hi[k] + 2 * r && !sim.box.is_open(k, true)))
           bad = "position " + text(x) + " m is outside the domain " + text(sim.box.lo) + " .. " + text(sim.box.hi);
     if (!bad.empty())
       throw InputError("checkpoint particle " + std::to_string(p.id[i]) + ": " + bad +

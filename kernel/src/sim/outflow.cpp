@@ -12,22 +12,10 @@
 namespace ovoid {
 
 namespace {
-const char* face_name(int axis, bool upper) {
-  static const char* names[3][2] = {{"x-", "x+"}, {"y-", "y+"}, {"z-", "z+"}};
-  return names[axis][upper ? 1 : 0];
-}
-
-// Per face (x-, x+, y-, y+, z-, z+): open, i.e. not periodic and no wall.
+// Per face (x-, x+, y-, y+, z-, z+): open.
 std::array<bool, 6> open_faces(const Box& box) {
   std::array<bool, 6> open{};
-  for (int k = 0; k < 3; ++k) {
-    if (box.periodic[k]) continue;
-    for (int side = 0; side < 2; ++side) {
-      bool walled = false;
-      for (const Wall& w : box.walls) walled = walled || w.name == face_name(k, side == 1);
-      open[static_cast<std::size_t>(2 * k + side)] = !walled;
-    }
-  }
+  for (int f = 0; f < 6; ++f) open[static_cast<std::size_t>(f)] = box.is_open(f / 2, f % 2 == 1);
   return open;
 }
 
@@ -60,7 +48,7 @@ bool Simulation::remove_escaped() {
     o << "particles left the domain through an open face at step " << step << " (t = " << time
       << " s) and were removed:";
     for (int f = 0; f < 6; ++f)
-      if (left[static_cast<std::size_t>(f)]) o << ' ' << left[static_cast<std::size_t>(f)] << " through " << face_name(f / 2, f % 2 == 1);
+      if (left[static_cast<std::size_t>(f)]) o << ' ' << left[static_cast<std::size_t>(f)] << " through " << Box::face_name(f / 2, f % 2 == 1);
     o << "; summary.json particles_removed counts them all (close the face with [domain] walls to keep them)";
     warn(*this, o.str());
   }
