@@ -17,8 +17,8 @@ struct Scene {
   CellStore cells{4, 1, 5, {0, 0, 0}, {0.04, 0.01, 0.05}};
   GasProperties gas;
   Scene() {
-    p.types.push_back(ParticleType::make("disc", 0.001, 0.003, 0.003, 950, {}));
-    p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500, {}));
+    p.types.push_back(ParticleType::make("disc", 0.001, 0.003, 0.003, 950));
+    p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500));
     p.enable_fluid();
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(0, 1);
@@ -88,7 +88,7 @@ TEST(Coupling, DragMomentumLostByTheGasIsGainedByTheParticles) {
 
 TEST(Coupling, ParticleAcrossACellFaceIsSplitByVolume) {
   ParticleStore p;
-  p.types.push_back(ParticleType::make("ball", 0.004, 0.004, 0.004, 1000, {}));
+  p.types.push_back(ParticleType::make("ball", 0.004, 0.004, 0.004, 1000));
   p.enable_fluid();
   CellStore cells(2, 1, 1, {0, 0, 0}, {0.02, 0.01, 0.01});
   p.add(0, {0.01, 0.005, 0.005});  // centred on the face between the two cells

@@ -17,6 +17,8 @@ add_dependencies(test_kernel_plugins ${OVOID_BAD_TARGETS})
 target_compile_definitions(test_kernel_plugins PRIVATE OVOID_BAD_PLUGIN_DIR="${OVOID_BAD_PLUGIN_DIR}")
 
 ovoid_add_test(test_kernel_runfile SOURCES test_runfile.cpp LABELS unit PLUGINS none hertz-mindlin)
+ovoid_add_test(test_kernel_materials SOURCES test_materials.cpp LABELS unit
+               PLUGINS none hertz-mindlin linear-spring-dashpot)
 ovoid_add_test(test_kernel_params SOURCES test_params.cpp LABELS unit)
 ovoid_add_test(test_kernel_periodic SOURCES test_periodic.cpp LABELS unit PLUGINS hertz-mindlin none)
 ovoid_add_test(test_kernel_mixed_pair SOURCES test_mixed_pair.cpp LABELS unit PLUGINS hertz-mindlin none)

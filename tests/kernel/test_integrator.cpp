@@ -18,9 +18,9 @@ using namespace ovoid;
 namespace {
 ParticleStore mixed_store(std::mt19937_64& rng) {
   ParticleStore p;
-  p.types.push_back(ParticleType::make("disc", 0.0008, 0.0027, 0.0027, 950, Material{}));
-  p.types.push_back(ParticleType::make("rod", 0.004, 0.001, 0.0015, 1400, Material{}));
-  p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500, Material{}));
+  p.types.push_back(ParticleType::make("disc", 0.0008, 0.0027, 0.0027, 950));
+  p.types.push_back(ParticleType::make("rod", 0.004, 0.001, 0.0015, 1400));
+  p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500));
   std::normal_distribution<double> gauss(0.0, 1.0);
   for (int i = 0; i < 29; ++i) {
     const std::uint32_t type = static_cast<std::uint32_t>(i % 3);
@@ -82,7 +82,7 @@ TEST(Integrator, SpheresOnlySpinSteadilyAboutOmega) {
     std::mt19937_64 rng(3);
     std::normal_distribution<double> gauss(0.0, 1.0);
     ParticleStore p;
-    p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500, Material{}));
+    p.types.push_back(ParticleType::make("ball", 0.002, 0.002, 0.002, 2500));
     for (int i = 0; i < 21; ++i) {
       p.add(0, {0.01 * i, 0, 0}, normalized(Quat{gauss(rng), gauss(rng), gauss(rng), gauss(rng)}),
             {gauss(rng), gauss(rng), gauss(rng)});

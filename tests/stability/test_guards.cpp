@@ -61,7 +61,7 @@ TEST(Guards, NonFiniteValueNamesItsPhaseParticleStepAndSetting) {
   };
   const Case cases[] = {
       {"from the integrate (drift) phase", "run.dt", [](ParticleStore& p) { p.position[1].z = kNaN; }},
-      {"from the contact (plugin hertz-mindlin) phase", "youngs_modulus",
+      {"from the contact (plugin hertz-mindlin) phase", "ovoid describe hertz-mindlin",
        [](ParticleStore& p) { p.contact_force[1].x = kNaN; }},
       {"from the couple/fluid (drag law di-felice, fluid plug-flow) phase", "[fluid] coupling_interval",
        [](ParticleStore& p) { p.drag_coefficient[1] = kNaN; }},

@@ -9,7 +9,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "ovoid/params.hpp"
 #include "ovoid/particles.hpp"
 #include "ovoid/plugin.hpp"
 #include "ovoid/vec3.hpp"
@@ -43,8 +45,8 @@ struct ContactHistory {
 };
 
 // One batch of touching contacts. For particle-particle contacts, j is a
-// particle index; for particle-wall contacts (is_wall), j is a wall index and
-// the wall is a fixed plane of infinite mass with the material of particle i.
+// particle index; for particle-wall contacts (is_wall), j is a wall index
+// (ContactMaterials::walls) and the wall is a fixed plane of infinite mass.
 struct ContactBatch {
   std::size_t count = 0;
   bool is_wall = false;
@@ -75,6 +77,21 @@ struct TimeStepLimit {
   std::string reason;      // which criterion sets `recommended`, with its figures
 };
 
+// One wall's material as the run file gives it ([walls], then [wall.FACE]).
+struct WallMaterial {
+  std::string name;  // the box face, e.g. "z-"
+  // The model's wall keys that the run file gives for this wall; a key it
+  // does not give (has() false) takes the touching particle's value.
+  ParamSet values;
+};
+
+// The materials of a scene, in the model's own keys (its MaterialKeys),
+// validated against their bounds by the kernel.
+struct ContactMaterials {
+  std::vector<ParamSet> types;      // ParticleStore::types[k]'s [type.NAME] keys (defaults filled)
+  std::vector<WallMaterial> walls;  // wall j of the wall batches
+};
+
 struct ContactContext {
   const ParticleStore* particles = nullptr;
   double dt = 0;  // s
@@ -85,6 +102,10 @@ class ContactModel : public Plugin {
   // Doubles of history the model keeps per contact (tangential spring...).
   // The kernel keys it by the pair's ids and keeps it across neighbour rebuilds.
   virtual int history_width() const = 0;
+  // The scene's materials, once, before any other call but history_width.
+  // Throws std::invalid_argument for a combination the model refuses (the
+  // message names the section, e.g. "[type.glass] ...").
+  virtual void set_materials(const ContactMaterials& materials) = 0;
   // Called once per step from one thread, before that step's compute() calls:
   // refresh here whatever depends on the particle types (tables of pair
   // constants).

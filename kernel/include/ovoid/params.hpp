@@ -37,6 +37,7 @@ struct ParamBuilder {
   ParamBuilder& range(double lo, double hi) { spec.min = lo; spec.max = hi; return *this; }
   ParamBuilder& positive() { spec.min = 0; spec.min_exclusive = true; return *this; }
   ParamBuilder& at_least(double lo) { spec.min = lo; return *this; }
+  ParamBuilder& excluding_min() { spec.min_exclusive = true; return *this; }  // (min, max]
   ParamBuilder& required() { spec.required = true; return *this; }
   ParamBuilder& allow_auto() { spec.allow_auto = true; return *this; }
   operator ParamSpec() const { return spec; }  // NOLINT: builder converts implicitly
@@ -54,6 +55,18 @@ ParamBuilder real_list(std::string name, std::string def, std::string unit, std:
 ParamBuilder path(std::string name, std::string def, std::string doc);
 
 using ParamSpecs = std::vector<ParamSpec>;
+
+// A material key of a contact model: a value it reads per particle type
+// ([type.NAME]) and per wall ([walls], [wall.FACE]), with its one bound
+// (spec.min, spec.max) and how a pair mixes it. A wall key never has a
+// default: a wall that does not give it has the touching particle's value.
+struct MaterialKey {
+  ParamSpec spec;
+  std::string mixing;      // how two types mix it, and how a wall's value enters (ovoid describe)
+  bool for_types = true;   // accepted in [type.NAME]
+  bool for_walls = true;   // accepted in [walls] and [wall.FACE]
+};
+using MaterialKeys = std::vector<MaterialKey>;
 
 // Validated values of one section. Only built by the kernel's validator, so a
 // getter never sees a malformed value; asking for an undeclared name throws.

@@ -1,5 +1,6 @@
-// The particle store: structure of arrays over particles, shape and material
-// once per particle type. Plugins receive it whole and loop themselves.
+// The particle store: structure of arrays over particles, shape and mass once
+// per particle type. Plugins receive it whole and loop themselves. Contact
+// materials belong to the contact model (ContactModel::set_materials).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -11,22 +12,12 @@
 
 namespace ovoid {
 
-// Contact material of a particle type (Table 2 of the seed for the defaults).
-struct Material {
-  double youngs_modulus = 1e7;   // E, Pa
-  double poisson_ratio = 0.3;    // nu, -
-  double friction = 0.3;         // sliding friction mu_s, -
-  double rolling_friction = 0;   // mu_r, m (a length: the seed's 0.01 d_v)
-  double restitution = 0.5;      // normal coefficient of restitution e, -
-};
-
 // Shape, mass and inertia of one particle type. Derived fields are filled by
 // ParticleType::make so they are always consistent with the semi-axes.
 struct ParticleType {
   std::string name;
   double a = 0, b = 0, c = 0;    // semi-axes along body x', y', z', m
   double density = 0;            // kg/m^3
-  Material material;
   // derived
   double volume = 0;             // m^3
   double mass = 0;               // kg
@@ -37,8 +28,7 @@ struct ParticleType {
   double bounding_radius = 0;    // largest semi-axis, m
   bool is_sphere = true;         // a == b == c (to round-off): sphere fast paths
 
-  static ParticleType make(std::string name, double a, double b, double c, double density,
-                           Material material);
+  static ParticleType make(std::string name, double a, double b, double c, double density);
 };
 
 // Structure of arrays. Owned particles come first [0, owned), ghost copies

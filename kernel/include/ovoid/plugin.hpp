@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -19,7 +20,7 @@ namespace spdlog { class logger; }
 
 // Bumped whenever a header of kernel/include/ovoid changes a layout or a
 // virtual interface. A plugin built against another value is refused.
-#define OVOID_API_VERSION 6
+#define OVOID_API_VERSION 7
 
 namespace ovoid {
 
@@ -72,12 +73,30 @@ struct PluginInfo {
   const char* summary;  // one line
   void (*declare)(ParamSpecs&);
   Plugin* (*create)(const ParamSet&, const PluginContext&);  // may throw std::invalid_argument
+  // Contact models: the material keys of [type.NAME] and the walls (none for
+  // other kinds).
+  void (*declare_material)(MaterialKeys&);
 };
+
+namespace detail {
+template <class T, class = void>
+struct has_material_keys : std::false_type {};
+template <class T>
+struct has_material_keys<T, std::void_t<decltype(T::declare_material(std::declval<MaterialKeys&>()))>>
+    : std::true_type {};
+// CLASS::declare_material when the class has one; nothing otherwise.
+template <class T>
+void declare_material_of(MaterialKeys& keys) {
+  if constexpr (has_material_keys<T>::value) T::declare_material(keys);
+  else (void)keys;
+}
+}  // namespace detail
 
 }  // namespace ovoid
 
 // CLASS must provide `static void declare(ovoid::ParamSpecs&)` and a
-// constructor `CLASS(const ovoid::ParamSet&, const ovoid::PluginContext&)`.
+// constructor `CLASS(const ovoid::ParamSet&, const ovoid::PluginContext&)`;
+// a contact model also `static void declare_material(ovoid::MaterialKeys&)`.
 #define OVOID_PLUGIN(CLASS, KIND, NAME, VERSION, SUMMARY)                                   \
   namespace {                                                                               \
   ::ovoid::Plugin* ovoid_create_plugin(const ::ovoid::ParamSet& p,                          \
@@ -85,12 +104,15 @@ struct PluginInfo {
     return new CLASS(p, c);                                                                 \
   }                                                                                         \
   void ovoid_declare_plugin(::ovoid::ParamSpecs& s) { CLASS::declare(s); }                  \
+  void ovoid_declare_material(::ovoid::MaterialKeys& k) {                                   \
+    ::ovoid::detail::declare_material_of<CLASS>(k);                                         \
+  }                                                                                         \
   }                                                                                         \
   extern "C" {                                                                              \
   const int ovoid_api_version_value = OVOID_API_VERSION;                                    \
   const ::ovoid::PluginInfo ovoid_plugin_info_value = {                                     \
       OVOID_API_VERSION, KIND, NAME, VERSION, SUMMARY, &ovoid_declare_plugin,               \
-      &ovoid_create_plugin};                                                                \
+      &ovoid_create_plugin, &ovoid_declare_material};                                       \
   }                                                                                         \
   BOOST_DLL_ALIAS_SECTIONED(ovoid_api_version_value, ovoid_api_version, ovoid)              \
   BOOST_DLL_ALIAS_SECTIONED(ovoid_plugin_info_value, ovoid_plugin, ovoid)

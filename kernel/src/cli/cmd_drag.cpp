@@ -139,7 +139,7 @@ int run_drag(const DragRequest& r) {
     laws.push_back(registry.create_as<DragLaw>(e, ParamSet("drag", e.params, values), ctx));
   }
   ParticleStore store;
-  store.types.push_back(ParticleType::make("probe", r.axes[0], r.axes[1], r.axes[2], 1000, Material{}));
+  store.types.push_back(ParticleType::make("probe", r.axes[0], r.axes[1], r.axes[2], 1000));
   store.add(0, Vec3{});
   std::cout << std::setprecision(10);
   std::cout << (r.compare ? "re," + join(names, ",") : std::string("re,cd,k_kg_per_s,slip_m_per_s")) << "\n";

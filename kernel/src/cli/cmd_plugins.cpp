@@ -38,6 +38,21 @@ void print_specs(const std::string& title, const ParamSpecs& specs) {
   }
 }
 
+// A contact model's material keys: where each is accepted and how pairs mix it.
+void print_material(const MaterialKeys& keys) {
+  std::cout << "material keys (in [type.NAME]; for walls in [walls] and [wall.FACE], where a key not "
+               "given takes the touching particle's value):\n";
+  for (const auto& k : keys) {
+    const std::string where = k.for_types && k.for_walls ? "types, walls" : k.for_types ? "types" : "walls";
+    std::cout << "  " << std::left << std::setw(22) << k.spec.name << " " << std::setw(10) << to_string(k.spec.type)
+              << " default " << std::setw(10) << (k.spec.default_value.empty() ? "-" : k.spec.default_value)
+              << " unit " << std::setw(8) << (k.spec.unit.empty() ? "-" : k.spec.unit) << " "
+              << accepted_values(k.spec) << "\n"
+              << "  " << std::string(22, ' ') << " " << k.spec.doc << " [" << where << "]\n"
+              << "  " << std::string(22, ' ') << " mixing: " << k.mixing << "\n";
+  }
+}
+
 std::vector<std::pair<std::string, ParamSpecs>> kernel_sections() {
   return {{"[run]", sections::run()},           {"[domain]", sections::domain()},
           {"[gas]", sections::gas()},           {"[type.NAME]", sections::type()},
@@ -114,11 +129,22 @@ int cmd_describe(const Args& args) {
                                {"summary", e.summary}, {"file", e.file}};
       j["parameters"] = nlohmann::ordered_json::array();
       for (const auto& s : e.params) j["parameters"].push_back(spec_json(s));
+      if (!e.material.empty()) {
+        j["material"] = nlohmann::ordered_json::array();
+        for (const auto& k : e.material) {
+          nlohmann::ordered_json m = spec_json(k.spec);
+          m["mixing"] = k.mixing;
+          m["types"] = k.for_types;
+          m["walls"] = k.for_walls;
+          j["material"].push_back(m);
+        }
+      }
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << e.kind << " plugin " << e.name << " " << e.version << ": " << e.summary << "\n" << e.file << "\n";
       const std::string section = e.kind == "output" ? "[output.LABEL]" : "[" + e.kind + "]";
       print_specs("parameters (in " + section + "):", e.params);
+      if (!e.material.empty()) print_material(e.material);
     }
   } catch (const InputError& err) {
     std::cerr << err.what() << "\n";

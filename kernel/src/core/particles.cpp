@@ -9,13 +9,11 @@
 
 namespace ovoid {
 
-ParticleType ParticleType::make(std::string name, double a, double b, double c, double density,
-                                Material material) {
+ParticleType ParticleType::make(std::string name, double a, double b, double c, double density) {
   ParticleType t;
   t.name = std::move(name);
   t.a = a; t.b = b; t.c = c;
   t.density = density;
-  t.material = material;
   t.volume = shape::volume(a, b, c);
   t.mass = density * t.volume;
   t.inertia = shape::principal_inertia(t.mass, a, b, c);

@@ -117,6 +117,7 @@ const PluginEntry* PluginRegistry::load_file(const std::string& path, std::strin
   entry->file = path;
   entry->info = &info;
   info.declare(entry->params);
+  if (info.declare_material) info.declare_material(entry->material);
   const std::string expected = plugin_name_of(path);
   if (entry->name != expected) {
     problem = path + " declares the name '" + entry->name + "' but its file says '" + expected +

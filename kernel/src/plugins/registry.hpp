@@ -23,6 +23,7 @@ namespace ovoid {
 struct PluginEntry {
   std::string kind, name, version, summary, file;
   ParamSpecs params;
+  MaterialKeys material;  // contact models: [type.NAME] and wall keys
   const PluginInfo* info = nullptr;
 };
 

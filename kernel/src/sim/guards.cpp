@@ -88,7 +88,8 @@ void check_finite_state(Simulation& sim) {
     } else if (!contact) {
       what = "contact force or torque";
       phase = "contact (plugin " + sim.plugin_of("contact") + ")";
-      fix = "check the material ([type.*] youngs_modulus, poisson_ratio, restitution) and use run.dt = auto";
+      fix = "check the material keys of [type.*] and the walls (ovoid describe " + sim.plugin_of("contact") +
+            " lists them) and use run.dt = auto";
     } else if (!gas) {
       what = "drag coefficient, gas velocity or fluid force";
       phase = "couple/fluid (drag law " + sim.plugin_of("drag") + ", fluid " + sim.plugin_of("fluid") + ")";

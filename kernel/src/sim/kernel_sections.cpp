@@ -57,13 +57,7 @@ ParamSpecs type() {
       real("aspect_ratio", "1", "-", "eta = a/b with b = c, used with d_v (prolate > 1, oblate < 1)")
           .range(0.01, 100),
       real("density", "", "kg/m^3", "particle density").positive().required(),
-      real("youngs_modulus", "1e7", "Pa", "Young's modulus E").positive(),
-      real("poisson_ratio", "0.3", "-", "Poisson ratio nu").range(0, 0.4999),
-      real("friction", "0.3", "-", "sliding friction mu_s").at_least(0),
-      real("rolling_friction", "0", "m", "rolling friction mu_r (a length)").at_least(0),
-      real("rolling_friction_dv", "0", "-", "rolling friction as a multiple of d_v (seed: 0.01)")
-          .at_least(0),
-      real("restitution", "0.5", "-", "normal coefficient of restitution e").range(0.01, 1),
+      // The material keys are the contact model's (ovoid describe MODEL).
   };
 }
 
@@ -130,7 +124,7 @@ ParamSpecs study() {
 
 std::vector<std::string> known() {
   return {"run", "domain", "gas", "contact", "fluid", "drag", "type.NAME", "insert.NAME",
-          "particle.NAME", "output.LABEL", "study"};
+          "particle.NAME", "output.LABEL", "study", "walls", "wall.FACE"};
 }
 
 ParamSpecs merged(const ParamSpecs& kernel, const ParamSpecs& plugin, const std::string& plugin_name) {

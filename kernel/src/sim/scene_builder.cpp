@@ -13,6 +13,7 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/kernel_sections.hpp"
+#include "sim/materials.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -24,6 +25,7 @@ struct SceneBuilder {
   Simulation& sim;
   std::map<std::string, ParamSpecs> schema;
   PluginContext ctx;
+  std::vector<ParamSet> type_materials;  // the contact model's keys of each [type.NAME]
 
   ParamSet section(const std::string& name, const ParamSpecs& specs, const std::string& what) {
     schema[name] = specs;
@@ -31,8 +33,8 @@ struct SceneBuilder {
   }
 
   void check_section_names() {
-    static const std::set<std::string> plain = {"run", "domain", "gas", "contact", "fluid", "drag", "study"};
-    static const std::set<std::string> named = {"type", "insert", "particle", "output"};
+    static const std::set<std::string> plain = {"run", "domain", "gas", "contact", "fluid", "drag", "study", "walls"};
+    static const std::set<std::string> named = {"type", "insert", "particle", "output", "wall"};
     for (const auto& s : file.order) {
       const auto dot = s.find('.');
       const std::string base = s.substr(0, dot);
@@ -81,23 +83,23 @@ struct SceneBuilder {
     }
   }
 
-  Material material(const ParamSet& t, double d_v) {
-    Material m;
-    m.youngs_modulus = t.real("youngs_modulus");
-    m.poisson_ratio = t.real("poisson_ratio");
-    m.friction = t.real("friction");
-    m.restitution = t.real("restitution");
-    const bool abs = t.real("rolling_friction") > 0, rel = t.real("rolling_friction_dv") > 0;
-    if (abs && rel)
-      throw InputError(file.where(t.section(), "rolling_friction") +
-                       ": give rolling_friction (m) or rolling_friction_dv (multiple of d_v), not both");
-    m.rolling_friction = abs ? t.real("rolling_friction") : t.real("rolling_friction_dv") * d_v;
-    return m;
+  // The contact model named in [contact], whose material keys [type.NAME]
+  // and the wall sections take; null when the file names none.
+  const PluginEntry* contact_entry() {
+    const std::string model = file.get("contact", "model");
+    return model.empty() ? nullptr : &registry.require("contact", model, file.where("contact", "model"));
   }
 
   void types() {
+    const PluginEntry* model = contact_entry();
+    const MaterialKeys keys = model ? model->material : MaterialKeys{};
+    const ParamSpecs specs = model ? sections::merged(sections::type(), materials::type_keys(keys), model->name)
+                                   : sections::type();
+    const std::string what = model ? "a particle type (material keys of contact model " + model->name + ")"
+                                   : "a particle type (material keys come from the [contact] model; none is named)";
     for (const auto& s : file.sections_with_prefix("type.")) {
-      const ParamSet t = section(s, sections::type(), "a particle type");
+      const ParamSet t = section(s, specs, what);
+      type_materials.push_back(materials::model_part(t, keys));
       const bool axes = file.find(s)->values.count("semi_axes") > 0;
       const bool dv = file.find(s)->values.count("d_v") > 0;
       if (axes == dv)
@@ -112,9 +114,7 @@ struct SceneBuilder {
         b = c = 0.5 * d_v / std::cbrt(eta);  // abc = (d_v/2)^3 with a = eta b
         a = eta * b;
       }
-      const double d_v = 2 * std::cbrt(a * b * c);
-      sim.particles.types.push_back(
-          ParticleType::make(s.substr(5), a, b, c, t.real("density"), material(t, d_v)));
+      sim.particles.types.push_back(ParticleType::make(s.substr(5), a, b, c, t.real("density")));
     }
   }
 
@@ -170,6 +170,15 @@ struct SceneBuilder {
     return registry.create_as<T>(e, all, ctx);
   }
 
+  // [walls] and [wall.FACE] in the model's keys, then every material to the model.
+  void wall_materials() {
+    const PluginEntry* model = sim.contact ? contact_entry() : nullptr;
+    const std::vector<WallMaterial> walls =
+        materials::read_walls(file, model ? model->material : MaterialKeys{}, model ? model->name : "",
+                              sim.box.walls, schema);
+    if (sim.contact) materials::apply(file, *sim.contact, ContactMaterials{type_materials, walls});
+  }
+
   void require_absent(const std::string& s, const std::string& why) {
     if (file.find(s))
       throw InputError(file.where(s) + ": " + why);
@@ -185,6 +194,7 @@ struct SceneBuilder {
                          join(registry.available("contact"), ", ") + ")");
       sim.contact = plugin<ContactModel>("contact", "contact", sections::contact(), model, nullptr);
     }
+    wall_materials();
     ParamSet fluid_values;
     const std::string fluid_model = file.get("fluid", "model", "none");
     sim.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
@@ -287,7 +297,7 @@ void choose_time_step(SceneBuilder& b, const ParamSet& run) {
 std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegistry& registry,
                                               const RunOptions& options) {
   std::unique_ptr<Simulation> sim(new Simulation());
-  SceneBuilder b{file, registry, options, *sim, {}, {}};
+  SceneBuilder b{file, registry, options, *sim, {}, {}, {}};
   b.check_section_names();
   const ParamSet run = b.section("run", sections::run(), "the run");
   if (!run.has("end_time") && !run.has("steps"))

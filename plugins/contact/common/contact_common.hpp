@@ -136,8 +136,9 @@ struct ContactForce {
 // bodies (the normal force does not pass through an ellipsoid's centre) plus
 // rolling friction. Outputs are per contact, so the loop is threaded without
 // races, and vectorised (a law without branches runs in vector lanes).
-// Uniform: one particle type, so the pair constants are the same for every
-// contact and are read once, not gathered per lane.
+// Uniform: one particle type (and for walls, every wall of one material), so
+// the pair constants are the same for every contact and are read once, not
+// gathered per lane.
 // flatten: the law is inlined whatever its size (a call would keep the loop
 // out of vector lanes).
 template <bool Wall, bool Shifted, bool Uniform, class Table, class Law>
@@ -145,14 +146,14 @@ template <bool Wall, bool Shifted, bool Uniform, class Table, class Law>
                                    const Law& law, std::size_t begin, std::size_t end) {
   const ParticleStore& p = *ctx.particles;
   const double dt = ctx.dt;
-  const auto& only = Wall ? table.wall(0) : table.pair(0, 0);
+  const auto& only = Wall ? table.wall(0, 0) : table.pair(0, 0);
   const double inverse_dt = dt > 0 ? 1 / dt : 0.0;
   // Each contact reads its own history and writes its own outputs.
 #pragma GCC ivdep
   for (std::size_t k = begin; k < end; ++k) {
     const ContactKinematics kin = kinematics<Wall, Shifted>(p, b, k);
     const auto& pair = Uniform ? only
-                       : Wall  ? table.wall(p.type[b.i[k]])
+                       : Wall  ? table.wall(p.type[b.i[k]], b.j[k])
                                : table.pair(p.type[b.i[k]], p.type[b.j[k]]);
     const ContactHistory history = b.history_of(k);
     const ContactForce f = law(pair, kin, history, dt);
@@ -167,7 +168,7 @@ template <bool Wall, bool Shifted, bool Uniform, class Table, class Law>
 template <bool Wall, bool Shifted, class Table, class Law>
 void compute_contacts(const ContactContext& ctx, const ContactBatch& b, const Table& table, const Law& law) {
   if (b.count == 0) return;
-  const bool uniform = table.types() == 1;
+  const bool uniform = table.types() == 1 && (!Wall || table.uniform_walls());
   auto contacts = [&](std::size_t begin, std::size_t end) {
     if (uniform) contact_loop<Wall, Shifted, true>(ctx, b, table, law, begin, end);
     else contact_loop<Wall, Shifted, false>(ctx, b, table, law, begin, end);

@@ -5,6 +5,9 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "ovoid/contact.hpp"
@@ -14,26 +17,79 @@ namespace ovoid::contact::testing {
 
 constexpr double pi = 3.14159265358979323846;
 
-// The seed's Table 2 material: E = 1e7 Pa, nu = 0.3, mu_s = 0.3.
+// A particle type's material as a run file gives it ([type.NAME] keys); the
+// seed's Table 2 by default: E = 1e7 Pa, nu = 0.3, mu_s = 0.3, e = 0.5.
+struct Material {
+  double youngs_modulus = 1e7;  // Pa
+  double poisson_ratio = 0.3;   // -
+  double friction = 0.3;        // -
+  double rolling_friction = 0;  // m
+  double restitution = 0.5;     // -
+};
+
 inline Material seed_material(double restitution = 0.5, double rolling_friction = 0) {
   Material m;
-  m.youngs_modulus = 1e7;
-  m.poisson_ratio = 0.3;
-  m.friction = 0.3;
   m.rolling_friction = rolling_friction;
   m.restitution = restitution;
   return m;
 }
 
+inline std::string exact(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+// Hands the model its materials as the kernel would: one per type of the
+// store, in the keys the model declares, and the walls' keys (default: one
+// wall, z-, that gives none, so it has the particle's material).
+// Keys: the class whose declare_material names the keys (the model's own
+// class, also for a model loaded from its plugin).
+template <class Keys>
+void give_materials_as(ContactModel& model, const std::vector<Material>& types,
+                       const std::vector<std::map<std::string, std::string>>& walls = {{}}) {
+  MaterialKeys keys;
+  Keys::declare_material(keys);
+  ParamSpecs type_specs, wall_specs;
+  for (const auto& k : keys) {
+    if (k.for_types) type_specs.push_back(k.spec);
+    if (k.for_walls) {
+      wall_specs.push_back(k.spec);
+      wall_specs.back().default_value.clear();
+    }
+  }
+  ContactMaterials given;
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    const Material& m = types[t];
+    const std::map<std::string, std::string> all = {
+        {"youngs_modulus", exact(m.youngs_modulus)}, {"poisson_ratio", exact(m.poisson_ratio)},
+        {"friction", exact(m.friction)}, {"rolling_friction", exact(m.rolling_friction)},
+        {"restitution", exact(m.restitution)}};
+    std::map<std::string, std::string> values;
+    for (const auto& s : type_specs)
+      if (all.count(s.name)) values[s.name] = all.at(s.name);
+    given.types.emplace_back("type.t" + std::to_string(t), type_specs, values);
+  }
+  const char* faces[] = {"z-", "z+", "x-", "x+", "y-", "y+"};
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    given.walls.push_back({faces[w % 6], ParamSet("wall." + std::string(faces[w % 6]), wall_specs, walls[w])});
+  model.set_materials(given);
+}
+
+template <class Model>
+void give_materials(Model& model, const std::vector<Material>& types,
+                    const std::vector<std::map<std::string, std::string>>& walls = {{}}) {
+  give_materials_as<Model>(model, types, walls);
+}
+
 // Ellipsoid type with semi-axes a, b, c (m): m = rho 4/3 pi abc,
 // I_x' = m (b^2 + c^2) / 5 and cyclic.
-inline ParticleType hand_made_type(const char* name, double a, double b, double c, double density,
-                                   Material material) {
+inline ParticleType hand_made_type(const char* name, double a, double b, double c, double density) {
   ParticleType t;
   t.name = name;
   t.a = a; t.b = b; t.c = c;
   t.density = density;
-  t.material = material;
   t.volume = 4.0 / 3.0 * pi * a * b * c;
   t.mass = density * t.volume;
   t.inertia = {t.mass * (b * b + c * c) / 5, t.mass * (a * a + c * c) / 5, t.mass * (a * a + b * b) / 5};
@@ -44,8 +100,8 @@ inline ParticleType hand_made_type(const char* name, double a, double b, double 
   return t;
 }
 
-inline ParticleType sphere_type(const char* name, double radius, double density, Material material) {
-  return hand_made_type(name, radius, radius, radius, density, material);
+inline ParticleType sphere_type(const char* name, double radius, double density) {
+  return hand_made_type(name, radius, radius, radius, density);
 }
 
 // One contact of a ContactBatch with its own storage. Particle i = 0, j = 1
@@ -89,8 +145,9 @@ struct OneContact {
     r_star = ri * rj / (ri + rj);
     return overlap > 0;
   }
-  // Sphere i against the plane z = 0 below it: n = -z, R* = r.
+  // Sphere i against the plane z = 0 below it (wall 0): n = -z, R* = r.
   bool from_floor(const ParticleStore& s) {
+    j = 0;
     const double r = s.type_of(i).a;
     const Vec3 x = s.position[i];
     normal = {0, 0, -1};

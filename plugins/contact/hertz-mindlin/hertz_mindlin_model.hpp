@@ -33,6 +33,13 @@ class HertzMindlin final : public ContactModel {
                     .allow_auto());
   }
 
+  // [type.NAME] and wall keys: E, nu, friction, rolling friction, restitution
+  // (down to the smallest e the damping map inverts), and rigid walls.
+  static void declare_material(MaterialKeys& k) {
+    declare_elastic_keys(k);
+    declare_surface_keys(k, min_restitution, false);
+  }
+
   HertzMindlin(const ParamSet& p, const PluginContext&)
       : from_restitution_(p.text("damping") == "restitution"),
         normal_damping_(p.real("normal_damping")),
@@ -42,6 +49,12 @@ class HertzMindlin final : public ContactModel {
   }
 
   int history_width() const override { return 3; }
+
+  void set_materials(const ContactMaterials& m) override {
+    MaterialKeys keys;
+    declare_material(keys);
+    table_.set_materials(read_materials(keys, m));
+  }
 
   // The pair table is filled here, once per step, so that the concurrent
   // compute() calls only read it (compute() refreshes too, for a caller that
@@ -67,20 +80,26 @@ class HertzMindlin final : public ContactModel {
     const double inf = std::numeric_limits<double>::infinity();
     double contact_time = inf, rayleigh = inf;
     std::string contact_pair, rayleigh_type;
-    for_each_type_pair(store, [&](const ParticleType& a, const ParticleType& b, bool wall) {
-      check_material(a);
-      check_material(b);
-      const PairBase base = mix_pair(type_material(a), type_material(b), wall);
+    table_.check(store);
+    const auto& walls = table_.materials().walls;
+    for_each_type_pair(store, walls.size(), [&](const ParticleType& a, const ParticleType& b, std::size_t ia,
+                                                std::size_t jb, bool wall) {
+      check_type(a);
+      check_type(b);
+      const TypeMaterial i = type_material(a, table_.material(ia));
+      const TypeMaterial j = wall ? wall_material(a, table_.material(ia), walls[jb])
+                                  : type_material(b, table_.material(jb));
+      PairBase base = mix_pair(i, j, wall);
+      mix_elastic(base, i, j, wall && walls[jb].rigid);
       const double ra = largest_curvature_radius(a.a, a.b, a.c);
       const double rb = largest_curvature_radius(b.a, b.b, b.c);
       const double r_star = wall ? ra : ra * rb / (ra + rb);
       const double t = hertz_contact_time(base.effective_mass, r_star, base.effective_modulus, impact_speed);
       if (t < contact_time) {
         contact_time = t;
-        contact_pair = a.name + "-" + (wall ? "wall" : b.name);
+        contact_pair = a.name + "-" + (wall ? "wall " + walls[jb].name : b.name);
       }
-      const double tr = rayleigh_time(std::min({a.a, a.b, a.c}), a.density,
-                                      a.material.youngs_modulus, a.material.poisson_ratio);
+      const double tr = rayleigh_time(std::min({a.a, a.b, a.c}), a.density, i.youngs_modulus, i.poisson_ratio);
       if (tr < rayleigh) {
         rayleigh = tr;
         rayleigh_type = a.name;
@@ -112,8 +131,8 @@ class HertzMindlin final : public ContactModel {
  private:
   void refresh(const ContactContext& ctx) {
     refresh_table("hertz-mindlin", ctx.particles, table_,
-                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
-                    return make_pair_constants(i, j, wall);
+                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall, bool rigid) {
+                    return make_pair_constants(i, j, wall, rigid);
                   });
   }
 
@@ -123,8 +142,9 @@ class HertzMindlin final : public ContactModel {
                                   " is not accepted; it must be a finite number >= 0");
   }
 
-  HertzPair make_pair_constants(const TypeMaterial& i, const TypeMaterial& j, bool wall) {
-    const PairBase base = mix_pair(i, j, wall);
+  HertzPair make_pair_constants(const TypeMaterial& i, const TypeMaterial& j, bool wall, bool rigid) {
+    PairBase base = mix_pair(i, j, wall);
+    mix_elastic(base, i, j, rigid);
     const double c_n = from_restitution_ ? damping_for(base.restitution) : normal_damping_;
     return make_pair(base, c_n, tangential_damping_ >= 0 ? tangential_damping_ : c_n);
   }

@@ -15,17 +15,20 @@ using namespace ovoid;
 using namespace ovoid::contact::testing;
 using ovoid::contact::hertz::HertzMindlin;
 
-HertzMindlin make_model(ovoid::testing::Values values = {}) {
+// The model with these type materials and one wall that gives no material
+// (the particle's, as by default).
+HertzMindlin make_model(const std::vector<Material>& types, ovoid::testing::Values values = {}) {
   ParamSpecs specs;
   HertzMindlin::declare(specs);
-  return HertzMindlin(ParamSet("contact", specs, values), PluginContext{});
+  HertzMindlin m(ParamSet("contact", specs, values), PluginContext{});
+  give_materials(m, types);
+  return m;
 }
 
 // Two seed-material spheres of radius r at rest, i at the origin, j on +x.
-ParticleStore two_spheres(double ri, double rj, double overlap, Material mi = seed_material(),
-                          Material mj = seed_material()) {
+ParticleStore two_spheres(double ri, double rj, double overlap) {
   ParticleStore s;
-  s.types = {sphere_type("i", ri, 950, mi), sphere_type("j", rj, 950, mj)};
+  s.types = {sphere_type("i", ri, 950), sphere_type("j", rj, 950)};
   s.add(0, {0, 0, 0});
   s.add(1, {ri + rj - overlap, 0, 0});
   return s;
@@ -41,7 +44,7 @@ TEST(HertzMindlin, NormalElasticForceSphereSphere) {
   ParticleStore s = two_spheres(ri, rj, delta);
   OneContact c;
   ASSERT_TRUE(c.from_spheres(s));
-  auto model = make_model();
+  auto model = make_model({seed_material(), seed_material()});
   model.compute({&s, 1e-6}, c.batch());
   const double expected = 4.0 / 3.0 * seed_e_star() * std::sqrt(ri * rj / (ri + rj)) * std::pow(delta, 1.5);
   EXPECT_NEAR(c.force.x, -expected, 1e-12 * expected);  // repulsive: along -n on i
@@ -55,10 +58,10 @@ TEST(HertzMindlin, NormalElasticForceTwoMaterials) {
   stiff.youngs_modulus = 2e8;
   stiff.poisson_ratio = 0.25;
   const double r = 2e-3, delta = 2e-6;
-  ParticleStore s = two_spheres(r, r, delta, soft, stiff);
+  ParticleStore s = two_spheres(r, r, delta);
   OneContact c;
   ASSERT_TRUE(c.from_spheres(s));
-  auto model = make_model();
+  auto model = make_model({soft, stiff});
   model.compute({&s, 1e-6}, c.batch());
   const double e_star = 1 / ((1 - 0.09) / 1e7 + (1 - 0.0625) / 2e8);
   const double expected = 4.0 / 3.0 * e_star * std::sqrt(r / 2) * std::pow(delta, 1.5);
@@ -69,15 +72,52 @@ TEST(HertzMindlin, NormalElasticForceWall) {
   // Reference: sphere on a plane of the same material: R* = r, E* = E/(2(1 - nu^2)).
   const double r = 1.85e-3, delta = 3e-6;
   ParticleStore s;
-  s.types = {sphere_type("p", r, 950, seed_material())};
+  s.types = {sphere_type("p", r, 950)};
   s.add(0, {0, 0, r - delta});
   OneContact c;
   ASSERT_TRUE(c.from_floor(s));
-  auto model = make_model();
+  auto model = make_model({seed_material()});
   model.compute({&s, 1e-6}, c.batch(true));
   const double expected = 4.0 / 3.0 * seed_e_star() * std::sqrt(r) * std::pow(delta, 1.5);
   EXPECT_NEAR(c.force.z, expected, 1e-12 * expected);  // n = -z: pushed up
   EXPECT_EQ(c.torque_j.x, 0);
+}
+
+TEST(HertzMindlin, WallMaterials) {
+  // Reference: Hertz on a plane with 1/E* = (1 - nu^2)/E + (1 - nu_w^2)/E_w
+  // (Johnson 1985, eq. 4.22); a rigid wall drops its term (E* = E/(1 - nu^2),
+  // twice the default wall's); a wall's friction is the pair's. Wall j of
+  // the batch picks its own material (walls 0, 1, 2 differ here).
+  const double r = 1.85e-3, delta = 3e-6, nu = 0.3;
+  ParticleStore s;
+  s.types = {sphere_type("p", r, 950)};
+  s.add(0, {0, 0, r - delta}, {}, {0.01, 0, 0});  // sliding along x: Coulomb
+  auto model = make_model({seed_material()});
+  give_materials(model, {seed_material()},
+                 {{{"rigid", "true"}}, {{"youngs_modulus", "2e8"}, {"poisson_ratio", "0.25"}}, {{"friction", "0.1"}}});
+  auto force_on = [&](std::uint32_t wall) {
+    OneContact c;
+    EXPECT_TRUE(c.from_floor(s));
+    c.j = wall;
+    model.compute({&s, 1e-3}, c.batch(true));  // slides 1e-5 m > delta_t,max in one step
+    return c.force;
+  };
+  const double hertz = 4.0 / 3.0 * std::sqrt(r) * std::pow(delta, 1.5);
+  const double e_rigid = 1e7 / (1 - nu * nu), e_own = 1 / ((1 - nu * nu) / 1e7 + (1 - 0.0625) / 2e8);
+  const Vec3 rigid = force_on(0), own = force_on(1), slippery = force_on(2);
+  EXPECT_NEAR(rigid.z, e_rigid * hertz, 1e-12 * e_rigid * hertz);
+  EXPECT_NEAR(rigid.z / slippery.z, 2, 1e-12);  // the default wall's E* is half
+  EXPECT_NEAR(own.z, e_own * hertz, 1e-12 * e_own * hertz);
+  // Sliding from the first step: |F_t| = mu |F_cn| (no normal motion: no normal damping).
+  EXPECT_NEAR(-slippery.x, 0.1 * slippery.z, 1e-9 * slippery.z);
+  EXPECT_NEAR(-rigid.x, 0.3 * rigid.z, 1e-9 * rigid.z);
+  // rigid = true takes no E: refused, naming the wall.
+  try {
+    give_materials(model, {seed_material()}, {{{"rigid", "true"}, {"youngs_modulus", "2e8"}}});
+    FAIL() << "a rigid wall with an E was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wall z-"), std::string::npos) << e.what();
+  }
 }
 
 // Johnson (1985) sec. 11.4: delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^{2/5},
@@ -97,12 +137,12 @@ double johnson_time_factor() {
 TEST(HertzMindlin, UndampedImpactMatchesJohnson) {
   // Tolerance 1 % (the brief); measured figures are far closer.
   const double r = 1.85e-3, v = 1.0;
-  ParticleStore s = two_spheres(r, r, -1e-3, seed_material(1.0), seed_material(1.0));
+  ParticleStore s = two_spheres(r, r, -1e-3);
   const double m_star = s.types[0].mass / 2, r_star = r / 2, e_star = seed_e_star();
   const double delta_max = std::pow(15 * m_star * v * v / (16 * e_star * std::sqrt(r_star)), 0.4);
   const double t_c = johnson_time_factor() * delta_max / v;
   EXPECT_NEAR(johnson_time_factor(), 2.9432, 1e-4);  // Johnson's printed 2.94
-  auto model = make_model();
+  auto model = make_model({seed_material(1.0), seed_material(1.0)});
   const Impact out = head_on_impact(model, s, m_star, v, false, t_c, 20000);
   EXPECT_NEAR(out.contact_time / t_c, 1, 0.01);
   EXPECT_NEAR(out.max_overlap / delta_max, 1, 0.01);
@@ -118,12 +158,12 @@ TEST(HertzMindlin, UndampedFrictionlessWallImpactConservesEnergy) {
   m.friction = 0;
   const double r = 1.85e-3, v = 0.7;
   ParticleStore s;
-  s.types = {sphere_type("p", r, 950, m)};
+  s.types = {sphere_type("p", r, 950)};
   s.add(0, {0, 0, r});
   const double mass = s.types[0].mass;
   const double t_c = johnson_time_factor() *
                      std::pow(15 * mass * v * v / (16 * seed_e_star() * std::sqrt(r)), 0.4) / v;
-  auto model = make_model();
+  auto model = make_model({m});
   const Impact out = head_on_impact(model, s, mass, v, true, t_c, 20000);
   EXPECT_NEAR(out.contact_time / t_c, 1, 0.01);
   EXPECT_NEAR(out.rebound_speed * out.rebound_speed / (v * v), 1, 1e-6);
@@ -136,11 +176,11 @@ TEST(HertzMindlin, RestitutionFromDampingMap) {
   for (double e : {0.1, 0.5, 0.9}) {
     for (double v : {0.3, 3.0}) {
       const double r = 1.85e-3;
-      ParticleStore s = two_spheres(r, r, -1e-3, seed_material(e), seed_material(e));
+      ParticleStore s = two_spheres(r, r, -1e-3);
       const double m_star = s.types[0].mass / 2;
       const double t_c = johnson_time_factor() *
                          std::pow(15 * m_star * v * v / (16 * seed_e_star() * std::sqrt(r / 2)), 0.4) / v;
-      auto model = make_model();
+      auto model = make_model({seed_material(e), seed_material(e)});
       const Impact out = head_on_impact(model, s, m_star, v, false, t_c, 10000);
       EXPECT_NEAR(out.rebound_speed / v, e, 0.005 * e) << "e = " << e << ", v = " << v;
     }

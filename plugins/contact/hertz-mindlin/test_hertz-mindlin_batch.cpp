@@ -32,7 +32,7 @@ TEST(HertzMindlinBatch, ManyContactsMatchOneByOne) {
   // differently; a history read from another contact's slot (wrong stride)
   // changes the tangential force by ~100 %.
   ParticleStore s;
-  s.types = {sphere_type("p", 1.85e-3, 950, seed_material(0.5, 3.7e-5))};
+  s.types = {sphere_type("p", 1.85e-3, 950)};
   const int n = 7;  // six contacts of a chain; more than one vector's lanes
   for (int k = 0; k < n; ++k)
     s.add(0, {k * (3.7e-3 - 1e-5 * (1 + 0.3 * k)), 1e-4 * k, 0}, {},
@@ -43,6 +43,7 @@ TEST(HertzMindlinBatch, ManyContactsMatchOneByOne) {
     HertzMindlin::declare(specs);
     return HertzMindlin(ParamSet("contact", specs, {}), PluginContext{});
   }();
+  give_materials(model, {seed_material(0.5, 3.7e-5)});
   const double dt = 3.696e-5;
   std::vector<OneContact> alone(static_cast<std::size_t>(m));
   Columns cols(11, 9 + 3 + 2 + 3 + 9);  // normal, point, overlap r_star, history, outputs

@@ -13,10 +13,14 @@ using namespace ovoid;
 using namespace ovoid::contact::testing;
 using ovoid::contact::hertz::HertzMindlin;
 
-HertzMindlin make_model(ovoid::testing::Values values = {}) {
+// The model with these type materials (default: one of the seed's) and one
+// wall that gives no material.
+HertzMindlin make_model(ovoid::testing::Values values = {}, const std::vector<Material>& types = {seed_material()}) {
   ParamSpecs specs;
   HertzMindlin::declare(specs);
-  return HertzMindlin(ParamSet("contact", specs, values), PluginContext{});
+  HertzMindlin m(ParamSet("contact", specs, values), PluginContext{});
+  give_materials(m, types);
+  return m;
 }
 
 // Seed-material spheres of radius r overlapping by delta along x, j moving
@@ -24,8 +28,9 @@ HertzMindlin make_model(ovoid::testing::Values values = {}) {
 struct Pair {
   ParticleStore s;
   OneContact c;
-  Pair(double r, double delta, Vec3 vj = {}, Material m = seed_material()) {
-    s.types = {sphere_type("p", r, 950, m)};
+  Material m;
+  Pair(double r, double delta, Vec3 vj = {}, Material material = seed_material()) : m(material) {
+    s.types = {sphere_type("p", r, 950)};
     s.add(0, {0, 0, 0});
     s.add(0, {2 * r - delta, 0, 0}, {}, vj);
     c.from_spheres(s);
@@ -125,7 +130,7 @@ TEST(HertzMindlinTangential, RollingFrictionOpposesRelativeSpin) {
   Pair p(r, 1e-5, {}, seed_material(0.5, 0.01 * 2 * r));
   p.s.angular_velocity[0] = {0, 0.3, 0.4};
   p.s.angular_velocity[1] = {0, -0.3, 0.1};
-  auto model = make_model();
+  auto model = make_model({}, {p.m});
   model.compute({&p.s, 1e-7}, p.c.batch());
   const Vec3 roll_i = p.c.torque_i - cross(p.c.point - p.s.position[0], p.c.force);
   const Vec3 roll_j = p.c.torque_j - cross(p.c.point - p.s.position[1], -p.c.force);
@@ -143,7 +148,7 @@ TEST(HertzMindlinTangential, RollingFrictionNeverReversesSpin) {
   const double r = 1.85e-3;
   Pair p(r, 1e-5, {}, seed_material(0.5, 0.01 * 2 * r));
   p.s.angular_velocity[0] = {1e-3, 0, 0};  // spin about the normal: no slip
-  auto model = make_model();
+  auto model = make_model({}, {p.m});
   const double dt = 1.0, inertia = p.s.types[0].inertia.x;
   model.compute({&p.s, dt}, p.c.batch());
   const Vec3 roll_i = p.c.torque_i - cross(p.c.point - p.s.position[0], p.c.force);
@@ -161,14 +166,14 @@ TEST(HertzMindlinTangential, ObliqueSpinningImpactOnlyDissipates) {
   // (round-off margin 1e-9), and some is removed (sliding happened).
   const double r = 1.85e-3;
   ParticleStore s;
-  s.types = {sphere_type("p", r, 950, seed_material(1.0))};
+  s.types = {sphere_type("p", r, 950)};
   s.add(0, {0, 0, r}, {}, {0.5, 0, -0.5}, {0, -400, 0});
   const double m = s.types[0].mass, inertia = s.types[0].inertia.x;
   auto energy = [&] {
     return 0.5 * m * norm2(s.velocity[0]) + 0.5 * inertia * norm2(s.angular_velocity[0]);
   };
   const double before = energy(), dt = 1e-8;
-  auto model = make_model();
+  auto model = make_model({}, {seed_material(1.0)});
   OneContact c;
   c.j = 0;
   for (int n = 0; n < 200000; ++n) {  // velocity Verlet, spin by explicit halves
@@ -198,7 +203,7 @@ TEST(HertzMindlinTangential, TimeStepLimitForSeedEllipsoids) {
   // Rayleigh t_R = pi a sqrt(rho/G)/(0.1631 nu + 0.8766) with a = 0.841 mm.
   const double a = 0.841e-3, b = 2.75e-3;
   ParticleStore s;
-  s.types = {hand_made_type("plastic", a, b, b, 950, seed_material())};
+  s.types = {hand_made_type("plastic", a, b, b, 950)};
   auto model = make_model();
   const auto limit = model.time_step_limit(s, 1.0);
   const double mass = 950 * 4.0 / 3.0 * pi * a * b * b, e_star = 1e7 / (2 * 0.91);
@@ -212,17 +217,29 @@ TEST(HertzMindlinTangential, TimeStepLimitForSeedEllipsoids) {
   EXPECT_THROW(model.time_step_limit(s, 0.0), std::invalid_argument);
 }
 
-TEST(HertzMindlinTangential, BadMaterialNamesTypeAndValue) {
-  Pair p(2e-3, 1e-5);
-  p.s.types[0].material.youngs_modulus = -1;
-  auto model = make_model();
+TEST(HertzMindlinTangential, BadMaterialNamesSectionKeyAndBound) {
+  // The model checks what it is given against its own declaration (one
+  // bound per value): E > 0, nu in (-1, 0.5], e in [0.001, 1].
+  Material bad = seed_material();
+  bad.youngs_modulus = -1;
   try {
-    model.compute({&p.s, 1e-6}, p.c.batch());
+    make_model({}, {bad});
     FAIL() << "a negative Young's modulus was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("youngs_modulus"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'p'"), std::string::npos) << e.what();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("[type.t0] youngs_modulus = -1"), std::string::npos) << e.what();
   }
+  Material soft = seed_material();
+  soft.poisson_ratio = 0.5;  // incompressible: the bound's end, accepted
+  EXPECT_NO_THROW(make_model({}, {soft}));
+  soft.poisson_ratio = -1;
+  EXPECT_THROW(make_model({}, {soft}), std::invalid_argument);
+  EXPECT_THROW(make_model({}, {seed_material(0.0)}), std::invalid_argument);
+  EXPECT_NO_THROW(make_model({}, {seed_material(0.001)}));
+  // A store with more types than materials is refused, not read past.
+  Pair p(2e-3, 1e-5);
+  p.s.types.push_back(p.s.types[0]);
+  auto model = make_model();
+  EXPECT_THROW(model.compute({&p.s, 1e-6}, p.c.batch()), InputError);
 }
 
 TEST(HertzMindlinTangential, LoadsByName) {
@@ -231,6 +248,7 @@ TEST(HertzMindlinTangential, LoadsByName) {
   ASSERT_TRUE(model);
   EXPECT_EQ(model->history_width(), 3);
   Pair p(2e-3, 1e-5);
+  give_materials_as<HertzMindlin>(*model, {p.m});
   model->compute({&p.s, 1e-6}, p.c.batch());
   EXPECT_NEAR(p.c.force.x, -p.f_cn(), 1e-12 * p.f_cn());
   EXPECT_ANY_THROW(ovoid::testing::make_plugin<ContactModel>("contact", "hertz-mindlin",

@@ -30,6 +30,11 @@ class LinearSpringDashpot final : public ContactModel {
                     .allow_auto());
   }
 
+  // [type.NAME] and wall keys: the law reads friction, rolling friction and
+  // restitution (its stiffness is k_n, k_t above; no E or nu). e = 0 would
+  // need infinite damping, so e > 0.
+  static void declare_material(MaterialKeys& k) { declare_surface_keys(k, 0, true); }
+
   LinearSpringDashpot(const ParamSet& p, const PluginContext&)
       : normal_stiffness_(p.real("normal_stiffness")),
         tangential_stiffness_(p.is_auto("tangential_stiffness") ? 2.0 / 7.0 * normal_stiffness_
@@ -39,6 +44,12 @@ class LinearSpringDashpot final : public ContactModel {
   }
 
   int history_width() const override { return 3; }
+
+  void set_materials(const ContactMaterials& m) override {
+    MaterialKeys keys;
+    declare_material(keys);
+    table_.set_materials(read_materials(keys, m));
+  }
 
   // The pair table is filled here, once per step, so that the concurrent
   // compute() calls only read it (compute() refreshes too, for a caller that
@@ -62,13 +73,17 @@ class LinearSpringDashpot final : public ContactModel {
                                   " m/s is not accepted; it must be a finite number > 0");
     double t_c = std::numeric_limits<double>::infinity();
     std::string which = "no particle types";
-    for_each_type_pair(store, [&](const ParticleType& a, const ParticleType& b, bool wall) {
-      check_material(a);
-      check_material(b);
-      const double t = contact_time(normal_stiffness_, mix_pair(type_material(a), type_material(b), wall).effective_mass);
+    table_.check(store);
+    const auto& walls = table_.materials().walls;
+    for_each_type_pair(store, walls.size(), [&](const ParticleType& a, const ParticleType& b, std::size_t,
+                                                std::size_t jb, bool wall) {
+      check_type(a);
+      check_type(b);
+      const double m_star = wall ? a.mass : 1 / (1 / a.mass + 1 / b.mass);
+      const double t = contact_time(normal_stiffness_, m_star);
       if (t < t_c) {
         t_c = t;
-        which = a.name + "-" + (wall ? "wall" : b.name);
+        which = a.name + "-" + (wall ? "wall " + walls[jb].name : b.name);
       }
     });
     TimeStepLimit limit;
@@ -85,7 +100,7 @@ class LinearSpringDashpot final : public ContactModel {
  private:
   void refresh(const ContactContext& ctx) {
     refresh_table("linear-spring-dashpot", ctx.particles, table_,
-                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {
+                  [this](const TypeMaterial& i, const TypeMaterial& j, bool wall, bool) {
                     return make_pair(mix_pair(i, j, wall), normal_stiffness_, tangential_stiffness_);
                   });
   }

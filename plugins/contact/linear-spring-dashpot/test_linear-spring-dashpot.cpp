@@ -16,15 +16,22 @@ using ovoid::contact::linear::LinearSpringDashpot;
 
 constexpr double k_n = 2000;  // N/m
 
-LinearSpringDashpot make_model(ovoid::testing::Values values = {{"normal_stiffness", "2000"}}) {
+// The model with these type materials (default: one of the seed's) and one
+// wall that gives no material.
+LinearSpringDashpot make_model(ovoid::testing::Values values = {{"normal_stiffness", "2000"}},
+                               const std::vector<Material>& types = {seed_material()}) {
   ParamSpecs specs;
   LinearSpringDashpot::declare(specs);
-  return LinearSpringDashpot(ParamSet("contact", specs, values), PluginContext{});
+  LinearSpringDashpot m(ParamSet("contact", specs, values), PluginContext{});
+  give_materials(m, types);
+  return m;
 }
 
-ParticleStore two_spheres(double r, double gap_or_overlap, Material m = seed_material()) {
+const ovoid::testing::Values stiffness = {{"normal_stiffness", "2000"}};
+
+ParticleStore two_spheres(double r, double gap_or_overlap) {
   ParticleStore s;
-  s.types = {sphere_type("p", r, 950, m)};
+  s.types = {sphere_type("p", r, 950)};
   s.add(0, {0, 0, 0});
   s.add(0, {2 * r - gap_or_overlap, 0, 0});
   return s;
@@ -40,7 +47,7 @@ TEST(LinearSpringDashpot, NormalSpringForce) {
   model.compute({&s, 1e-6}, c.batch());
   EXPECT_NEAR(c.force.x, -k_n * delta, 1e-12 * k_n * delta);
   ParticleStore w;
-  w.types = {sphere_type("p", r, 950, seed_material())};
+  w.types = {sphere_type("p", r, 950)};
   w.add(0, {0, 0, r - delta});
   OneContact cw;
   ASSERT_TRUE(cw.from_floor(w));
@@ -52,9 +59,9 @@ TEST(LinearSpringDashpot, UndampedImpactIsHalfAPeriod) {
   // Reference: undamped oscillator, t_c = pi sqrt(m*/k_n), delta_max = v sqrt(m*/k_n),
   // F_max = k_n delta_max; tolerance 1 %; kinetic energy returned to 1e-6.
   const double r = 1.85e-3, v = 0.5;
-  ParticleStore s = two_spheres(r, -1e-3, seed_material(1.0));
+  ParticleStore s = two_spheres(r, -1e-3);
   const double m_star = s.types[0].mass / 2, w = std::sqrt(k_n / m_star);
-  auto model = make_model();
+  auto model = make_model(stiffness, {seed_material(1.0)});
   const Impact out = head_on_impact(model, s, m_star, v, false, pi / w, 20000);
   EXPECT_NEAR(out.contact_time * w / pi, 1, 0.01);
   EXPECT_NEAR(out.max_overlap * w / v, 1, 0.01);
@@ -70,14 +77,14 @@ TEST(LinearSpringDashpot, RestitutionAndDampedContactTime) {
     for (bool wall : {false, true}) {
       const double r = 1.85e-3, v = 0.5;
       ParticleStore s;
-      s.types = {sphere_type("p", r, 950, seed_material(e))};
+      s.types = {sphere_type("p", r, 950)};
       s.add(0, wall ? Vec3{0, 0, r} : Vec3{});  // head_on_impact places the mover
       if (!wall) s.add(0, {3 * r, 0, 0});
       const double m_star = wall ? s.types[0].mass : s.types[0].mass / 2;
       const double w = std::sqrt(k_n / m_star), l = std::log(e);
       const double zeta = -l / std::sqrt(pi * pi + l * l);
       const double t_c = pi / (w * std::sqrt(1 - zeta * zeta));
-      auto model = make_model();
+      auto model = make_model(stiffness, {seed_material(e)});
       const Impact out = head_on_impact(model, s, m_star, v, wall, t_c, 10000);
       EXPECT_NEAR(out.rebound_speed / v, e, 0.005 * e) << "e = " << e << ", wall = " << wall;
       EXPECT_NEAR(out.contact_time / t_c, 1, 0.01) << "e = " << e << ", wall = " << wall;
@@ -90,11 +97,11 @@ TEST(LinearSpringDashpot, TangentialSpringThenCoulomb) {
   // mu_s k_n delta_n; then exactly mu_s k_n delta_n with the spring held at
   // mu_s k_n delta_n / k_t. e = 1: no dashpot.
   const double r = 2e-3, delta = 1e-5, k_t = 2.0 / 7.0 * k_n, coulomb = 0.3 * k_n * delta;
-  ParticleStore s = two_spheres(r, delta, seed_material(1.0));
+  ParticleStore s = two_spheres(r, delta);
   s.velocity[1] = {0, 0.01, 0};  // i moves -y relative to j
   OneContact c;
   c.from_spheres(s);
-  auto model = make_model();
+  auto model = make_model(stiffness, {seed_material(1.0)});
   const double d = 0.4 * coulomb / k_t;
   model.compute({&s, d / 0.01}, c.batch());
   EXPECT_NEAR(c.force.y, k_t * d, 1e-9 * k_t * d);
@@ -106,11 +113,11 @@ TEST(LinearSpringDashpot, TangentialSpringThenCoulomb) {
 TEST(LinearSpringDashpot, RollingFrictionUsesNormalForce) {
   // Reference: |M_r| = mu_r |F_n| = mu_r k_n delta_n against w_i - w_j.
   const double r = 1.85e-3, delta = 1e-5, mu_r = 0.01 * 2 * r;
-  ParticleStore s = two_spheres(r, delta, seed_material(0.5, mu_r));
+  ParticleStore s = two_spheres(r, delta);
   s.angular_velocity[0] = {0, 0, 2};
   OneContact c;
   c.from_spheres(s);
-  auto model = make_model();
+  auto model = make_model(stiffness, {seed_material(0.5, mu_r)});
   model.compute({&s, 1e-7}, c.batch());
   const Vec3 roll = c.torque_i - cross(c.point - s.position[0], c.force);
   EXPECT_NEAR(roll.z, -mu_r * k_n * delta, 1e-9 * mu_r * k_n * delta);
@@ -121,8 +128,8 @@ TEST(LinearSpringDashpot, TimeStepLimit) {
   // Reference: pi / sqrt(k_n / m_ij) for the lightest pair: two spheres of
   // radius 1 mm (m_ij = m/2) against a 2 mm sphere and walls.
   ParticleStore s;
-  s.types = {sphere_type("small", 1e-3, 950, seed_material()), sphere_type("big", 2e-3, 950, seed_material())};
-  auto model = make_model();
+  s.types = {sphere_type("small", 1e-3, 950), sphere_type("big", 2e-3, 950)};
+  auto model = make_model(stiffness, {seed_material(), seed_material()});
   const auto limit = model.time_step_limit(s, 1.0);
   const double m_small = 950 * 4.0 / 3.0 * pi * 1e-9;
   const double t_c = pi * std::sqrt(m_small / 2 / k_n);

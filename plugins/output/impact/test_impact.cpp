@@ -28,7 +28,7 @@ struct Scene {
   ParticleStore particles;
   Figures monitors;
   Scene() {
-    particles.types = {ovoid::ParticleType::make("p", 1e-3, 1e-3, 1e-3, 2500, {})};
+    particles.types = {ovoid::ParticleType::make("p", 1e-3, 1e-3, 1e-3, 2500)};
     particles.add(0, {0, 0, 1e-3});
     particles.add(0, {0, 0, 5e-3});
     particles.clear_forces();

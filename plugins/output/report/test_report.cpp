@@ -27,8 +27,8 @@ constexpr double pi = 3.14159265358979323846;
 
 ovoid::ParticleStore rods(const std::vector<Quat>& orientations) {
   ovoid::ParticleStore p;
-  p.types = {ovoid::ParticleType::make("prolate", 3e-3, 1e-3, 1e-3, 1000, {}),
-             ovoid::ParticleType::make("oblate", 1e-3, 3e-3, 3e-3, 1000, {})};
+  p.types = {ovoid::ParticleType::make("prolate", 3e-3, 1e-3, 1e-3, 1000),
+             ovoid::ParticleType::make("oblate", 1e-3, 3e-3, 3e-3, 1000)};
   for (std::size_t i = 0; i < orientations.size(); ++i)
     p.add(0, {0.01 + 0.002 * double(i), 0.005, 0.02 + 0.001 * double(i)}, orientations[i], {0.1 * double(i), 0, 0});
   return p;
@@ -143,7 +143,7 @@ TEST(OutputReport, SideViewEllipsesAreTheProjectedShapes) {
 // Against the ellipsoid itself: for random orientations the ellipse's extent
 // along any x-z direction u equals the largest u . s over surface points s.
 TEST(OutputReport, ProjectionMatchesTheEllipsoidsSilhouette) {
-  const auto t = ovoid::ParticleType::make("t", 2.0, 1.0, 0.5, 1000, {});
+  const auto t = ovoid::ParticleType::make("t", 2.0, 1.0, 0.5, 1000);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g;
   for (int trial = 0; trial < 5; ++trial) {

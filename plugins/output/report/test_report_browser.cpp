@@ -147,7 +147,7 @@ TEST(OutputReportBrowser, ChromiumRendersPlotsAndParticles) {
   if (!exists(chromium)) GTEST_SKIP() << chromium << " is absent (Debian package chromium)";
   const std::string dir = ovoid::testing::temp_dir("ovoid-report-browser");
   ovoid::ParticleStore p;
-  p.types = {ovoid::ParticleType::make("plastic", 0.000841e0, 0.00275, 0.00275, 950, {})};
+  p.types = {ovoid::ParticleType::make("plastic", 0.000841e0, 0.00275, 0.00275, 950)};
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> g;

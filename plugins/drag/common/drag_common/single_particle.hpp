@@ -16,7 +16,7 @@ struct SingleParticle {
   ParticleStore store;
   // Semi-axes (m); the slip makes angle_rad with body axis a (x'), in the x'-y' plane.
   SingleParticle(double a, double b, double c, double density = 1000) {
-    store.types.push_back(ParticleType::make("probe", a, b, c, density, Material{}));
+    store.types.push_back(ParticleType::make("probe", a, b, c, density));
     store.add(0, Vec3{});
   }
   const ParticleType& type() const { return store.types[0]; }
