@@ -118,6 +118,8 @@ int cmd_describe(const Args& args) {
       std::cout << j.dump(2) << "\n";
     } else {
       for (const auto& [title, specs] : kernel_sections()) print_specs(title, specs);
+      std::cout << "[type.NAME] also takes the contact model's material keys, and [walls] (every wall) and "
+                   "[wall.FACE] (one box face) its wall keys: ovoid describe MODEL lists them\n";
     }
     return 0;
   }

@@ -22,7 +22,7 @@ ParamSpecs wall_keys(const MaterialKeys& keys) {
     ParamSpec s = k.spec;
     s.default_value.clear();  // not given: the touching particle's value
     s.required = false;
-    s.doc += " (not given: the touching particle's)";
+    s.doc += s.type == ParamType::boolean ? " (not given: false)" : " (not given: the touching particle's)";
     out.push_back(s);
   }
   return out;
