@@ -20,6 +20,8 @@ ovoid_add_test(test_kernel_plugin_lifetime SOURCES test_plugin_lifetime.cpp LABE
 ovoid_add_test(test_kernel_cli_safety SOURCES test_cli_safety.cpp LABELS integration
                PLUGINS hertz-mindlin series vtk checkpoint)
 ovoid_add_test(test_kernel_runfile SOURCES test_runfile.cpp LABELS unit PLUGINS none hertz-mindlin)
+ovoid_add_test(test_kernel_materials SOURCES test_materials.cpp LABELS unit
+               PLUGINS none hertz-mindlin linear-spring-dashpot)
 ovoid_add_test(test_kernel_params SOURCES test_params.cpp LABELS unit)
 ovoid_add_test(test_kernel_periodic SOURCES test_periodic.cpp LABELS unit PLUGINS hertz-mindlin none)
 ovoid_add_test(test_kernel_mixed_pair SOURCES test_mixed_pair.cpp LABELS unit PLUGINS hertz-mindlin none)

@@ -165,7 +165,7 @@ int run_drag(const DragRequest& r) {
     laws.push_back(registry.create_as<DragLaw>(e, ParamSet("drag", e.params, values), ctx));
   }
   ParticleStore store;
-  store.types.push_back(ParticleType::make("probe", r.axes[0], r.axes[1], r.axes[2], 1000, Material{}));
+  store.types.push_back(ParticleType::make("probe", r.axes[0], r.axes[1], r.axes[2], 1000));
   store.add(0, Vec3{});
   // the whole table first: a value refused halfway leaves no half table
   std::ostringstream table;
