@@ -8,7 +8,7 @@ target_link_libraries(ovoid_stability_support PUBLIC ovoid_kernel ovoid_test_sup
                       nlohmann_json::nlohmann_json PRIVATE OpenMP::OpenMP_CXX)
 
 set(OVOID_STABILITY_PLUGINS none hertz-mindlin plug-flow fvm di-felice holzer-sommerfeld)
-foreach(t stiffness aspect_ratio impact_speed fine_particles gas_extremes gas_input guards long_run)
+foreach(t stiffness aspect_ratio impact_speed auto_time_step fine_particles gas_extremes gas_input guards long_run)
   ovoid_add_test(test_stability_${t} SOURCES test_${t}.cpp LABELS stability TIMEOUT 120
                  PLUGINS ${OVOID_STABILITY_PLUGINS} LIBRARIES ovoid_stability_support)
 endforeach()

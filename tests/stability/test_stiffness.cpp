@@ -1,7 +1,8 @@
 // Very stiff materials: a sphere hits the floor at 1 m/s for Young's moduli
 // from 1e7 Pa (soft plastic) to 2e11 Pa (steel) with dt = auto. Checks that
-// the chosen dt resolves the Hertz contact (at least 10 steps in contact, dt
-// at most a tenth of the analytic contact time), that an elastic impact
+// the chosen dt resolves the Hertz contact (50 steps per contact: at least
+// 49 whole steps in contact, dt at most a fiftieth of the analytic contact
+// time), that an elastic impact
 // (restitution 1) gives back its energy to 1 % and never gains more, and that
 // the largest overlap is the Hertz value (2 %) and under 10 % of the radius
 // (8 % at 1e7 Pa, 0.03 % for steel). A given dt above the contact model's hard limit is refused (exit 2,
@@ -91,8 +92,8 @@ TEST(Stiffness, AutoTimeStepResolvesHertzImpactsFromSoftPlasticToSteel) {
     std::printf("E %.3g Pa: dt %.3g s (t_c %.3g s), %d steps in contact, rebound %.5f, KE max/start %.5f, "
                 "overlap %.4g of r (Hertz %.4g)\n", E, r.dt, b.contact_time(), r.contact_steps, r.rebound,
                 r.energy_ratio_max, r.max_overlap / b.r, b.delta_max() / b.r);
-    EXPECT_LE(r.dt, b.contact_time() / 10 * 1.01);
-    EXPECT_GE(r.contact_steps, 10);
+    EXPECT_LE(r.dt, b.contact_time() / 50 * 1.01);
+    EXPECT_GE(r.contact_steps, 49);
     EXPECT_NEAR(r.rebound, 1.0, 0.01);          // elastic: the speed comes back
     EXPECT_LE(r.energy_ratio_max, 1.005);       // and is never exceeded
     EXPECT_NEAR(r.max_overlap / b.delta_max(), 1.0, 0.02);
@@ -106,7 +107,8 @@ TEST(Stiffness, DampedImpactOfSteelReboundsWithItsRestitution) {
   b.density = 7800;
   b.restitution = 0.5;
   const Impact r = impact(b, "auto");
-  EXPECT_NEAR(r.rebound, 0.5, 0.02);
+  std::printf("steel, e = 0.5: dt %.3g s, %d steps in contact, rebound %.5f\n", r.dt, r.contact_steps, r.rebound);
+  EXPECT_NEAR(r.rebound, 0.5, 0.005);  // 1 % of e (with 21 steps per contact it was 0.5 +- 0.02)
   EXPECT_LE(r.energy_ratio_max, 1.0 + 1e-9);
 }
 

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ovoid/particles.hpp"
 #include "ovoid/plugin.hpp"
@@ -69,10 +70,25 @@ struct ContactBatch {
   ContactHistory history_of(std::size_t k) const { return {history + k, history_stride}; }
 };
 
+// Relative error of the coefficient of restitution of a head-on impact
+// resolved in `steps_per_contact` steps: (rebound speed / (e x approach
+// speed)) - 1, lowest and highest over where in a step the contact begins.
+struct RestitutionErrorPoint {
+  double steps_per_contact = 0;
+  double low = 0, high = 0;
+};
+
 struct TimeStepLimit {
-  double recommended = 0;  // s: e.g. min(Hertz contact time / 10, 0.3 Rayleigh time)
+  double recommended = 0;  // s: e.g. min(Hertz contact time / n, 0.3 Rayleigh time)
   double hard_limit = 0;   // s: above it the run is refused
   std::string reason;      // which criterion sets `recommended`, with its figures
+  // The shortest contact (s) at its approach speed (twice the impact speed for
+  // two particles, the impact speed on a wall), the pair it is, and the
+  // restitution error of that pair by steps per contact (rising), for the
+  // kernel's warning about a given dt. Empty when the model has none.
+  double contact_time = 0;
+  std::string contact_pair;
+  std::vector<RestitutionErrorPoint> restitution_error;
 };
 
 struct ContactContext {

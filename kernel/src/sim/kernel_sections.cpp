@@ -6,14 +6,16 @@ namespace ovoid::sections {
 
 ParamSpecs run() {
   return {
-      real("dt", "auto", "s", "time step; auto: from the contact model's limits (Hertz contact "
-           "time, Rayleigh time) at impact_speed").positive().allow_auto(),
+      real("dt", "auto", "s", "time step; auto: from the contact model's limits at impact_speed (Hertz: "
+           "at least 50 steps per contact, more until the restitution is met within 1 %; Rayleigh time)")
+          .positive().allow_auto(),
       real("end_time", "", "s", "simulated time to run").positive(),
       integer("steps", "", "number of steps to run (instead of, or as a cap with, end_time)").at_least(1),
       vec3("gravity", "0,0,-9.81", "m/s^2", "gravitational acceleration g"),
       integer("seed", "1", "seed of the random numbers (insertion)").at_least(0),
-      real("impact_speed", "auto", "m/s", "largest expected impact speed, for dt = auto and the dt "
-           "check; auto: insertion speed plus free fall over the domain height").positive().allow_auto(),
+      real("impact_speed", "auto", "m/s", "largest expected speed of a particle at impact, for dt = auto "
+           "and the dt check (two particles approach at up to twice it); auto: insertion speed plus free fall "
+           "over the domain height").positive().allow_auto(),
       real("settle_speed", "0", "m/s", "stop when every insertion is done and the rms particle speed "
            "falls below this (poured packing); 0: off").at_least(0),
       real("skin", "auto", "m", "neighbour-list skin; auto: 0.2 x the smallest bounding radius")

@@ -4,6 +4,7 @@
 // needs is made: no fluid -> no cells, no drag law, no coupling phases.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include <boost/filesystem.hpp>
@@ -254,6 +255,28 @@ double estimated_impact_speed(const Simulation& sim) {
   return std::max(0.1, v + std::sqrt(2 * norm(sim.gravity) * h));
 }
 
+// What a given dt costs in restitution when the shortest contact lasts fewer
+// than 20 steps: the model's head-on error at that many steps, interpolated
+// linearly between its table's points. Empty otherwise.
+std::string restitution_warning(const TimeStepLimit& lim, double dt) {
+  const auto& t = lim.restitution_error;
+  const double steps = lim.contact_time / dt;
+  if (t.empty() || !(steps < 20)) return "";
+  RestitutionErrorPoint at = t.front();
+  for (std::size_t k = 1; k < t.size() && steps > t[k - 1].steps_per_contact; ++k) {
+    const double w = std::clamp((steps - t[k - 1].steps_per_contact) /
+                                    (t[k].steps_per_contact - t[k - 1].steps_per_contact), 0.0, 1.0);
+    at = {steps, t[k - 1].low + w * (t[k].low - t[k - 1].low), t[k - 1].high + w * (t[k].high - t[k - 1].high)};
+  }
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "the shortest contact (%s, %.4g s) lasts %.1f steps, fewer than 20: expect its coefficient of "
+                "restitution off by %+.1f %% to %+.1f %% (a head-on impact at this dt, by where in a step it "
+                "begins); ",
+                lim.contact_pair.c_str(), lim.contact_time, steps, 100 * at.low, 100 * at.high);
+  return buf;
+}
+
 void choose_time_step(SceneBuilder& b, const ParamSet& run) {
   Simulation& sim = b.sim;
   const double impact = run.is_auto("impact_speed") ? estimated_impact_speed(sim) : run.real("impact_speed");
@@ -273,14 +296,19 @@ void choose_time_step(SceneBuilder& b, const ParamSet& run) {
   }
   sim.dt = run.real("dt");
   sim.dt_reason = "given";
+  const auto s = [](double seconds) {  // 4 significant digits: dt spans 1e-9 ... 1e-3 s
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", seconds);
+    return std::string(buf);
+  };
   if (sim.dt > lim.hard_limit)
-    throw InputError(b.file.where("run", "dt") + " = " + std::to_string(sim.dt) + " s is above the stable limit " +
-                     std::to_string(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
-                     std::to_string(impact) + " m/s); use dt = auto or dt <= " + std::to_string(lim.recommended));
+    throw InputError(b.file.where("run", "dt") + " = " + s(sim.dt) + " s is above the stable limit " +
+                     s(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
+                     std::to_string(impact) + " m/s); use dt = auto or dt <= " + s(lim.recommended));
   if (sim.dt > lim.recommended)
-    sim.warnings.push_back("[run] dt = " + std::to_string(sim.dt) + " s is above the recommended " +
-                           std::to_string(lim.recommended) + " s (" + lim.reason + "): contacts are resolved "
-                           "coarsely; use dt = auto or dt <= " + std::to_string(lim.recommended));
+    sim.warnings.push_back("[run] dt = " + s(sim.dt) + " s is above the recommended " + s(lim.recommended) +
+                           " s (" + lim.reason + "): contacts are resolved coarsely; " +
+                           restitution_warning(lim, sim.dt) + "use dt = auto or dt <= " + s(lim.recommended));
 }
 }  // namespace
 

@@ -51,6 +51,20 @@ inline double restitution_of_damping(double normal_damping) {
   return 0;
 }
 
+// The same impact as an acceleration for stepped_impact.hpp (X > 0, X' > 0
+// closing), and its undamped contact time 2 X_max integral_0^1 (1 - x^{5/2})^{-1/2} dx
+// with X_max = (5/4)^{2/5} (Johnson 1985, eq. 11.24, in these units).
+struct ImpactAcceleration {
+  double k = 0;  // sqrt(6) c_n
+  double operator()(double x, double v) const {
+    const double r = std::sqrt(x);
+    return -x * r - k * std::sqrt(r) * v;
+  }
+};
+inline ImpactAcceleration impact_acceleration(double normal_damping) { return {std::sqrt(6.0) * normal_damping}; }
+inline const double kUnitContactTime =
+    2 * std::pow(1.25, 0.4) * 0.4 * std::tgamma(0.4) * std::sqrt(std::acos(-1.0)) / std::tgamma(0.9);
+
 // Smallest restitution the map inverts (c_n ~ 0.84 there).
 constexpr double min_restitution = 1e-3;
 

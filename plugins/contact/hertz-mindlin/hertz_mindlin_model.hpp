@@ -15,6 +15,7 @@
 #include "hertz_mindlin_law.hpp"
 #include "ovoid/contact.hpp"
 #include "ovoid/params.hpp"
+#include "stepped_impact.hpp"
 
 namespace ovoid::contact::hertz {
 
@@ -56,17 +57,22 @@ class HertzMindlin final : public ContactModel {
                   });
   }
 
-  // Shortest Hertz contact time over all type pairs and walls at the impact
-  // speed, R* from each type's largest radius of curvature (the flattest,
-  // stiffest spot); Rayleigh time from each type's smallest semi-axis.
-  // recommended = min(t_c / 10, 0.3 t_R); hard_limit = t_c / 3.
+  // Per type pair and wall: the Hertz contact time at the approach speed
+  // (twice the impact speed for two particles, the impact speed on a wall),
+  // R* from each type's largest radius of curvature (the flattest, stiffest
+  // spot), and the steps per contact its restitution needs (at least 50, more
+  // until a head-on impact integrated as the kernel does rebounds within 1 %
+  // of e, stepped_impact.hpp); Rayleigh time from each type's smallest
+  // semi-axis. recommended = min over pairs of t_c / steps, and 0.3 t_R;
+  // hard_limit = t_c / 3 of the shortest contact.
   TimeStepLimit time_step_limit(const ParticleStore& store, double impact_speed) const override {
     if (!(impact_speed > 0) || !std::isfinite(impact_speed))
       throw std::invalid_argument("hertz-mindlin: impact speed " + std::to_string(impact_speed) +
                                   " m/s is not accepted; it must be a finite number > 0");
     const double inf = std::numeric_limits<double>::infinity();
-    double contact_time = inf, rayleigh = inf;
-    std::string contact_pair, rayleigh_type;
+    double contact_time = inf, contact_step = inf, rayleigh = inf, steps = 0, step_restitution = 1;
+    double shortest_restitution = 1, shortest_damping = 0;
+    std::string contact_pair, step_pair, rayleigh_type;
     for_each_type_pair(store, [&](const ParticleType& a, const ParticleType& b, bool wall) {
       check_material(a);
       check_material(b);
@@ -74,10 +80,23 @@ class HertzMindlin final : public ContactModel {
       const double ra = largest_curvature_radius(a.a, a.b, a.c);
       const double rb = largest_curvature_radius(b.a, b.b, b.c);
       const double r_star = wall ? ra : ra * rb / (ra + rb);
-      const double t = hertz_contact_time(base.effective_mass, r_star, base.effective_modulus, impact_speed);
+      const double approach = wall ? impact_speed : 2 * impact_speed;
+      const double t = hertz_contact_time(base.effective_mass, r_star, base.effective_modulus, approach);
+      const double c_n = pair_damping(base.restitution);
+      const double e = c_n == 0 ? 1.0 : restitution_of_damping(c_n);
+      const double n = e > 0 ? steps_for_restitution(impact_acceleration(c_n), kUnitContactTime, e, 0.01, 50) : 50;
+      const std::string name = a.name + "-" + (wall ? "wall" : b.name);
       if (t < contact_time) {
         contact_time = t;
-        contact_pair = a.name + "-" + (wall ? "wall" : b.name);
+        contact_pair = name;
+        shortest_restitution = e;
+        shortest_damping = c_n;
+      }
+      if (t / n < contact_step) {
+        contact_step = t / n;
+        steps = n;
+        step_pair = name;
+        step_restitution = e;
       }
       const double tr = rayleigh_time(std::min({a.a, a.b, a.c}), a.density,
                                       a.material.youngs_modulus, a.material.poisson_ratio);
@@ -93,12 +112,22 @@ class HertzMindlin final : public ContactModel {
       return limit;
     }
     limit.hard_limit = contact_time / 3;
-    limit.recommended = std::min(contact_time / 10, 0.3 * rayleigh);
+    limit.recommended = std::min(contact_step, 0.3 * rayleigh);
+    limit.contact_time = contact_time;
+    limit.contact_pair = contact_pair;
+    if (shortest_restitution > 0)
+      limit.restitution_error =
+          restitution_error_table(impact_acceleration(shortest_damping), kUnitContactTime, shortest_restitution);
     std::ostringstream o;
     o.precision(4);
-    o << (contact_time / 10 <= 0.3 * rayleigh ? "Hertz contact time / 10" : "0.3 Rayleigh time")
-      << ": t_c = " << contact_time << " s (" << contact_pair << " at " << impact_speed
-      << " m/s), t_R = " << rayleigh << " s (type " << rayleigh_type << ")";
+    if (contact_step <= 0.3 * rayleigh)
+      o << "Hertz contact time / " << steps << " (restitution " << step_restitution << " within 1 %): t_c = "
+        << contact_step * steps << " s (" << step_pair << ")";
+    else
+      o << "0.3 Rayleigh time";
+    o << "; shortest contact " << contact_time << " s (" << contact_pair << ", approach speed "
+      << impact_speed << " m/s on a wall, " << 2 * impact_speed << " m/s between particles), t_R = " << rayleigh
+      << " s (type " << rayleigh_type << ")";
     limit.reason = o.str();
     return limit;
   }
@@ -116,6 +145,9 @@ class HertzMindlin final : public ContactModel {
                     return make_pair_constants(i, j, wall);
                   });
   }
+
+  // c_n of a pair with restitution e: the map's (a bisection, a few ms) or the given one.
+  double pair_damping(double e) const { return from_restitution_ ? damping_for_restitution(e) : normal_damping_; }
 
   static void check_coefficient(const char* name, double v) {
     if (!(v >= 0) || !std::isfinite(v))

@@ -164,3 +164,34 @@ TEST(HertzMindlin, DampingMapMatchesAntypovElliott) {
 }
 
 }  // namespace
+
+// The head-on impact integrated as the kernel's step does it
+// (stepped_impact.hpp). References: the definition of e (the restitution map
+// is exact for the law, so the stepped rebound must tend to e as the step
+// shrinks, at first order: the damping is taken at the half-step velocity),
+// and the steps each e needs for 1 %, from an independent Python
+// integration of the same scheme with c_n from Antypov & Elliott's closed
+// form (32 start offsets): 150 for e = 0.2, 100 for 0.3, 60 for 0.4, 50 for
+// 0.5 and 1.
+TEST(HertzMindlin, SteppedImpactRestitutionErrorAndStepsPerContact) {
+  using namespace ovoid::contact;
+  for (double e : {0.2, 0.5, 1.0}) {
+    const auto accel = hertz::impact_acceleration(e < 1 ? hertz::damping_for_restitution(e) : 0.0);
+    const ReboundError coarse = stepped_restitution_error(accel, hertz::kUnitContactTime, e, 50);
+    const ReboundError fine = stepped_restitution_error(accel, hertz::kUnitContactTime, e, 2000);
+    SCOPED_TRACE("e = " + std::to_string(e));
+    EXPECT_LT(fine.worst(), 1e-3);
+    if (e < 1) {
+      EXPECT_GT(coarse.worst(), 10 * fine.worst());  // first order: 40x finer, error >= 10x smaller
+    }
+  }
+  const ReboundError e02 = stepped_restitution_error(
+      hertz::impact_acceleration(hertz::damping_for_restitution(0.2)), hertz::kUnitContactTime, 0.2, 50);
+  EXPECT_NEAR(e02.low, -0.0308, 0.002);  // Python: -3.08 % to -1.53 % at 50 steps
+  EXPECT_NEAR(e02.high, -0.0153, 0.002);
+  const std::pair<double, double> expected[] = {{0.2, 150}, {0.3, 100}, {0.4, 60}, {0.5, 50}, {1.0, 50}};
+  for (auto [e, steps] : expected) {
+    const auto accel = hertz::impact_acceleration(e < 1 ? hertz::damping_for_restitution(e) : 0.0);
+    EXPECT_EQ(steps_for_restitution(accel, hertz::kUnitContactTime, e, 0.01, 50), steps) << "e = " << e;
+  }
+}

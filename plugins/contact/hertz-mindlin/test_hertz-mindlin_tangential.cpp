@@ -192,7 +192,7 @@ TEST(HertzMindlinTangential, ObliqueSpinningImpactOnlyDissipates) {
 
 TEST(HertzMindlinTangential, TimeStepLimitForSeedEllipsoids) {
   // Independent computation of the seed case (Table 2): 1.682 x 5.5 x 5.5 mm,
-  // rho = 950, E = 1e7 Pa, nu = 0.3, v = 1 m/s. R* from the largest radius of
+  // rho = 950, E = 1e7 Pa, nu = 0.3, impact speed 1 m/s. R* from the largest radius of
   // curvature b^2/a of each body (R* = that / 2 for a pair), Johnson's
   // t_c = 2.87 (m*^2/(R* E*^2 v))^{1/5} (his constant rounded: tolerance 0.2 %);
   // Rayleigh t_R = pi a sqrt(rho/G)/(0.1631 nu + 0.8766) with a = 0.841 mm.
@@ -201,11 +201,16 @@ TEST(HertzMindlinTangential, TimeStepLimitForSeedEllipsoids) {
   s.types = {hand_made_type("plastic", a, b, b, 950, seed_material())};
   auto model = make_model();
   const auto limit = model.time_step_limit(s, 1.0);
-  const double mass = 950 * 4.0 / 3.0 * pi * a * b * b, e_star = 1e7 / (2 * 0.91);
-  const double t_c = 2.87 * std::pow((mass / 2) * (mass / 2) / (b * b / a / 2 * e_star * e_star), 0.2);
+  // Two particles approach at twice the impact speed: t_c at 2 m/s. With
+  // e = 0.5, 50 steps per contact meet the restitution within 1 %.
+  const double mass = 950 * 4.0 / 3.0 * pi * a * b * b, e_star = 1e7 / (2 * 0.91), approach = 2;
+  const double t_c = 2.87 * std::pow((mass / 2) * (mass / 2) / (b * b / a / 2 * e_star * e_star * approach), 0.2);
   const double t_r = pi * a * std::sqrt(950 / (1e7 / 2.6)) / (0.1631 * 0.3 + 0.8766);
   EXPECT_NEAR(limit.hard_limit, t_c / 3, 0.002 * t_c / 3);
-  EXPECT_NEAR(limit.recommended, std::min(t_c / 10, 0.3 * t_r), 0.002 * limit.recommended);
+  EXPECT_NEAR(limit.recommended, std::min(t_c / 50, 0.3 * t_r), 0.002 * limit.recommended);
+  EXPECT_NEAR(limit.contact_time, t_c, 0.002 * t_c);
+  EXPECT_EQ(limit.contact_pair, "plastic-plastic");
+  ASSERT_FALSE(limit.restitution_error.empty());
   EXPECT_GT(limit.hard_limit, 3.696e-5);  // the seed's own time step passes
   EXPECT_GT(t_c, 1e-4);                  // a few 1e-4 s
   EXPECT_LT(t_c, 1e-3);

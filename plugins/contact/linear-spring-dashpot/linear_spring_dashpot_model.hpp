@@ -14,6 +14,7 @@
 #include "linear_spring_dashpot_law.hpp"
 #include "ovoid/contact.hpp"
 #include "ovoid/params.hpp"
+#include "stepped_impact.hpp"
 
 namespace ovoid::contact::linear {
 
@@ -53,36 +54,62 @@ class LinearSpringDashpot final : public ContactModel {
                   });
   }
 
-  // Undamped contact time pi / sqrt(k_n / m_ij) of the lightest pair (walls:
-  // m_ij = m_i); independent of the impact speed. recommended = t_c / 10,
-  // hard_limit = t_c / 3 (omega dt = 1.05, inside Verlet's stability bound 2).
+  // Undamped contact time pi / sqrt(k_n / m_ij) per pair (walls: m_ij = m_i),
+  // independent of the impact speed, and the steps per contact its
+  // restitution needs (at least 50, more until a head-on impact integrated
+  // as the kernel does rebounds within 1 % of e, stepped_impact.hpp).
+  // recommended = min over pairs of t_c / steps; hard_limit = t_c / 3 of the
+  // shortest (omega dt = 1.05, inside Verlet's stability bound 2).
   TimeStepLimit time_step_limit(const ParticleStore& store, double impact_speed) const override {
     if (!(impact_speed > 0) || !std::isfinite(impact_speed))
       throw std::invalid_argument("linear-spring-dashpot: impact speed " + std::to_string(impact_speed) +
                                   " m/s is not accepted; it must be a finite number > 0");
-    double t_c = std::numeric_limits<double>::infinity();
-    std::string which = "no particle types";
+    const double inf = std::numeric_limits<double>::infinity();
+    double t_c = inf, step = inf, steps = 0, shortest_restitution = 1;
+    std::string which = "no particle types", step_pair;
     for_each_type_pair(store, [&](const ParticleType& a, const ParticleType& b, bool wall) {
       check_material(a);
       check_material(b);
-      const double t = contact_time(normal_stiffness_, mix_pair(type_material(a), type_material(b), wall).effective_mass);
+      const PairBase base = mix_pair(type_material(a), type_material(b), wall);
+      const double t = contact_time(normal_stiffness_, base.effective_mass);
+      const double e = base.restitution;
+      const double n = e > 0 ? steps_for_restitution(oscillator(e), kPi, e, 0.01, 50) : 50;
+      const std::string name = a.name + "-" + (wall ? "wall" : b.name);
       if (t < t_c) {
         t_c = t;
-        which = a.name + "-" + (wall ? "wall" : b.name);
+        which = name;
+        shortest_restitution = e;
+      }
+      if (t / n < step) {
+        step = t / n;
+        steps = n;
+        step_pair = name;
       }
     });
     TimeStepLimit limit;
-    limit.recommended = t_c / 10;
+    limit.recommended = step;
     limit.hard_limit = t_c / 3;
+    limit.contact_time = t_c;
+    limit.contact_pair = which;
+    if (t_c < inf && shortest_restitution > 0)
+      limit.restitution_error = restitution_error_table(oscillator(shortest_restitution), kPi, shortest_restitution);
     std::ostringstream o;
     o.precision(4);
-    o << "linear contact time / 10: t_c = " << t_c << " s (" << which << ", k_n = " << normal_stiffness_
-      << " N/m)";
+    o << "linear contact time / " << steps << " (restitution within 1 %): t_c = " << step * steps << " s ("
+      << step_pair << ", k_n = " << normal_stiffness_ << " N/m); shortest contact " << t_c << " s (" << which << ")";
     limit.reason = o.str();
     return limit;
   }
 
  private:
+  static constexpr double kPi = 3.14159265358979323846;
+  // The law's head-on impact at unit approach speed and omega = 1: X'' = -X - 2 zeta X'.
+  struct Oscillator {
+    double two_zeta = 0;
+    double operator()(double x, double v) const { return -x - two_zeta * v; }
+  };
+  static Oscillator oscillator(double e) { return {2 * damping_ratio(e)}; }
+
   void refresh(const ContactContext& ctx) {
     refresh_table("linear-spring-dashpot", ctx.particles, table_,
                   [this](const TypeMaterial& i, const TypeMaterial& j, bool wall) {

@@ -119,15 +119,21 @@ TEST(LinearSpringDashpot, RollingFrictionUsesNormalForce) {
 
 TEST(LinearSpringDashpot, TimeStepLimit) {
   // Reference: pi / sqrt(k_n / m_ij) for the lightest pair: two spheres of
-  // radius 1 mm (m_ij = m/2) against a 2 mm sphere and walls.
+  // radius 1 mm (m_ij = m/2) against a 2 mm sphere and walls. dt = auto takes
+  // t_c / 120: with e = 0.5 a head-on impact integrated as the kernel does
+  // needs 120 steps to rebound within 1 % of e (an independent Python
+  // integration of the same scheme, 32 start offsets: -0.72 % to +0.43 % at
+  // 120 steps; 100 steps miss).
   ParticleStore s;
   s.types = {sphere_type("small", 1e-3, 950, seed_material()), sphere_type("big", 2e-3, 950, seed_material())};
   auto model = make_model();
   const auto limit = model.time_step_limit(s, 1.0);
   const double m_small = 950 * 4.0 / 3.0 * pi * 1e-9;
   const double t_c = pi * std::sqrt(m_small / 2 / k_n);
-  EXPECT_NEAR(limit.recommended, t_c / 10, 1e-12 * t_c);
+  EXPECT_NEAR(limit.recommended, t_c / 120, 1e-12 * t_c);
   EXPECT_NEAR(limit.hard_limit, t_c / 3, 1e-12 * t_c);
+  EXPECT_NEAR(limit.contact_time, t_c, 1e-12 * t_c);
+  EXPECT_EQ(limit.contact_pair, "small-small");
   EXPECT_NE(limit.reason.find("small-small"), std::string::npos) << limit.reason;
 }
 
