@@ -27,9 +27,10 @@ std::vector<std::string> material_sets(const std::string& type, const Material& 
           t + "poisson_ratio=" + std::to_string(m.poisson), t + "density=" + std::to_string(m.density)};
 }
 
-// The measured Hertz figures against the analytic ones. Tolerance 1 % (the
-// contact is counted in whole steps of t_c/1000; overlap and force are
-// sampled once a step); the elastic rebound keeps the speed to 0.1 %.
+// The measured Hertz figures against the analytic ones. Tolerance 1 % (dt is
+// t_c/1000; the impact writer places the contact's start and end within
+// their steps, the force is sampled once a step); the elastic rebound keeps
+// the speed to 0.1 %.
 void expect_hertz(const nlohmann::json& s, const HertzImpact& h, double rebound, double v_out,
                   const std::string& what) {
   EXPECT_NEAR(figure(s, "output.impact.contact_time") / h.contact_time, 1, 0.01) << what;

@@ -10,11 +10,16 @@
 namespace ovoid::output {
 
 namespace {
-constexpr std::uint32_t state_layout = 1;
+constexpr std::uint32_t state_layout = 2;
 
 double monitor(const Frame& f, const char* name) {
   const Figure* m = f.monitors ? f.monitors->find(name) : nullptr;
   return m ? m->value : 0.0;
+}
+
+// Time at which the line through (t_a, d_a) and (t_b, d_b) reaches d = 0.
+double zero_of_line(double t_a, double d_a, double t_b, double d_b) {
+  return t_b - d_b * (t_b - t_a) / (d_b - d_a);
 }
 }  // namespace
 
@@ -37,17 +42,39 @@ ImpactWriter::ImpactWriter(const ParamSet& params, const PluginContext&)
 void ImpactWriter::track_contact(const Frame& f) {
   // The kernel counts pair and wall contacts after each step's contact phase.
   const bool touching = monitor(f, "contacts") + monitor(f, "wall_contacts") > 0;
+  const double overlap = touching ? monitor(f, "max_overlap") : 0.0;
   if (touching && !in_contact_) {
     ++impacts_;
-    if (!first_start_) first_start_ = f.time;
-  } else if (!touching && in_contact_ && first_start_ && !first_end_) {
-    first_end_ = f.time;
+    frames_in_contact_ = 0;
+    if (!first_start_) {
+      first_start_ = f.time;  // refined at the next frame in contact
+      touch_frame_time_ = f.time;
+      before_touch_time_ = time_1_;
+    }
   }
+  if (touching && frames_in_contact_ == 1 && impacts_ == 1 && !first_end_ && overlap > overlap_1_)
+    // The overlap grows at the approach speed as the contact begins: back to zero along it.
+    first_start_ = std::clamp(zero_of_line(f.time, overlap, time_1_, overlap_1_), before_touch_time_,
+                              touch_frame_time_);
+  if (!touching && in_contact_ && first_start_ && !first_end_) {
+    first_end_ = f.time;
+    // On along the last two overlaps to zero, within the step that ended the contact.
+    if (frames_in_contact_ >= 2 && overlap_1_ < overlap_2_)
+      first_end_ = std::clamp(zero_of_line(time_2_, overlap_2_, time_1_, overlap_1_), time_1_, f.time);
+  }
+  if (touching) frames_in_contact_ = std::min(frames_in_contact_ + 1, 2);
   in_contact_ = touching;
 }
 
 void ImpactWriter::track_extremes(const Frame& f) {
-  max_overlap_ = std::max(max_overlap_, monitor(f, "max_overlap"));
+  const double overlap = monitor(f, "max_overlap");
+  max_overlap_ = std::max(max_overlap_, overlap);
+  // The previous frame was the deepest of three equally spaced ones: the
+  // parabola through them peaks at d_1 + (d_0 - d_2)^2 / (8 (2 d_1 - d_0 - d_2)).
+  const double curvature = 2 * overlap_1_ - overlap - overlap_2_;
+  if (overlap_1_ > 0 && overlap_2_ > 0 && overlap > 0 && overlap_1_ >= overlap && overlap_1_ >= overlap_2_ &&
+      curvature > 0 && std::abs((f.time - time_1_) - (time_1_ - time_2_)) <= 1e-9 * (f.time - time_2_))
+    max_overlap_ = std::max(max_overlap_, overlap_1_ + (overlap - overlap_2_) * (overlap - overlap_2_) / (8 * curvature));
   if (!f.particles) return;
   for (const Vec3& force : f.particles->contact_force)
     max_contact_force_ = std::max(max_contact_force_, norm(force));
@@ -75,6 +102,11 @@ void ImpactWriter::write(const Frame& f) {
   track_contact(f);
   track_extremes(f);
   track_particle(f);
+  const bool touching = monitor(f, "contacts") + monitor(f, "wall_contacts") > 0;
+  time_2_ = time_1_;
+  overlap_2_ = overlap_1_;
+  time_1_ = f.time;
+  overlap_1_ = touching ? monitor(f, "max_overlap") : 0.0;
 }
 
 void ImpactWriter::finish(const Frame& last, const std::string& /*status*/) { write(last); }
@@ -85,6 +117,8 @@ void ImpactWriter::save_state(std::ostream& out) const {
   put(out, last_step_); put(out, in_contact_); put(out, impacts_); put(out, first_start_); put(out, first_end_);
   put(out, max_overlap_); put(out, max_contact_force_); put(out, seen_particle_);
   put(out, velocity_); put(out, angular_velocity_); put(out, first_position_); put(out, position_);
+  put(out, time_1_); put(out, overlap_1_); put(out, time_2_); put(out, overlap_2_); put(out, frames_in_contact_);
+  put(out, touch_frame_time_); put(out, before_touch_time_);
 }
 
 void ImpactWriter::load_state(std::istream& in) {
@@ -93,6 +127,8 @@ void ImpactWriter::load_state(std::istream& in) {
   get(in, last_step_); get(in, in_contact_); get(in, impacts_); get(in, first_start_); get(in, first_end_);
   get(in, max_overlap_); get(in, max_contact_force_); get(in, seen_particle_);
   get(in, velocity_); get(in, angular_velocity_); get(in, first_position_); get(in, position_);
+  get(in, time_1_); get(in, overlap_1_); get(in, time_2_); get(in, overlap_2_); get(in, frames_in_contact_);
+  get(in, touch_frame_time_); get(in, before_touch_time_);
 }
 
 void ImpactWriter::report(Figures& out) const {

@@ -1,8 +1,12 @@
 // impact: figures of one collision for verification scenes (Chung & Ooi 2011
 // style): contact duration, largest overlap and contact force, and the rebound
 // velocity and spin of one chosen particle and how far it moved. Nothing is written to disk; the
-// figures go to summary.json under output.<label>.*. The contact is resolved
-// only as finely as the section's interval (use interval = 1). What has been
+// figures go to summary.json under output.<label>.*. Start and end of the
+// contact fall within a step: each is where the line through the overlaps of
+// the first (last) two frames in contact reaches zero, and the largest overlap
+// is the top of the parabola through the deepest frame and its two
+// neighbours, so a study of dt shows the integrator's error and not the
+// frames' spacing (use interval = 1). What has been
 // seen so far is the writer's state in a checkpoint, so a collision that spans
 // a restart is still one.
 #pragma once
@@ -35,9 +39,14 @@ class ImpactWriter final : public Writer {
   std::optional<std::uint64_t> last_step_;
   bool in_contact_ = false;
   std::uint64_t impacts_ = 0;           // contact episodes seen
-  std::optional<double> first_start_;   // s: first frame with a contact
-  std::optional<double> first_end_;     // s: first frame without, after it
-  double max_overlap_ = 0;              // m
+  std::optional<double> first_start_;   // s: start of the first contact, interpolated
+  std::optional<double> first_end_;     // s: its end, interpolated
+  double max_overlap_ = 0;              // m, interpolated between frames
+  // The last two frames: time (s) and largest overlap (m, 0 without contact).
+  double time_1_ = 0, overlap_1_ = 0, time_2_ = 0, overlap_2_ = 0;
+  int frames_in_contact_ = 0;           // of the current contact, up to 2
+  double touch_frame_time_ = 0;         // s: first frame of the first contact
+  double before_touch_time_ = 0;        // s: the frame before it
   double max_contact_force_ = 0;        // N
   bool seen_particle_ = false;
   Vec3 velocity_, angular_velocity_;    // of the watched particle, last frame

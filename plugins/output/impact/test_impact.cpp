@@ -1,6 +1,8 @@
 // Unit tests of the impact writer with hand-made frames: the contact time is
-// the span from the first frame with a contact to the first without; the
-// extremes are maxima over frames; the rebound figures are the watched
+// the span from where the overlap of the first two frames in contact,
+// extended back, is zero to where that of the last two, extended on, is zero;
+// the largest overlap is the top of the parabola through the deepest frame
+// and its neighbours; the contact force a maximum over frames; the rebound figures are the watched
 // particle's last velocity and spin. References are the frames' own numbers
 // (exact arithmetic on them, tolerance 1e-12 relative). The state saved for
 // a restart continues an open contact.
@@ -61,8 +63,10 @@ double figure(const Figures& f, const char* name) {
 }
 }  // namespace
 
-// A wall contact from t = 2 us to 5 us, then a second touch: the contact time
-// is that of the first one; overlap and force are maxima over all frames.
+// A wall contact in the frames of t = 2 us to 4 us, then a second touch: the
+// contact time is that of the first one, from 2 - 1/3 us (the overlaps 1, 4
+// at 2, 3 us extended back) to 5 us (2, 4 at 4, 3 us extended on, where the
+// next frame has none); overlap and force are maxima over all frames.
 TEST(OutputImpact, ContactTimeIsTheFirstContactSpan) {
   Scene s;
   auto w = make_writer<ImpactWriter>({{"particle", "1"}}, context_in(""));
@@ -77,7 +81,7 @@ TEST(OutputImpact, ContactTimeIsTheFirstContactSpan) {
   w->finish(s.frame(7, 7 * dt, 0, 0, 0, {}, {0.3, 0, 0.4}, {0, -50, 0}), "completed");
   Figures r;
   w->report(r);
-  EXPECT_NEAR(figure(r, "contact_time"), 3 * dt, 1e-12 * dt);
+  EXPECT_NEAR(figure(r, "contact_time"), (3 + 1.0 / 3) * dt, 1e-12 * dt);
   EXPECT_EQ(figure(r, "impacts"), 2);
   EXPECT_EQ(figure(r, "max_overlap"), 5e-7);
   EXPECT_NEAR(figure(r, "max_contact_force"), std::sqrt(160.0), 1e-12);
@@ -93,6 +97,40 @@ TEST(OutputImpact, ContactTimeIsTheFirstContactSpan) {
   EXPECT_NEAR(figure(r, "rebound_tangential_speed"), 0.3, 1e-15);
   // atan(0.3 / 0.4) from the default normal +z, in degrees.
   EXPECT_NEAR(figure(r, "rebound_angle"), std::atan(0.75) * 180 / std::acos(-1.0), 1e-12);
+}
+
+// Start and end within a step. The overlap rises at 0.1 um/us from 1.3 us and
+// falls at 0.1 um/us to zero at 6.6 us (frames every 1 us): the contact lasts
+// 5.3 us (whole frames: 5 us). The largest overlap of a parabolic overlap
+// 3e-7 - 2e-8 (t - 4.3 us)^2 m sampled at whole us is its top, 3e-7 m (the
+// deepest frame: 2.82e-7 m).
+TEST(OutputImpact, ContactStartEndAndDeepestOverlapFallWithinSteps) {
+  const double dt = 1e-6;
+  {
+    Scene s;
+    auto w = make_writer<ImpactWriter>({{"particle", "1"}}, context_in(""));
+    w->write(s.frame(0, 0, 0, 0, 0, {}));
+    w->write(s.frame(1, dt, 0, 0, 0, {}));
+    const double overlaps[] = {0.7e-7, 1.7e-7, 2.6e-7, 1.6e-7, 0.6e-7};
+    for (int k = 0; k < 5; ++k) w->write(s.frame(2 + k, (2 + k) * dt, 0, 1, overlaps[k], {0, 0, 1}));
+    w->finish(s.frame(7, 7 * dt, 0, 0, 0, {}), "completed");
+    Figures r;
+    w->report(r);
+    EXPECT_NEAR(figure(r, "contact_time"), 5.3 * dt, 1e-9 * dt);
+  }
+  {
+    Scene s;
+    auto w = make_writer<ImpactWriter>({{"particle", "1"}}, context_in(""));
+    w->write(s.frame(0, 0, 0, 0, 0, {}));
+    for (int k = 1; k <= 7; ++k) {
+      const double t = k - 4.3, overlap = 3e-7 - 2e-8 * t * t;
+      w->write(s.frame(k, k * dt, 0, overlap > 0, std::max(overlap, 0.0), {0, 0, 1}));
+    }
+    w->finish(s.frame(8, 8 * dt, 0, 0, 0, {}), "completed");
+    Figures r;
+    w->report(r);
+    EXPECT_NEAR(figure(r, "max_overlap"), 3e-7, 1e-9 * 3e-7);
+  }
 }
 
 // A contact that spans a restart is one contact: the state saved while it is
