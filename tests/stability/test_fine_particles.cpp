@@ -3,8 +3,8 @@
 //  - in air its response time rho d^2 / (18 mu) = 19 ms is far above any dt a
 //    contact model allows (dt ~ 1e-7 s): it reaches the drag law's terminal
 //    velocity (independent bisection of K(v) v = (m - rho_f V) g, 0.5 %);
-//  - in a gas of viscosity 10 Pa s the response time is 35 ns, 19 times below
-//    dt (0.65 us): the implicit update K (u - v_new) must stay stable, reach the
+//  - in a gas of viscosity 60 Pa s the response time is 5.8 ns, about 20 times
+//    below dt: the implicit update K (u - v_new) must stay stable, reach the
 //    terminal velocity within a few steps and approach it monotonically (an
 //    explicit update would amplify the error by |1 - dt/tau| ~ 30 per step).
 // The kernel's terminal_velocity (elutriation guard) is checked against the
@@ -92,11 +92,11 @@ TEST(FineParticles, FiftyMicronGlassInAirReachesItsTerminalVelocity) {
 }
 
 TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
-  auto sim = stability::build_scene(fine(10));
+  auto sim = stability::build_scene(fine(60));
   const ParticleType& t = sim->particles.types[0];
-  const double tau = t.density * t.d_v * t.d_v / (18 * 10.0);
+  const double tau = t.density * t.d_v * t.d_v / (18 * 60.0);
   SCOPED_TRACE("dt / tau = " + std::to_string(sim->dt / tau));
-  EXPECT_GT(sim->dt / tau, 15);  // 18.7
+  EXPECT_GT(sim->dt / tau, 15);
   const double vt = law_terminal_speed(*sim);
   double previous = 0;
   for (int s = 1; s <= 2000; ++s) {
@@ -110,7 +110,7 @@ TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
       EXPECT_NEAR(v / vt, 1.0, 0.01);
     }
   }
-  std::printf("mu 10 Pa s: tau %.3g s, dt %.3g s (dt/tau %.1f), v/v_t after 2000 steps %.8f\n", tau, sim->dt,
+  std::printf("mu 60 Pa s: tau %.3g s, dt %.3g s (dt/tau %.1f), v/v_t after 2000 steps %.8f\n", tau, sim->dt,
               sim->dt / tau, previous / vt);
   EXPECT_NEAR(previous / vt, 1.0, 1e-4);
   EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);

@@ -145,5 +145,6 @@ TEST(GasExtremes, RampedInletWarnsWhenItCrossesTheTerminalVelocity) {
   const std::string w = stability::warning_with(*sim, "exceeds the terminal velocity");
   ASSERT_NE(w, "");
   const double t = std::stod(w.substr(w.find("at t = ") + 7));
-  EXPECT_NEAR(t, 0.05, 2 * sim->dt * sim->coupling_interval) << w;
+  // Within two fluid steps, plus half the last digit the warning prints (4 digits).
+  EXPECT_NEAR(t, 0.05, 2 * sim->dt * sim->coupling_interval + 5e-6) << w;
 }

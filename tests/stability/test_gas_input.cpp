@@ -70,7 +70,8 @@ TEST(GasInput, NegativeOrZeroViscosityAndDensityAreRefused) {
 // weight, agrees within 25 %. A warning says the gas lags (a particle
 // crosses more than half a cell per fluid step); none at interval 10.
 TEST(GasInput, CouplingIntervalOfAThousandStepsNeverGivesNaN) {
-  const std::vector<std::string> sets = {"run.steps=50000", "fluid.superficial_velocity=3"};
+  // dt given (what auto gave at 10-20 steps per contact): 1000 steps are a fluid dt of 0.0104 s.
+  const std::vector<std::string> sets = {"run.steps=50000", "fluid.superficial_velocity=3", "run.dt=1.04e-5"};
   auto with = [&](const char* interval) {
     auto s = sets;
     s.push_back(std::string("fluid.coupling_interval=") + interval);
