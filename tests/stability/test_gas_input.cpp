@@ -63,15 +63,14 @@ TEST(GasInput, NegativeOrZeroViscosityAndDensityAreRefused) {
   }
 }
 
-// Measured: the fvm is implicit and converges at a fluid dt of 0.0104 s
-// (about 31 outer iterations per fluid step against 3.6 at interval 10): no
-// error and no NaN, but the gas lags the particles (rms particle speed 0.07
-// against 0.0015 m/s at interval 10). The pressure drop, set by the bed's
+// Measured: the fvm is implicit and converges at a fluid dt of 0.0104 s: no
+// error and no NaN, but the gas lags the particles (rms particle speed 0.030
+// against 0.0013 m/s at interval 10). The pressure drop, set by the bed's
 // weight, agrees within 25 %. A warning says the gas lags (a particle
 // crosses more than half a cell per fluid step); none at interval 10.
 TEST(GasInput, CouplingIntervalOfAThousandStepsNeverGivesNaN) {
-  // dt given (what auto gave at 10-20 steps per contact): 1000 steps are a fluid dt of 0.0104 s.
-  const std::vector<std::string> sets = {"run.steps=50000", "fluid.superficial_velocity=3", "run.dt=1.04e-5"};
+  // dt given (what auto gave at 10-20 steps per contact): 1000 steps are a fluid dt of 0.01045 s.
+  const std::vector<std::string> sets = {"run.steps=50000", "fluid.superficial_velocity=3", "run.dt=1.045e-5"};
   auto with = [&](const char* interval) {
     auto s = sets;
     s.push_back(std::string("fluid.coupling_interval=") + interval);
