@@ -24,7 +24,7 @@ TEST(PluginLifetime, ExceptionFromAPluginOutlivesItsRegistry) {
     ctx.gas_viscosity = 1.8e-5;
     auto law = registry.create_as<DragLaw>(e, ParamSet("drag", e.params, {}), ctx);
     ParticleStore store;
-    store.types.push_back(ParticleType::make("probe", 1e-3, 1e-3, 1e-3, 1000, Material{}));
+    store.types.push_back(ParticleType::make("probe", 1e-3, 1e-3, 1e-3, 1000));
     store.add(0, Vec3{});
     // a NaN porosity is refused inside the plugin with a RunError
     single_particle_drag(*law, store, 0, store.orientation[0], Vec3{1, 0, 0},
