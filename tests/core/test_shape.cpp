@@ -191,6 +191,27 @@ TEST(Shape, InertiaOfATriaxialEllipsoid) {
   EXPECT_DOUBLE_EQ(shape::bounding_radius(1.0, 3.0, 2.0), 3.0);
 }
 
+// Semi-axes 1e200 apart: 1/a^2 and (s/a)^2 overflow the doubles, the
+// shapes do not. References: the limits of an ellipsoid flattened to a disc
+// (a -> 0: both faces, S = 2 pi bc) and drawn to a needle (b = c -> 0: the
+// prolate closed form's limit, S = pi^2 a b); d_v and sphericity from the
+// same shape at unit scale (phi does not depend on size). Tolerance 1e-12
+// relative (round-off; the neglected terms are ~1e-400 of the result).
+TEST(Shape, ExtremeRatiosAndSizesStayFinite) {
+  EXPECT_NEAR(shape::surface_area(1e-200, 1, 1), 2 * pi, 2 * pi * 1e-12);
+  EXPECT_NEAR(shape::surface_area(2, 1e-200, 3), 2 * pi * 6, 12 * pi * 1e-12);
+  EXPECT_NEAR(shape::surface_area(1, 1e-200, 1e-200), pi * pi * 1e-200, pi * pi * 1e-212);
+  const double dv = 2 * std::cbrt(1e-200);
+  EXPECT_NEAR(shape::sphericity(1e-200, 1, 1), pi * dv * dv / (2 * pi), pi * dv * dv * 1e-12);
+  EXPECT_NEAR(shape::volume_equivalent_diameter(1e200, 1e200, 1e200), 2e200, 2e200 * 1e-15);
+  EXPECT_NEAR(shape::sphericity(1e200, 1e200, 1e199), shape::sphericity(1, 1, 0.1), 1e-14);
+  EXPECT_NEAR(shape::surface_area_thomsen(1e150, 1e150, 1e150), 4 * pi * 1e300, 4 * pi * 1e300 * 1e-12);
+  EXPECT_NEAR(shape::projected_area(1e-200, 1, 1, {1, 0, 0}), pi, pi * 1e-12);
+  EXPECT_NEAR(shape::projected_area(1e-200, 1, 1, {0, 0, 1}), pi * 1e-200, pi * 1e-212);
+  // a disc seen edge-on from every side: pi a b = pi a c
+  EXPECT_NEAR(shape::mean_longitudinal_projected_area(1e-200, 1, 1, {1, 0, 0}), pi * 1e-200, pi * 1e-212);
+}
+
 TEST(Shape, RejectsBadInput) {
   EXPECT_THROW(shape::volume(-1, 1, 1), std::invalid_argument);
   EXPECT_THROW(shape::surface_area(1, 0, 1), std::invalid_argument);

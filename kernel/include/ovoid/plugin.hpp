@@ -4,6 +4,7 @@
 //   ovoid_plugin       const PluginInfo: kind, name, parameters, factory.
 // Write OVOID_PLUGIN(...) once at the end of the plugin's source file.
 #pragma once
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -19,7 +20,7 @@ namespace spdlog { class logger; }
 
 // Bumped whenever a header of kernel/include/ovoid changes a layout or a
 // virtual interface. A plugin built against another value is refused.
-#define OVOID_API_VERSION 6
+#define OVOID_API_VERSION 7
 
 namespace ovoid {
 
@@ -48,6 +49,10 @@ struct PluginContext {
   Vec3 gravity;                         // m/s^2
   double gas_density = 0;               // rho_f, kg/m^3 (0: no gas)
   double gas_viscosity = 0;             // mu_f, Pa s
+  // Particles the scene will hold: its [particle.*] sections and every
+  // insertion's count; ids run from 0 to particle_count - 1 (0: not known,
+  // e.g. a context made outside a scene).
+  std::uint64_t particle_count = 0;
 };
 
 class Plugin {

@@ -188,6 +188,7 @@ int cmd_run(const Args& args) {
     return 2;
   }
   for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->name, sim->steps_text(), sim->dt, sim->dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();

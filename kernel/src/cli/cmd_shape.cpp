@@ -52,7 +52,7 @@ int parse_shape_args(const Args& args, ShapeRequest& req) {
       std::vector<double> d;
       if (i + 1 >= args.size()) return bad("--direction needs a value x,y,z");
       if (!parse_doubles(args[++i], d) || d.size() != 3)
-        return bad("--direction '" + args[i] + "' is not three comma-separated numbers x,y,z");
+        return bad("--direction '" + echo(args[i]) + "' is not three comma-separated numbers x,y,z");
       req.direction = {d[0], d[1], d[2]};
       if (!(norm(req.direction) > 0)) return bad("--direction must not be the zero vector");
       req.has_direction = true;
@@ -60,7 +60,7 @@ int parse_shape_args(const Args& args, ShapeRequest& req) {
     }
     double v = 0;
     if (!a.empty() && a[0] == '-' && a.size() > 1 && !parse_double(a, v))
-      return bad("unknown option '" + a + "'; accepted: --direction x,y,z, --json, --help");
+      return bad("unknown option '" + echo(a) + "'; accepted: --direction x,y,z, --json, --help");
     positional.push_back(a);
   }
   if (positional.size() != 3)
@@ -68,9 +68,10 @@ int parse_shape_args(const Args& args, ShapeRequest& req) {
   const char* names[3] = {"a", "b", "c"};
   for (int k = 0; k < 3; ++k) {
     if (!parse_double(positional[k], req.axes[k]))
-      return bad(std::string("semi-axis ") + names[k] + " = '" + positional[k] + "' is not a number");
+      return bad(std::string("semi-axis ") + names[k] + " = '" + echo(positional[k]) +
+                 "' is not a finite number within the doubles (about 2.2e-308 to 1.8e308)");
     if (!(req.axes[k] > 0))
-      return bad(std::string("semi-axis ") + names[k] + " = " + positional[k] + " must be > 0 (metres)");
+      return bad(std::string("semi-axis ") + names[k] + " = " + echo(positional[k]) + " must be > 0 (metres)");
   }
   return 0;
 }
@@ -110,6 +111,18 @@ void print_text(const nlohmann::ordered_json& j) {
   }
 }
 
+// Every figure of a shape is a positive number; one that overflowed to inf,
+// underflowed to 0 or came out NaN is refused, named, rather than printed.
+std::string unrepresentable(const nlohmann::ordered_json& j) {
+  for (const auto& item : j.items()) {
+    if (item.value().is_array()) continue;  // the semi-axes and the direction, as given
+    const double v = item.value().get<double>();
+    if (!(std::isfinite(v) && std::isnormal(v) && v > 0))
+      return item.key() + " comes out as " + num(v) + ", beyond what a double holds (about 2.2e-308 to 1.8e308)";
+  }
+  return "";
+}
+
 }  // namespace
 
 int cmd_shape(const Args& args) {
@@ -117,6 +130,9 @@ int cmd_shape(const Args& args) {
   if (const int status = parse_shape_args(args, req)) return status;
   if (req.help) { std::cout << shape_usage; return 0; }
   const auto j = shape_json(req);
+  if (const std::string why = unrepresentable(j); !why.empty())
+    return bad("semi-axes " + num(req.axes[0]) + " " + num(req.axes[1]) + " " + num(req.axes[2]) + " m: " + why +
+               "; give semi-axes whose volume and areas stay within that range (e.g. in other units)");
   if (req.json) std::cout << j.dump(2) << "\n";
   else print_text(j);
   return 0;

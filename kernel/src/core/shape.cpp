@@ -83,7 +83,10 @@ double carlson_rd(double x, double y, double z) {
 double carlson_rg(double x, double y, double z) {
   double v[3] = {x, y, z};
   std::sort(v, v + 3);
-  const double lo = v[0], mid = v[1], hi = v[2];
+  // Values below 1e-200 of the largest change R_G by less than 1e-190 of
+  // itself; as zeros they cannot overflow R_D (~ 1/mid). R_G(0, 0, z) = sqrt(z)/2.
+  const double hi = v[2], lo = v[0] < 1e-200 * hi ? 0 : v[0], mid = v[1] < 1e-200 * hi ? 0 : v[1];
+  if (mid == 0) return 0.5 * std::sqrt(hi);
   return 0.5 * (mid * carlson_rf(lo, hi, mid) - (lo - mid) * (hi - mid) * carlson_rd(lo, hi, mid) / 3 +
                 std::sqrt(lo * hi / mid));
 }
@@ -109,14 +112,22 @@ double volume(double a, double b, double c) {
 
 double volume_equivalent_diameter(double a, double b, double c) {
   check_semi_axes(a, b, c);
-  return 2 * std::cbrt(a * b * c);
+  const double abc = a * b * c;
+  if (std::isnormal(abc) && std::isfinite(abc)) return 2 * std::cbrt(abc);
+  return 2 * std::cbrt(a) * std::cbrt(b) * std::cbrt(c);  // abc beyond the doubles, d_v within them
 }
 
 double surface_area(double a, double b, double c) {
   check_semi_axes(a, b, c);
   // R_G is homogeneous of degree 1/2: scale by the largest semi-axis so that
   // 1/a^2 cannot overflow or underflow for any physical size.
-  const double s = std::max({a, b, c});
+  const double s = std::max({a, b, c}), m = std::min({a, b, c});
+  if (s > 1e100 * m) {
+    // (s/m)^2 would overflow: S = 4 pi (abc/m) R_G((m/a)^2, (m/b)^2, (m/c)^2),
+    // every argument <= 1 (abc/m, the product of the other two semi-axes).
+    const double x = m / a, y = m / b, z = m / c;
+    return 4 * pi * (a * b / m) * c * carlson_rg(x * x, y * y, z * z);
+  }
   const double x = s / a, y = s / b, z = s / c;
   return 4 * pi * (a / s) * (b / s) * (c / s) * carlson_rg(x * x, y * y, z * z) * s * s;
 }
@@ -125,21 +136,36 @@ double surface_area_thomsen(double a, double b, double c) {
   check_semi_axes(a, b, c);
   constexpr double p = 1.6075;
   const double ap = std::pow(a, p), bp = std::pow(b, p), cp = std::pow(c, p);
-  return 4 * pi * std::pow((ap * bp + ap * cp + bp * cp) / 3, 1 / p);
+  const double area = 4 * pi * std::pow((ap * bp + ap * cp + bp * cp) / 3, 1 / p);
+  if (std::isnormal(area) && std::isfinite(area)) return area;
+  // the powers left the doubles: the same with the semi-axes over the largest
+  const double s = std::max({a, b, c});
+  const double as = std::pow(a / s, p), bs = std::pow(b / s, p), cs = std::pow(c / s, p);
+  return 4 * pi * s * s * std::pow((as * bs + as * cs + bs * cs) / 3, 1 / p);
 }
 
 double sphericity(double a, double b, double c) {
   check_semi_axes(a, b, c);
   if (a == b && b == c) return 1.0;  // exact, not 1 - ulp: drag laws are steep at phi = 1
-  const double dv = volume_equivalent_diameter(a, b, c);
-  return std::min(1.0, pi * dv * dv / surface_area(a, b, c));  // round-off can exceed 1 by ulps
+  const double dv = volume_equivalent_diameter(a, b, c), area = surface_area(a, b, c);
+  const double phi = pi * dv * dv / area;
+  if (!(std::isnormal(phi) && std::isnormal(area) && std::isfinite(area) && std::isnormal(dv * dv))) {
+    // d_v^2 or the area beyond the doubles: phi does not depend on the size
+    const double s = std::max({a, b, c});
+    if (s != 1) return sphericity(a / s, b / s, c / s);
+  }
+  return std::min(1.0, phi);  // round-off can exceed 1 by ulps
 }
 
 double projected_area(double a, double b, double c, Vec3 d_body) {
   check_semi_axes(a, b, c);
   const Vec3 d = unit_direction(d_body, "projection direction");
   const double q = d.x * d.x / (a * a) + d.y * d.y / (b * b) + d.z * d.z / (c * c);
-  return pi * a * b * c * std::sqrt(q);
+  const double area = pi * a * b * c * std::sqrt(q);
+  if (std::isfinite(area) && std::isnormal(area)) return area;
+  // 1/a^2 or abc beyond the doubles: pi sqrt((bc d_x)^2 + (ac d_y)^2 + (ab d_z)^2), over the largest semi-axis
+  const double s = std::max({a, b, c}), as = a / s, bs = b / s, cs = c / s;
+  return pi * s * s * std::hypot(bs * cs * d.x, as * cs * d.y, as * bs * d.z);
 }
 
 double mean_longitudinal_projected_area(double a, double b, double c, Vec3 flow_dir_body) {
@@ -148,7 +174,22 @@ double mean_longitudinal_projected_area(double a, double b, double c, Vec3 flow_
   double l1 = 0, l2 = 0;
   transverse_eigenvalues(a, b, c, d, l1, l2);
   // Mean over the circle of pi abc sqrt(l1 cos^2 + l2 sin^2) = 4 abc R_G(0, l1, l2).
-  return 4 * a * b * c * carlson_rg(0.0, l1, l2);
+  const double area = 4 * a * b * c * carlson_rg(0.0, l1, l2);
+  if (std::isfinite(area) && std::isnormal(area)) return area;
+  // 1/a^2 beyond the doubles: the eigenvalues of (D/s)^-2 for s each of the
+  // semi-axes in turn, a term of zero weight left out (inf * 0 is NaN), and
+  // R_G(0, l1, l2) = R_G(0, l1', l2') / s.
+  for (double scale : {a, b, c}) {
+    const auto term = [](double weight, double x) { return weight == 0 ? 0.0 : weight * x; };
+    const double ia = (scale / a) * (scale / a), ib = (scale / b) * (scale / b), ic = (scale / c) * (scale / c);
+    const double sum = term(1 - d.x * d.x, ia) + term(1 - d.y * d.y, ib) + term(1 - d.z * d.z, ic);
+    const double prod = term(d.x * d.x, ib * ic) + term(d.y * d.y, ia * ic) + term(d.z * d.z, ia * ib);
+    const double half = 0.5 * sum, disc = std::sqrt(std::max(0.0, half * half - prod));
+    const double k1 = half + disc, k2 = k1 > 0 ? prod / k1 : 0;
+    const double scaled = 4 * (a * b / scale) * c * carlson_rg(0.0, k1, k2);
+    if (std::isfinite(scaled) && std::isnormal(scaled)) return scaled;
+  }
+  return area;
 }
 
 double crosswise_sphericity(double a, double b, double c, Vec3 flow_dir_body) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 namespace ovoid {
 
@@ -12,6 +14,31 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
+}
+
+std::string num(double x, int digits) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << x;
+  return o.str();
+}
+
+std::string echo(const std::string& text, std::size_t max_bytes) {
+  std::string out;
+  std::size_t n = std::min(text.size(), max_bytes);
+  while (n < text.size() && n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole UTF-8 characters
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += text[k];
+    }
+  }
+  if (text.size() > n) out += "... (" + std::to_string(text.size() - n) + " more bytes)";
+  return out;
 }
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {

@@ -8,6 +8,8 @@
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include "core/text.hpp"
 
 namespace fs = boost::filesystem;
@@ -159,11 +161,19 @@ std::vector<std::string> PluginRegistry::available(const std::string& kind) {
   return names;
 }
 
+// A file found before the one used but unusable is not silently passed over:
+// a folder given with --plugin-path was meant to be used.
+const PluginEntry& PluginRegistry::warn_skipped(const std::vector<std::string>& problems, const PluginEntry& used) {
+  for (const auto& p : problems)
+    if (warned_.insert(p).second) spdlog::warn("plugin skipped: {}; using {}", p, used.file);
+  return used;
+}
+
 const PluginEntry& PluginRegistry::require_any(const std::string& name, const std::string& where) {
   std::vector<std::string> problems;
   for (const auto& f : files_named(name)) {
     std::string problem;
-    if (const PluginEntry* e = load_file(f, problem)) return *e;
+    if (const PluginEntry* e = load_file(f, problem)) return warn_skipped(problems, *e);
     problems.push_back(problem);
   }
   if (!problems.empty()) throw InputError(where + ": plugin '" + name + "' is unusable: " + join(problems, "; "));
@@ -181,7 +191,7 @@ const PluginEntry& PluginRegistry::require(const std::string& kind, const std::s
   for (const auto& f : files_named(name)) {
     std::string problem;
     const PluginEntry* e = load_file(f, problem);
-    if (e && e->kind == kind) return *e;
+    if (e && e->kind == kind) return warn_skipped(problems, *e);
     if (e) problems.push_back("'" + name + "' is a " + e->kind + " plugin, not a " + kind + " plugin");
     else problems.push_back(problem);
   }

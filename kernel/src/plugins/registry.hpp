@@ -8,6 +8,7 @@
 // must outlive every object it created (main owns it).
 #pragma once
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,9 +68,11 @@ class PluginRegistry {
 
  private:
   const PluginEntry* load_file(const std::string& path, std::string& problem);
+  const PluginEntry& warn_skipped(const std::vector<std::string>& problems, const PluginEntry& used);
   std::vector<std::string> files_named(const std::string& name) const;
   std::vector<std::string> dirs_;
   std::vector<std::string> problems_;
+  std::set<std::string> warned_;  // skipped-file warnings already given
   std::map<std::string, std::unique_ptr<PluginEntry>> by_file_;
   std::vector<std::unique_ptr<boost::dll::shared_library>> libraries_;
 };

@@ -1,8 +1,8 @@
 // Run files: INI read with Boost.Program_options in two passes.
 //   pass 1 (read_run_file): every [section] key = value, unregistered, plus
 //          --set overrides; tells which plugins the file names.
-//   pass 2 (validate): the kernel's and the named plugins' declarations make
-//          one strict options_description; unknown sections/keys, bad values
+//   pass 2 (validate): each section against the kernel's and the named
+//          plugin's declarations; unknown sections/keys, bad values
 //          and missing required keys are InputErrors naming file, section, key,
 //          what is accepted, and the nearest valid name.
 #pragma once
@@ -45,8 +45,9 @@ void apply_overrides(RawRunFile& file, const std::vector<std::string>& overrides
 ParamSet validate_section(const RawRunFile& file, const std::string& section,
                           const ParamSpecs& specs, const std::string& what);
 
-// Runs Boost.Program_options strictly over the whole file with the full schema
-// (section -> specs); catches anything the per-section checks did not.
-void strict_parse(const RawRunFile& file, const std::map<std::string, ParamSpecs>& schema);
+// Every section of the file is one the scene validated (section -> specs) and
+// every key one of its section's; catches anything the per-section checks did
+// not. Linear in the size of the file.
+void check_all_validated(const RawRunFile& file, const std::map<std::string, ParamSpecs>& schema);
 
 }  // namespace ovoid

@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/text.hpp"
 #include "ovoid/errors.hpp"
 #include "sim/simulation.hpp"
 #include "sim/single_particle.hpp"
@@ -13,13 +14,6 @@
 namespace ovoid {
 
 namespace {
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(4);
-  o << x;
-  return o.str();
-}
-
 // Rotation taking unit vector a onto unit vector b.
 Quat rotation_onto(Vec3 a, Vec3 b) {
   const double c = dot(a, b);

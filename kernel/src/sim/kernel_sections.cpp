@@ -4,26 +4,42 @@
 
 namespace ovoid::sections {
 
+// Bounds of what a DEM scene in SI units can mean: beyond them a mass, an
+// energy or a step count is no longer a finite double (or no longer physics).
+// Declared with the parameters, so `ovoid describe kernel` shows them and the
+// shared validation refuses a value outside them, naming file, section, key.
+namespace {
+constexpr double kMaxLength = 1e6;         // m: a coordinate or the box
+constexpr double kMinSize = 1e-8, kMaxSize = 1e2;  // m: a semi-axis or d_v
+constexpr double kMaxSpeed = 1e4;          // m/s: a component of a velocity
+constexpr double kMaxSpin = 1e8;           // rad/s: a component of an angular velocity
+constexpr double kMaxAcceleration = 1e6;   // m/s^2: a component of gravity
+constexpr double kMaxTime = 1e9;           // s
+}  // namespace
+
 ParamSpecs run() {
   return {
       real("dt", "auto", "s", "time step; auto: from the contact model's limits (Hertz contact "
-           "time, Rayleigh time) at impact_speed").positive().allow_auto(),
-      real("end_time", "", "s", "simulated time to run").positive(),
-      integer("steps", "", "number of steps to run (instead of, or as a cap with, end_time)").at_least(1),
-      vec3("gravity", "0,0,-9.81", "m/s^2", "gravitational acceleration g"),
+           "time, Rayleigh time) at impact_speed").range(0, kMaxTime).positive().allow_auto(),
+      real("end_time", "", "s", "simulated time to run").range(0, kMaxTime).positive(),
+      integer("steps", "", "number of steps to run (instead of, or as a cap with, end_time)")
+          .range(1, kMaxSteps),
+      vec3("gravity", "0,0,-9.81", "m/s^2", "gravitational acceleration g")
+          .range(-kMaxAcceleration, kMaxAcceleration),
       integer("seed", "1", "seed of the random numbers (insertion)").at_least(0),
       real("impact_speed", "auto", "m/s", "largest expected impact speed, for dt = auto and the dt "
-           "check; auto: insertion speed plus free fall over the domain height").positive().allow_auto(),
+           "check; auto: insertion speed plus free fall over the domain height")
+          .range(0, kMaxSpeed).positive().allow_auto(),
       real("settle_speed", "0", "m/s", "stop when every insertion is done and the rms particle speed "
-           "falls below this (poured packing); 0: off").at_least(0),
+           "falls below this (poured packing); 0: off").range(0, kMaxSpeed),
       real("skin", "auto", "m", "neighbour-list skin; auto: 0.2 x the smallest bounding radius")
-          .positive().allow_auto(),
+          .range(0, kMaxSize).positive().allow_auto(),
       real("overlap_stop_ratio", "0.5", "-", "stop when an overlap exceeds this fraction of the "
            "smallest semi-axis of the pair (contacts far too soft or dt too large)").range(0.01, 1),
       text("name", "", "name of the run (default: the run file's stem)"),
       real("average_from", "", "s", "from this time on, summary.json's 'mean' holds the time average of "
-           "every monitor (e.g. mean.pressure_drop of a fluidized bed)").at_least(0),
-      integer("average_interval", "100", "steps between the samples of those averages").at_least(1),
+           "every monitor (e.g. mean.pressure_drop of a fluidized bed)").range(0, kMaxTime),
+      integer("average_interval", "100", "steps between the samples of those averages").range(1, kMaxSteps),
       path("restart", "", "continue from this checkpoint file or folder (as ovoid run --restart; "
            "relative to the run file)"),
       choice("thread_balance", "work", {"work", "measured"},
@@ -35,8 +51,8 @@ ParamSpecs run() {
 
 ParamSpecs domain() {
   return {
-      vec3("lo", "", "m", "lower corner of the simulation box").required(),
-      vec3("hi", "", "m", "upper corner of the simulation box").required(),
+      vec3("lo", "", "m", "lower corner of the simulation box").range(-kMaxLength, kMaxLength).required(),
+      vec3("hi", "", "m", "upper corner of the simulation box").range(-kMaxLength, kMaxLength).required(),
       text("walls", "x-,x+,y-,y+,z-,z+", "box faces that are walls (comma-separated of x-,x+,y-,y+,z-,z+; "
            "'none' for no walls)"),
       text("periodic", "", "periodic axes (comma-separated of x,y,z); a periodic axis has no walls"),
@@ -45,24 +61,26 @@ ParamSpecs domain() {
 
 ParamSpecs gas() {
   return {
-      real("density", "1.2", "kg/m^3", "gas density rho_f").positive(),
-      real("viscosity", "1.8e-5", "Pa s", "gas dynamic viscosity mu_f").positive(),
+      real("density", "1.2", "kg/m^3", "gas density rho_f").range(0, 1e4).positive(),
+      real("viscosity", "1.8e-5", "Pa s", "gas dynamic viscosity mu_f").range(0, 1e3).positive(),
   };
 }
 
 ParamSpecs type() {
   return {
-      vec3("semi_axes", "", "m", "semi-axes a,b,c along body x',y',z' (a sphere: a = b = c)").positive(),
-      real("d_v", "", "m", "volume-equivalent diameter (with aspect_ratio, instead of semi_axes)").positive(),
+      vec3("semi_axes", "", "m", "semi-axes a,b,c along body x',y',z' (a sphere: a = b = c)")
+          .range(kMinSize, kMaxSize),
+      real("d_v", "", "m", "volume-equivalent diameter (with aspect_ratio, instead of semi_axes)")
+          .range(2 * kMinSize, 2 * kMaxSize),
       real("aspect_ratio", "1", "-", "eta = a/b with b = c, used with d_v (prolate > 1, oblate < 1)")
           .range(0.01, 100),
-      real("density", "", "kg/m^3", "particle density").positive().required(),
-      real("youngs_modulus", "1e7", "Pa", "Young's modulus E").positive(),
+      real("density", "", "kg/m^3", "particle density").range(1e-3, 1e5).required(),
+      real("youngs_modulus", "1e7", "Pa", "Young's modulus E").range(1, 1e13),
       real("poisson_ratio", "0.3", "-", "Poisson ratio nu").range(0, 0.4999),
-      real("friction", "0.3", "-", "sliding friction mu_s").at_least(0),
-      real("rolling_friction", "0", "m", "rolling friction mu_r (a length)").at_least(0),
+      real("friction", "0.3", "-", "sliding friction mu_s").range(0, 100),
+      real("rolling_friction", "0", "m", "rolling friction mu_r (a length)").range(0, kMaxSize),
       real("rolling_friction_dv", "0", "-", "rolling friction as a multiple of d_v (seed: 0.01)")
-          .at_least(0),
+          .range(0, 100),
       real("restitution", "0.5", "-", "normal coefficient of restitution e").range(0.01, 1),
   };
 }
@@ -71,22 +89,24 @@ ParamSpecs insert() {
   return {
       text("type", "", "particle type to insert (a [type.NAME] section)").required(),
       integer("count", "", "number of particles").required().at_least(1),
-      vec3("region_lo", "", "m", "lower corner of the insertion region").required(),
-      vec3("region_hi", "", "m", "upper corner of the insertion region").required(),
-      vec3("velocity", "0,0,0", "m/s", "mean initial velocity"),
-      real("velocity_spread", "0", "m/s", "random velocity, uniform in [-s, s] per component").at_least(0),
+      vec3("region_lo", "", "m", "lower corner of the insertion region").range(-kMaxLength, kMaxLength).required(),
+      vec3("region_hi", "", "m", "upper corner of the insertion region").range(-kMaxLength, kMaxLength).required(),
+      vec3("velocity", "0,0,0", "m/s", "mean initial velocity").range(-kMaxSpeed, kMaxSpeed),
+      real("velocity_spread", "0", "m/s", "random velocity, uniform in [-s, s] per component")
+          .range(0, kMaxSpeed),
       boolean("random_orientation", "true", "random (uniform) initial orientations"),
-      real("time", "0", "s", "when to insert").at_least(0),
+      real("time", "0", "s", "when to insert").range(0, kMaxTime),
   };
 }
 
 ParamSpecs particle() {
   return {
       text("type", "", "particle type (a [type.NAME] section)").required(),
-      vec3("position", "", "m", "centre").required(),
-      vec3("velocity", "0,0,0", "m/s", "initial velocity"),
-      vec3("angular_velocity", "0,0,0", "rad/s", "initial angular velocity (world frame)"),
-      real_list("orientation", "1,0,0,0", "-", "unit quaternion w,x,y,z (body -> world)"),
+      vec3("position", "", "m", "centre (inside [domain] lo..hi)").range(-kMaxLength, kMaxLength).required(),
+      vec3("velocity", "0,0,0", "m/s", "initial velocity").range(-kMaxSpeed, kMaxSpeed),
+      vec3("angular_velocity", "0,0,0", "rad/s", "initial angular velocity (world frame)")
+          .range(-kMaxSpin, kMaxSpin),
+      real_list("orientation", "1,0,0,0", "-", "unit quaternion w,x,y,z (body -> world)").range(-1e6, 1e6),
   };
 }
 
@@ -97,11 +117,11 @@ ParamSpecs contact() {
 ParamSpecs fluid() {
   return {
       text("model", "none", "fluid solver plugin; none: no gas"),
-      integer("coupling_interval", "10", "DEM steps per fluid step").at_least(1),
+      integer("coupling_interval", "10", "DEM steps per fluid step").range(1, 1e6),
       real("porosity_floor", "0.1", "-", "porosity is clamped up to this (counted)").range(0.01, 0.9),
-      integer("porosity_samples", "3", "sample points per axis over each particle's volume").at_least(1),
+      integer("porosity_samples", "3", "sample points per axis over each particle's volume").range(1, 100),
       real("smoothing_width", "0", "m", "diffusive smoothing of the solid fraction (for cells "
-           "comparable to particles); conserves solid volume").at_least(0),
+           "comparable to particles); conserves solid volume").range(0, kMaxLength),
   };
 }
 
@@ -112,7 +132,7 @@ ParamSpecs drag() {
 ParamSpecs output() {
   return {
       text("writer", "", "writer plugin (default: the section's LABEL)"),
-      integer("interval", "1000", "steps between frames").at_least(1),
+      integer("interval", "1000", "steps between frames").range(1, kMaxSteps),
   };
 }
 

@@ -8,6 +8,11 @@
 
 namespace ovoid::sections {
 
+// The most steps a run may take: beyond it time, summed step by step, is no
+// longer counted reliably (dt near the round-off of end_time), and no run
+// would end in a useful time.
+constexpr double kMaxSteps = 1e15;
+
 ParamSpecs run();        // [run]
 ParamSpecs domain();     // [domain]
 ParamSpecs gas();        // [gas]

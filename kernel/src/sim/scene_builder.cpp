@@ -13,6 +13,7 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/kernel_sections.hpp"
+#include "sim/scene_checks.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -39,11 +40,11 @@ struct SceneBuilder {
       if (dot == std::string::npos && plain.count(base)) continue;
       if (dot != std::string::npos && named.count(base) && dot + 1 < s.size()) continue;
       if (dot == std::string::npos && named.count(base))
-        throw InputError(file.path + " [" + s + "]: this section needs a name, e.g. [" + s + ".NAME]");
+        throw InputError(file.where(s) + ": this section needs a name, e.g. [" + s + ".NAME]");
       std::vector<std::string> all(plain.begin(), plain.end());
       for (const auto& n : named) all.push_back(n);
       const std::string near = nearest(base, all);
-      throw InputError(file.path + " [" + s + "]: unknown section" +
+      throw InputError(file.where(s) + ": unknown section" +
                        (near.empty() ? "" : " (did you mean [" + near + (named.count(near) ? ".NAME" : "") + "]?)") +
                        "; accepted: " + join(sections::known(), ", "));
     }
@@ -61,18 +62,23 @@ struct SceneBuilder {
       if (a.empty()) continue;
       const char* at = std::find(axes, axes + 3, a.size() == 1 ? a[0] : '?');
       if (at == axes + 3)
-        throw InputError(file.where("domain", "periodic") + ": '" + a + "' is not an axis; accepted: x, y, z");
+        throw InputError(file.where("domain", "periodic") + ": '" + echo(a) + "' is not an axis; accepted: x, y, z");
       sim.box.periodic[at - axes] = true;
     }
     const std::string walls = trim(d.text("walls"));
     if (walls == "none") return;
+    const bool walls_given = file.find("domain")->values.count("walls") > 0;
     for (const auto& w : split(walls, ',')) {
       if (w.empty()) continue;
       if (w.size() != 2 || std::find(axes, axes + 3, w[0]) == axes + 3 || (w[1] != '-' && w[1] != '+'))
-        throw InputError(file.where("domain", "walls") + ": '" + w +
+        throw InputError(file.where("domain", "walls") + ": '" + echo(w) +
                          "' is not a box face; accepted: x-, x+, y-, y+, z-, z+ or none");
       const int k = static_cast<int>(std::find(axes, axes + 3, w[0]) - axes);
-      if (sim.box.periodic[k]) continue;  // a periodic axis has no walls
+      if (sim.box.periodic[k] && walls_given)
+        throw InputError(file.where("domain", "walls") + " lists " + w + ", but " + file.where("domain", "periodic") +
+                         " makes " + w.substr(0, 1) + " periodic, and a periodic axis has no walls; remove " + w +
+                         " from walls or " + w.substr(0, 1) + " from periodic");
+      if (sim.box.periodic[k]) continue;  // the default walls: a periodic axis has none
       Wall wall;
       wall.name = w;
       wall.point = w[1] == '-' ? sim.box.lo : sim.box.hi;
@@ -115,7 +121,21 @@ struct SceneBuilder {
       const double d_v = 2 * std::cbrt(a * b * c);
       sim.particles.types.push_back(
           ParticleType::make(s.substr(5), a, b, c, t.real("density"), material(t, d_v)));
+      check_derived(s, axes ? "semi_axes" : "d_v", sim.particles.types.back());
     }
+  }
+
+  // Mass and inertia must be normal doubles, with finite inverses: the step
+  // divides by them (a type of 1e-300 m would have a mass of 0 kg).
+  void check_derived(const std::string& s, const std::string& key, const ParticleType& t) {
+    const Vec3 I = t.inertia, J = t.inverse_inertia;
+    const bool ok = std::isnormal(t.mass) && std::isfinite(1 / t.mass) && std::isnormal(I.x) && std::isnormal(I.y) &&
+                    std::isnormal(I.z) && std::isfinite(J.x) && std::isfinite(J.y) && std::isfinite(J.z);
+    if (!ok)
+      throw InputError(file.where(s, key) + ": with density " + num(t.density, 6) + " kg/m^3 the particle's mass (" +
+                       num(t.mass, 4) + " kg) or moments of inertia (" + num(I.x, 4) + ", " + num(I.y, 4) + ", " +
+                       num(I.z, 4) + " kg m^2) are not normal numbers a step can divide by; use a larger size "
+                       "or density");
   }
 
   std::uint32_t type_index(const std::string& section, const std::string& name) {
@@ -125,7 +145,7 @@ struct SceneBuilder {
       names.push_back(sim.particles.types[k].name);
     }
     const std::string near = nearest(name, names);
-    throw InputError(file.where(section, "type") + " = " + name + ": no [type." + name + "] section" +
+    throw InputError(file.where(section, "type") + " = " + echo(name) + ": no [type." + echo(name) + "] section" +
                      (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                      (names.empty() ? "; the file defines no particle type" : "; types: " + join(names, ", ")));
   }
@@ -167,7 +187,17 @@ struct SceneBuilder {
     const ParamSet all = section(sect, specs, "the " + e.name + " " + kind + " plugin");
     if (kernel_values) *kernel_values = all;
     sim.plugin_names.emplace_back(kind, e.name);
-    return registry.create_as<T>(e, all, ctx);
+    return create<T>(e, all, ctx);
+  }
+
+  // The registry names the section; the message also names the file.
+  template <class T>
+  std::unique_ptr<T> create(const PluginEntry& e, const ParamSet& values, const PluginContext& c) {
+    try {
+      return registry.create_as<T>(e, values, c);
+    } catch (const InputError& err) {
+      throw InputError(echo(file.path, 400) + " " + echo(err.what(), 2000));  // plugins may quote values
+    }
   }
 
   void require_absent(const std::string& s, const std::string& why) {
@@ -189,7 +219,9 @@ struct SceneBuilder {
     const std::string fluid_model = file.get("fluid", "model", "none");
     sim.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
     const GridRequest g = sim.fluid->grid();
-    if (g.nx <= 0 || g.ny <= 0 || g.nz <= 0) {
+    const bool gridded = g.nx > 0 && g.ny > 0 && g.nz > 0;
+    check_memory(file, sim, gridded ? static_cast<double>(g.nx) * g.ny * g.nz : 0);
+    if (!gridded) {
       require_absent("drag", "the scene has no gas ([fluid] model = " + fluid_model +
                      "), so a drag law would not be used; remove [drag] or choose a fluid solver");
       require_absent("gas", "the scene has no gas ([fluid] model = " + fluid_model +
@@ -213,12 +245,17 @@ struct SceneBuilder {
                                            g.ny > 1 ? sim.cells->spacing.y : 1e300});
     for (const auto& t : sim.particles.types)
       if (smallest_cell < t.d_v && fluid_values.real("smoothing_width") == 0)
-        sim.warnings.push_back("cells (" + std::to_string(smallest_cell) + " m) are smaller than particle type " +
-                               t.name + " (d_v " + std::to_string(t.d_v) + " m): porosity will be noisy; set "
+        sim.warnings.push_back("cells (" + num(smallest_cell) + " m) are smaller than particle type " +
+                               t.name + " (d_v " + num(t.d_v) + " m): porosity will be noisy; set "
                                "[fluid] smoothing_width to about 2 d_v");
   }
 
+  // Writers are made even without an output folder (ovoid check, the check
+  // before a run creates its folder), so their own checks of their values run
+  // too; a writer creates no file before its first write (writer.hpp), and
+  // the stand-in folder below cannot hold one.
   void writers() {
+    std::map<std::string, std::string> files_of;  // writer and prefix -> the section writing those files
     for (const auto& s : file.sections_with_prefix("output.")) {
       const std::string label = s.substr(7);
       std::string name = file.get(s, "writer", label);
@@ -229,10 +266,16 @@ struct SceneBuilder {
       slot.name = e.name;
       slot.interval = static_cast<std::uint64_t>(all.integer("interval"));
       sim.plugin_names.emplace_back("output", e.name);
-      if (!options.output_dir.empty()) {
-        PluginContext wctx = ctx;
-        slot.writer = registry.create_as<Writer>(e, all, wctx);
+      if (all.has("prefix")) {
+        const auto [it, fresh] = files_of.emplace(e.name + "\n" + all.text("prefix"), s);
+        if (!fresh)
+          throw InputError(file.where(s, "prefix") + " = '" + echo(all.text("prefix")) + "': [" + it->second +
+                           "] writes the same " + e.name + " files; give one of them another prefix");
       }
+      PluginContext wctx = ctx;
+      if (options.output_dir.empty()) wctx.output_dir = "/dev/null/ovoid-check";
+      std::unique_ptr<Writer> writer = create<Writer>(e, all, wctx);
+      if (!options.output_dir.empty()) slot.writer = std::move(writer);
       sim.writers.push_back(std::move(slot));
     }
     if (sim.writers.empty()) sim.left_out.push_back("output: no [output.*] section (only summary.json is written)");
@@ -268,19 +311,19 @@ void choose_time_step(SceneBuilder& b, const ParamSet& run) {
   const TimeStepLimit lim = sim.contact->time_step_limit(sim.particles, impact);
   if (run.is_auto("dt")) {
     sim.dt = lim.recommended;
-    sim.dt_reason = "auto: " + lim.reason + " at impact speed " + std::to_string(impact) + " m/s";
+    sim.dt_reason = "auto: " + lim.reason + " at impact speed " + num(impact) + " m/s";
     return;
   }
   sim.dt = run.real("dt");
   sim.dt_reason = "given";
   if (sim.dt > lim.hard_limit)
-    throw InputError(b.file.where("run", "dt") + " = " + std::to_string(sim.dt) + " s is above the stable limit " +
-                     std::to_string(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
-                     std::to_string(impact) + " m/s); use dt = auto or dt <= " + std::to_string(lim.recommended));
+    throw InputError(b.file.where("run", "dt") + " = " + num(sim.dt) + " s is above the stable limit " +
+                     num(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
+                     num(impact) + " m/s); use dt = auto or dt <= " + num(lim.recommended));
   if (sim.dt > lim.recommended)
-    sim.warnings.push_back("[run] dt = " + std::to_string(sim.dt) + " s is above the recommended " +
-                           std::to_string(lim.recommended) + " s (" + lim.reason + "): contacts are resolved "
-                           "coarsely; use dt = auto or dt <= " + std::to_string(lim.recommended));
+    sim.warnings.push_back("[run] dt = " + num(sim.dt) + " s is above the recommended " +
+                           num(lim.recommended) + " s (" + lim.reason + "): contacts are resolved "
+                           "coarsely; use dt = auto or dt <= " + num(lim.recommended));
 }
 }  // namespace
 
@@ -314,6 +357,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   b.ctx.gravity = sim->gravity;
   b.types();
   b.placements();
+  check_initial_particles(file, *sim);
+  b.ctx.particle_count = scene_particle_count(*sim);
   b.physics();
   if (sim->fluid && sim->cells) {
     b.ctx.gas_density = sim->gas.density;
@@ -328,7 +373,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
   choose_time_step(b, run);
-  strict_parse(file, b.schema);
+  check_step_count(file, *sim);
+  check_all_validated(file, b.schema);
   for (int k = 0; k < 3; ++k)
     if (sim->box.periodic[k] && !sim->particles.types.empty()) {
       double r = 0;

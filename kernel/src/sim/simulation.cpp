@@ -5,10 +5,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/text.hpp"
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
 #include "sim/range_borders.hpp"
 #include "sim/range_loop.hpp"
+#include "sim/scene_checks.hpp"
 
 namespace ovoid {
 
@@ -38,7 +40,7 @@ std::string Simulation::plan() const {
   o << "time step " << dt << " s (" << dt_reason << ")";
   if (end_time > 0) o << ", end time " << end_time << " s";
   if (max_steps > 0) o << ", at most " << max_steps << " steps";
-  o << "\n";
+  o << ": " << steps_text() << "\n";
   if (cells) o << "cells " << cells->nx << " x " << cells->ny << " x " << cells->nz << "\n";
   o << "phases of a step:\n";
   for (const auto& p : phases) o << "  " << p.name << "  <- " << p.bound << "  (" << p.when << ")\n";
@@ -47,6 +49,13 @@ std::string Simulation::plan() const {
     for (const auto& l : left_out) o << "  " << l << "\n";
   }
   for (const auto& w : warnings) o << "warning: " << w << "\n";
+  return o.str();
+}
+
+std::string Simulation::steps_text() const {
+  std::ostringstream o;
+  o.precision(15);
+  o << planned_steps(*this) << " steps";
   return o.str();
 }
 
@@ -76,7 +85,7 @@ void Simulation::insert_due() {
       }
       if (!fits)
         throw InputError("[insert." + ins.name + "]: the region is thinner than one particle (bounding "
-                         "diameter " + std::to_string(2 * r) + " m)");
+                         "diameter " + num(2 * r) + " m)");
       for (std::size_t j = 0; j < particles.size() && fits; ++j) {
         const double rr = r + particles.types[particles.type[j]].bounding_radius;
         if (norm2(particles.position[j] - x) < rr * rr) fits = false;
@@ -147,7 +156,7 @@ void Simulation::setup_phases() {
     return phases.size() - 1;
   };
   ph_integrate_ = add("integrate", "kernel: velocity Verlet + body-frame free rotation", "every step");
-  ph_neighbour_ = add("neighbour", "kernel: linked cells + Verlet list (skin " + std::to_string(neighbours.skin) + " m)",
+  ph_neighbour_ = add("neighbour", "kernel: linked cells + Verlet list (skin " + num(neighbours.skin) + " m)",
                       "every step, rebuilt when a particle moved skin/2");
   ph_contact_ = add("contact", "contact plugin " + plugin_of("contact"), "every step");
   if (has_fluid_phase_) {
@@ -279,7 +288,7 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     auto done = [&] {
       return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
     };
-    const std::uint64_t total = max_steps > 0 ? max_steps : static_cast<std::uint64_t>(std::ceil(end_time / dt));
+    const auto total = static_cast<std::uint64_t>(planned_steps(*this));
     // Every reader of the state between steps (frames, means, the settle
     // check) goes through compute_monitors(), which completes the step.
     while (!done()) {

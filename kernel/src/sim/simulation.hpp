@@ -75,6 +75,8 @@ class Simulation : public StateSource {
 
   // The phase plan and what the scene leaves out (for `ovoid check`).
   std::string plan() const;
+  // "2000 steps": how many steps the run will take (logged before a run).
+  std::string steps_text() const;
   // Runs to the end time (or settling). Calls progress(fraction, this) now and then.
   // Returns "completed", "settled", "interrupted" (stop_requested() turned
   // true: the run ends after the current step, with its final frame, as a

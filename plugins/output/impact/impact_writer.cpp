@@ -26,13 +26,27 @@ void ImpactWriter::declare(ParamSpecs& specs) {
                                                "(the wall's normal into the domain); any length > 0"));
 }
 
-ImpactWriter::ImpactWriter(const ParamSet& params, const PluginContext&)
-    : particle_(static_cast<std::size_t>(params.integer("particle"))),
-      normal_(normalized(params.vec3("normal"))) {
-  if (norm2(normal_) == 0)
-    throw std::invalid_argument("impact: normal = 0,0,0 is not accepted; give a non-zero vector, "
+namespace {
+Vec3 unit_normal(const ParamSet& params) {
+  const Vec3 n = params.vec3("normal");
+  if (!(norm2(n) > 0))  // checked before normalizing: 0/0 is NaN, and NaN == 0 is false
+    throw std::invalid_argument("normal = 0,0,0 is not accepted; give a non-zero vector, "
                                 "e.g. 0,0,1 for a floor");
+  return normalized(n);
 }
+
+std::size_t checked_particle(const ParamSet& params, const PluginContext& ctx) {
+  const auto id = static_cast<std::uint64_t>(params.integer("particle"));
+  if (ctx.particle_count > 0 && id >= ctx.particle_count)  // 0: not known (a context outside a scene)
+    throw std::invalid_argument("particle = " + std::to_string(id) + " is not a particle of this scene; accepted: 0 to " +
+                                std::to_string(ctx.particle_count - 1) +
+                                " (ids, in the order of the [particle.*] sections, then the insertions)");
+  return static_cast<std::size_t>(id);
+}
+}  // namespace
+
+ImpactWriter::ImpactWriter(const ParamSet& params, const PluginContext& ctx)
+    : particle_(checked_particle(params, ctx)), normal_(unit_normal(params)) {}
 
 void ImpactWriter::track_contact(const Frame& f) {
   // The kernel counts pair and wall contacts after each step's contact phase.
