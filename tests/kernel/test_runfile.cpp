@@ -71,7 +71,7 @@ TEST(RunFile, UnknownPluginSuggestsNearest) {
 TEST(RunFile, BadValueSaysWhatIsAccepted) {
   const std::string e = error_of(replace(kGood, "density = 2500", "density = -3"));
   EXPECT_NE(e.find("[type.glass] density = -3"), std::string::npos) << e;
-  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("in [0.001, 100000] (kg/m^3)"), std::string::npos) << e;  // the declared bounds
 }
 
 TEST(RunFile, MissingRequiredKey) {

@@ -72,10 +72,10 @@ void check_apart(const RawRunFile& file, const Simulation& sim, const std::vecto
     }
 }
 
-// Heap bytes per particle of a poured bed (ParticleStore, neighbour list with
-// contact history, contact phase), from summary.json's
-// memory_bytes_per_particle of the bench beds, rounded up; the fluid arrays
-// add 64 bytes.
+// Heap bytes per particle (ParticleStore, neighbour list with contact
+// history, contact phase): summary.json's memory_bytes_per_particle of the
+// bench beds is about 460 (spheres, settled) and 900 (ellipsoids, pouring);
+// rounded up. The fluid arrays add 64 bytes.
 constexpr double kBytesPerParticle = 1000, kFluidBytesPerParticle = 64;
 // The kernel's CellStore: 4 doubles and 3 vectors per cell (a solver adds its own).
 constexpr double kBytesPerCell = 4 * sizeof(double) + 3 * sizeof(Vec3);
