@@ -1,6 +1,7 @@
 #include "fluid_common.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ovoid::fluid {
@@ -28,10 +29,10 @@ TimeSchedule parse_inlet(const ParamSet& params) {
 void check_gas_properties(double density, double viscosity) {
   if (!std::isfinite(density) || density < 0)
     throw std::invalid_argument("[gas] density must be a finite number >= 0 kg/m^3, got " +
-                                std::to_string(density));
+                                figure(density));
   if (!std::isfinite(viscosity) || viscosity < 0)
     throw std::invalid_argument("[gas] viscosity must be a finite number >= 0 Pa s, got " +
-                                std::to_string(viscosity));
+                                figure(viscosity));
 }
 
 void require_gas_properties(double density, double viscosity, const std::string& solver) {
@@ -39,7 +40,14 @@ void require_gas_properties(double density, double viscosity, const std::string&
   if (density <= 0 || viscosity <= 0)
     throw std::invalid_argument("fluid solver '" + solver +
                                 "' needs [gas] density > 0 (kg/m^3) and viscosity > 0 (Pa s); got " +
-                                std::to_string(density) + " and " + std::to_string(viscosity));
+                                figure(density) + " and " + figure(viscosity));
+}
+
+std::string figure(double value) {
+  std::ostringstream o;
+  o.precision(4);
+  o << value;
+  return o.str();
 }
 
 bool porosity_unset(const std::vector<double>& porosity) {
@@ -50,8 +58,7 @@ bool porosity_unset(const std::vector<double>& porosity) {
 
 int positive_count(double value, const std::string& what) {
   if (!std::isfinite(value) || value < 1 || value > 1e6 || std::floor(value) != value)
-    throw std::invalid_argument(what + " must be a whole number >= 1, got " +
-                                std::to_string(value));
+    throw std::invalid_argument(what + " must be a whole number from 1 to 1e6, got " + figure(value));
   return static_cast<int>(value);
 }
 

@@ -28,8 +28,11 @@ void require_gas_properties(double density, double viscosity, const std::string&
 // porosity change d(eps)/dt.
 bool porosity_unset(const std::vector<double>& porosity);
 
+// A number for messages, with 4 significant digits (1.5e-07 s, not 0.000000).
+std::string figure(double value);
+
 // Reads an integer-valued parameter component, e.g. a cell count given as a
-// vec3 "10,1,30": throws unless it is a whole number >= 1.
+// vec3 "10,1,30": throws unless it is a whole number from 1 to 1e6.
 int positive_count(double value, const std::string& what);
 
 // The inlet-to-outlet pressure drop without the gas's own weight:

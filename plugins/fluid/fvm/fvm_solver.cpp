@@ -72,7 +72,7 @@ FvmSolver::FvmSolver(const ParamSet& params, const PluginContext& ctx) : inlet_(
   for (double a : {settings_.relax_velocity, settings_.relax_pressure})
     if (!(a > 0 && a <= 1))
       throw std::invalid_argument(where + "relaxation factors must lie in (0, 1], got " +
-                                  std::to_string(a));
+                                  figure(a));
   if (params.text("viscosity_model") == "k-epsilon")
     turbulence_ = std::make_unique<KEpsilon>(params);
   check_gas_properties(ctx.gas_density, ctx.gas_viscosity);
@@ -211,8 +211,8 @@ int FvmSolver::iterate(const FluidContext& ctx, double U, double dt) {
     if (it == 1) pressure_correction_.factorize(faces_);
     outer_residual_ = continuity_imbalance(grid_, faces_, eps_now_, eps_old_, dt, imbalance_) / ref;
     if (!std::isfinite(outer_residual_))
-      throw RunError("fvm: the gas velocity became non-finite at t = " + std::to_string(ctx.time) +
-                     " s; reduce the coupling interval (fluid dt = " + std::to_string(dt) + " s)");
+      throw RunError("fvm: the gas velocity became non-finite at t = " + figure(ctx.time) +
+                     " s; reduce the coupling interval (fluid dt = " + figure(dt) + " s)");
     linear_iterations_ += pressure_correction_.solve(imbalance_, 0.01 * settings_.tolerance, correction_);
     correct(correction_);
     if (outer_residual_ < settings_.tolerance) return it;
@@ -242,8 +242,8 @@ void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
                         reference_flow(superficial_velocity_, dt);
   inlet_pressure_ = write_cells(grid_, faces_, pressure_, ctx.gas_density, ctx.gravity.z, cells).inlet_pressure;
   if (!std::isfinite(mass_balance_error_) || !std::isfinite(inlet_pressure_))
-    throw RunError("fvm: the gas pressure became non-finite at t = " + std::to_string(ctx.time) +
-                   " s; reduce the coupling interval (fluid dt = " + std::to_string(dt) + " s)");
+    throw RunError("fvm: the gas pressure became non-finite at t = " + figure(ctx.time) +
+                   " s; reduce the coupling interval (fluid dt = " + figure(dt) + " s)");
   if (turbulence_) turbulence_->advance(grid_, faces_, cells, ctx, eps_old_, dt, superficial_velocity_);
   outlet_flow_ = outlet_flow(grid_, faces_[2]);
   eps_old_ = eps_now_;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <string>
 
+#include "../common/fluid_common.hpp"
 #include "ovoid/errors.hpp"
 
 namespace ovoid::fluid {
@@ -131,7 +132,7 @@ int PressureCorrection::solve(const std::vector<double>& imbalance, double relat
     iterations = static_cast<int>(m.cg.iterations());
     if (m.cg.info() != Eigen::Success)
       throw RunError("fvm: pressure correction did not converge in " + std::to_string(iterations) +
-                     " CG iterations (error " + std::to_string(m.cg.error()) +
+                     " CG iterations (error " + figure(m.cg.error()) +
                      "); try [fluid] pressure_solver = direct or a smaller coupling interval");
   }
   correction.assign(m.x.data(), m.x.data() + m.x.size());

@@ -167,6 +167,22 @@ TEST(OutputImpact, BadParticleIndexIsNamed) {
   EXPECT_THROW(make_writer<ImpactWriter>({{"normal", "0,0,0"}}, context_in("")), std::invalid_argument);
 }
 
+// With the scene's particle count known (the kernel sets it when it builds
+// the scene), an id beyond it is refused at construction, so ovoid check
+// finds it without running.
+TEST(OutputImpact, ParticleBeyondTheSceneIsRefusedWhenBuilt) {
+  ovoid::PluginContext ctx = context_in("");
+  ctx.particle_count = 2;
+  try {
+    make_writer<ImpactWriter>({{"particle", "2"}}, ctx);
+    FAIL() << "particle 2 of 2 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("particle = 2 is not a particle of this scene; accepted: 0 to 1"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(make_writer<ImpactWriter>({{"particle", "1"}}, ctx));
+}
+
 // The built plugin loads by name and declares its parameters.
 TEST(OutputImpact, LoadsByName) {
   auto w = ovoid::testing::make_plugin<ovoid::Writer>("output", "impact", {{"particle", "0"}},
