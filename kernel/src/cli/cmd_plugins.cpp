@@ -121,7 +121,7 @@ int cmd_describe(const Args& args) {
       print_specs("parameters (in " + section + "):", e.params);
     }
   } catch (const InputError& err) {
-    std::cerr << err.what() << "\n";
+    std::cerr << echo(err.what(), 4000) << "\n";  // the name as given, escaped
     return 2;
   }
   return 0;

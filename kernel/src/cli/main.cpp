@@ -3,6 +3,7 @@
 #include <map>
 
 #include "cli/commands.hpp"
+#include "core/text.hpp"
 
 namespace {
 const char* kUsage =
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
       {"study", cmd_study}};
   auto it = commands.find(cmd);
   if (it == commands.end()) {
-    std::cerr << "ovoid: unknown command '" << cmd << "'\n" << kUsage;
+    std::cerr << "ovoid: unknown command '" << ovoid::echo(cmd) << "'\n" << kUsage;
     return 2;
   }
   try {

@@ -1,5 +1,7 @@
 #include "cli/options.hpp"
 
+#include "core/text.hpp"
+
 namespace ovoid::cli {
 
 bool parse_args(const Args& args, const po::options_description& desc,
@@ -15,7 +17,7 @@ bool parse_args(const Args& args, const po::options_description& desc,
     }
     po::notify(vm);
   } catch (const po::error& e) {
-    std::cerr << "ovoid: " << e.what() << "\n" << usage << "\n" << desc;
+    std::cerr << "ovoid: " << echo(e.what(), 400) << "\n" << usage << "\n" << desc;
     return false;
   }
   return true;

@@ -182,12 +182,21 @@ struct SceneBuilder {
   template <class T>
   std::unique_ptr<T> plugin(const std::string& sect, const std::string& kind, const ParamSpecs& kernel,
                             const std::string& model, ParamSet* kernel_values) {
-    const PluginEntry& e = registry.require(kind, model, file.where(sect, "model"));
+    const PluginEntry& e = find_plugin(kind, model, file.where(sect, "model"));
     const ParamSpecs specs = sections::merged(kernel, e.params, e.name);
     const ParamSet all = section(sect, specs, "the " + e.name + " " + kind + " plugin");
     if (kernel_values) *kernel_values = all;
     sim.plugin_names.emplace_back(kind, e.name);
     return create<T>(e, all, ctx);
+  }
+
+  // The registry quotes the name as the run file gives it: escaped here.
+  const PluginEntry& find_plugin(const std::string& kind, const std::string& name, const std::string& where) {
+    try {
+      return registry.require(kind, name, where);
+    } catch (const InputError& err) {
+      throw InputError(echo(err.what(), 4000));
+    }
   }
 
   // The registry names the section; the message also names the file.
@@ -259,7 +268,7 @@ struct SceneBuilder {
     for (const auto& s : file.sections_with_prefix("output.")) {
       const std::string label = s.substr(7);
       std::string name = file.get(s, "writer", label);
-      const PluginEntry& e = registry.require("output", name, file.where(s, file.find(s)->values.count("writer") ? "writer" : ""));
+      const PluginEntry& e = find_plugin("output", name, file.where(s, file.find(s)->values.count("writer") ? "writer" : ""));
       const ParamSet all = section(s, sections::merged(sections::output(), e.params, e.name), "the " + e.name + " writer");
       WriterSlot slot;
       slot.label = label;
