@@ -16,9 +16,11 @@ void declare_inlet(ParamSpecs& specs) {
 TimeSchedule parse_inlet(const ParamSet& params) {
   try {
     TimeSchedule s = TimeSchedule::parse(params.text("superficial_velocity"));
+    // Beyond 1e4 m/s (the kernel's bound on particle speeds) drag forces
+    // leave the doubles; 1e9 s is the kernel's bound on times.
     for (const auto& [t, u] : s.points())
-      if (!std::isfinite(t) || !std::isfinite(u))
-        throw std::invalid_argument("values must be finite");
+      if (!std::isfinite(t) || !std::isfinite(u) || std::fabs(u) > 1e4 || std::fabs(t) > 1e9)
+        throw std::invalid_argument("values must be finite, speeds within +-1e4 m/s and times within 1e9 s");
     return s;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("[" + params.section() + "] superficial_velocity: " + e.what() +
