@@ -126,16 +126,14 @@ TEST(RunFile, AutoDtComesFromTheContactModel) {
   EXPECT_NE(sim->dt_reason.find("auto"), std::string::npos);
 }
 
+// 5000 spheres of r = 2 mm in a 5 cm cube: their bounding spheres would fill
+// 5000 x 4/3 pi (2 mm)^3 / (5 cm)^3 = 1.34 of it, above the 0.384 at which
+// random sequential insertion jams: refused when the scene is built, before
+// any attempt to place them.
 TEST(RunFile, InsertionRegionTooSmallForTheCount) {
-  const std::string text = replace(kGood, "[particle.one]\ntype = glass\nposition = 0.025,0.025,0.01\n",
-                                   "[insert.pour]\ntype = glass\ncount = 5000\nregion_lo = 0,0,0\nregion_hi = 0.05,0.05,0.05\n");
-  PluginRegistry r({ovoid::testing::plugin_dir()});
-  const RawRunFile f = read_run_file(file_with(text), {});
-  auto sim = Simulation::build(f, r, RunOptions{});
-  try {
-    sim->initial_forces();
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("[insert.pour]: the region holds only"), std::string::npos) << e.what();
-  }
+  const std::string e = error_of(replace(kGood, "[particle.one]\ntype = glass\nposition = 0.025,0.025,0.01\n",
+                                         "[insert.pour]\ntype = glass\ncount = 5000\nregion_lo = 0,0,0\n"
+                                         "region_hi = 0.05,0.05,0.05\n"));
+  EXPECT_NE(e.find("[insert.pour] count = 5000: the particles' bounding spheres would fill 1.34 of the region"),
+            std::string::npos) << e;
 }

@@ -138,6 +138,21 @@ struct SceneBuilder {
                        "or density");
   }
 
+  // Random sequential insertion of spheres jams at a solid fraction of
+  // 0.384 (Torquato et al. 2006); an insertion that asks for more could only
+  // fail after 200 attempts per particle, each against every particle placed.
+  void check_fill(const std::string& s, const Insertion& ins) {
+    constexpr double kJammed = 0.384;
+    const double r = sim.particles.types[ins.type].bounding_radius;
+    const Vec3 size = ins.hi - ins.lo;
+    const double fill = static_cast<double>(ins.count) * 4.0 / 3.0 * M_PI * r * r * r / (size.x * size.y * size.z);
+    if (fill > kJammed)
+      throw InputError(file.where(s, "count") + " = " + num(static_cast<double>(ins.count), 6) + ": " +
+                       "the particles' bounding spheres would fill " + num(fill, 3) + " of the region, above the " +
+                       num(kJammed, 3) + " at which random insertion jams; enlarge region_lo..region_hi or "
+                       "insert fewer");
+  }
+
   std::uint32_t type_index(const std::string& section, const std::string& name) {
     std::vector<std::string> names;
     for (std::size_t k = 0; k < sim.particles.types.size(); ++k) {
@@ -167,6 +182,7 @@ struct SceneBuilder {
         if (!(ins.hi[k] > ins.lo[k]) || ins.lo[k] < sim.box.lo[k] || ins.hi[k] > sim.box.hi[k])
           throw InputError(file.where(s, "region_hi") + ": the insertion region must be a non-empty box "
                            "inside [domain] lo..hi");
+      check_fill(s, ins);
       sim.insertions.push_back(ins);
     }
     for (const auto& s : file.sections_with_prefix("particle.")) {
@@ -354,6 +370,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->balance_by_time = run.text("thread_balance") == "measured";
   sim->average_from = run.has("average_from") ? run.real("average_from") : -1;
   sim->average_interval = static_cast<std::uint64_t>(run.integer("average_interval"));
+  sim->run_file = echo(file.path, 400);
   sim->name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
   b.domain();
   const ParamSet gas = b.section("gas", sections::gas(), "the gas");

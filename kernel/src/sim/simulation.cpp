@@ -73,7 +73,7 @@ void Simulation::insert_due() {
     particles.reserve(particles.size() + ins.count);
     while (placed < ins.count) {
       if (++attempts > max_attempts)
-        throw InputError("[insert." + ins.name + "]: the region holds only " + std::to_string(placed) + " of " +
+        throw InputError(run_file + " [insert." + ins.name + "] count: the region holds only " + std::to_string(placed) + " of " +
                          std::to_string(ins.count) + " non-overlapping particles of type " + t.name +
                          "; enlarge region_lo..region_hi (its solid fraction by bounding spheres must stay "
                          "below about 0.3) or insert fewer");
@@ -84,7 +84,7 @@ void Simulation::insert_due() {
         x[k] = ins.lo[k] + r + u01(rng) * (ins.hi[k] - ins.lo[k] - 2 * r);
       }
       if (!fits)
-        throw InputError("[insert." + ins.name + "]: the region is thinner than one particle (bounding "
+        throw InputError(run_file + " [insert." + ins.name + "]: the region is thinner than one particle (bounding "
                          "diameter " + num(2 * r) + " m)");
       for (std::size_t j = 0; j < particles.size() && fits; ++j) {
         const double rr = r + particles.types[particles.type[j]].bounding_radius;

@@ -115,6 +115,7 @@ class Simulation : public StateSource {
   NeighbourList neighbours;
   Figures monitors;            // latest monitors
   std::string name;
+  std::string run_file;        // path of the run file it was built from, for messages
   std::string restart_from;    // [run] restart, resolved; "" when none
   // Time averages of the monitors from average_from (s; < 0: off), sampled
   // every average_interval steps: what converges in a chaotic fluidized bed.
