@@ -149,7 +149,7 @@ int cmd_describe(const Args& args) {
       if (!e.material.empty()) print_material(e.material);
     }
   } catch (const InputError& err) {
-    std::cerr << err.what() << "\n";
+    std::cerr << echo(err.what(), 4000) << "\n";  // the name as given, escaped
     return 2;
   }
   return 0;

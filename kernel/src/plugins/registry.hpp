@@ -11,6 +11,7 @@
 // must still die before the registry that made them (their entries).
 #pragma once
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,9 +70,11 @@ class PluginRegistry {
 
  private:
   const PluginEntry* load_file(const std::string& path, std::string& problem);
+  const PluginEntry& warn_skipped(const std::vector<std::string>& problems, const PluginEntry& used);
   std::vector<std::string> files_named(const std::string& name) const;
   std::vector<std::string> dirs_;
   std::vector<std::string> problems_;
+  std::set<std::string> warned_;  // skipped-file warnings already given
   std::map<std::string, std::unique_ptr<PluginEntry>> by_file_;
 };
 

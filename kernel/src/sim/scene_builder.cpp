@@ -15,6 +15,7 @@
 #include "runfile/runfile.hpp"
 #include "sim/kernel_sections.hpp"
 #include "sim/materials.hpp"
+#include "sim/scene_checks.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -42,11 +43,11 @@ struct SceneBuilder {
       if (dot == std::string::npos && plain.count(base)) continue;
       if (dot != std::string::npos && named.count(base) && dot + 1 < s.size()) continue;
       if (dot == std::string::npos && named.count(base))
-        throw InputError(file.path + " [" + s + "]: this section needs a name, e.g. [" + s + ".NAME]");
+        throw InputError(file.where(s) + ": this section needs a name, e.g. [" + s + ".NAME]");
       std::vector<std::string> all(plain.begin(), plain.end());
       for (const auto& n : named) all.push_back(n);
       const std::string near = nearest(base, all);
-      throw InputError(file.path + " [" + s + "]: unknown section" +
+      throw InputError(file.where(s) + ": unknown section" +
                        (near.empty() ? "" : " (did you mean [" + near + (named.count(near) ? ".NAME" : "") + "]?)") +
                        "; accepted: " + join(sections::known(), ", "));
     }
@@ -64,18 +65,23 @@ struct SceneBuilder {
       if (a.empty()) continue;
       const char* at = std::find(axes, axes + 3, a.size() == 1 ? a[0] : '?');
       if (at == axes + 3)
-        throw InputError(file.where("domain", "periodic") + ": '" + a + "' is not an axis; accepted: x, y, z");
+        throw InputError(file.where("domain", "periodic") + ": '" + echo(a) + "' is not an axis; accepted: x, y, z");
       sim.box.periodic[at - axes] = true;
     }
     const std::string walls = trim(d.text("walls"));
     if (walls == "none") return;
+    const bool walls_given = file.find("domain")->values.count("walls") > 0;
     for (const auto& w : split(walls, ',')) {
       if (w.empty()) continue;
       if (w.size() != 2 || std::find(axes, axes + 3, w[0]) == axes + 3 || (w[1] != '-' && w[1] != '+'))
-        throw InputError(file.where("domain", "walls") + ": '" + w +
+        throw InputError(file.where("domain", "walls") + ": '" + echo(w) +
                          "' is not a box face; accepted: x-, x+, y-, y+, z-, z+ or none");
       const int k = static_cast<int>(std::find(axes, axes + 3, w[0]) - axes);
-      if (sim.box.periodic[k]) continue;  // a periodic axis has no walls
+      if (sim.box.periodic[k] && walls_given)
+        throw InputError(file.where("domain", "walls") + " lists " + w + ", but " + file.where("domain", "periodic") +
+                         " makes " + w.substr(0, 1) + " periodic, and a periodic axis has no walls; remove " + w +
+                         " from walls or " + w.substr(0, 1) + " from periodic");
+      if (sim.box.periodic[k]) continue;  // the default walls: a periodic axis has none
       Wall wall;
       wall.name = w;
       wall.point = w[1] == '-' ? sim.box.lo : sim.box.hi;
@@ -116,7 +122,36 @@ struct SceneBuilder {
         a = eta * b;
       }
       sim.particles.types.push_back(ParticleType::make(s.substr(5), a, b, c, t.real("density")));
+      check_derived(s, axes ? "semi_axes" : "d_v", sim.particles.types.back());
     }
+  }
+
+  // Mass and inertia must be normal doubles, with finite inverses: the step
+  // divides by them (a type of 1e-300 m would have a mass of 0 kg).
+  void check_derived(const std::string& s, const std::string& key, const ParticleType& t) {
+    const Vec3 I = t.inertia, J = t.inverse_inertia;
+    const bool ok = std::isnormal(t.mass) && std::isfinite(1 / t.mass) && std::isnormal(I.x) && std::isnormal(I.y) &&
+                    std::isnormal(I.z) && std::isfinite(J.x) && std::isfinite(J.y) && std::isfinite(J.z);
+    if (!ok)
+      throw InputError(file.where(s, key) + ": with density " + num(t.density, 6) + " kg/m^3 the particle's mass (" +
+                       num(t.mass, 4) + " kg) or moments of inertia (" + num(I.x, 4) + ", " + num(I.y, 4) + ", " +
+                       num(I.z, 4) + " kg m^2) are not normal numbers a step can divide by; use a larger size "
+                       "or density");
+  }
+
+  // Random sequential insertion of spheres jams at a solid fraction of
+  // 0.384 (Torquato et al. 2006); an insertion that asks for more could only
+  // fail after 200 attempts per particle, each against every particle placed.
+  void check_fill(const std::string& s, const Insertion& ins) {
+    constexpr double kJammed = 0.384;
+    const double r = sim.particles.types[ins.type].bounding_radius;
+    const Vec3 size = ins.hi - ins.lo;
+    const double fill = static_cast<double>(ins.count) * 4.0 / 3.0 * M_PI * r * r * r / (size.x * size.y * size.z);
+    if (fill > kJammed)
+      throw InputError(file.where(s, "count") + " = " + num(static_cast<double>(ins.count), 6) + ": " +
+                       "the particles' bounding spheres would fill " + num(fill, 3) + " of the region, above the " +
+                       num(kJammed, 3) + " at which random insertion jams; enlarge region_lo..region_hi or "
+                       "insert fewer");
   }
 
   std::uint32_t type_index(const std::string& section, const std::string& name) {
@@ -126,7 +161,7 @@ struct SceneBuilder {
       names.push_back(sim.particles.types[k].name);
     }
     const std::string near = nearest(name, names);
-    throw InputError(file.where(section, "type") + " = " + name + ": no [type." + name + "] section" +
+    throw InputError(file.where(section, "type") + " = " + echo(name) + ": no [type." + echo(name) + "] section" +
                      (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                      (names.empty() ? "; the file defines no particle type" : "; types: " + join(names, ", ")));
   }
@@ -148,6 +183,7 @@ struct SceneBuilder {
         if (!(ins.hi[k] > ins.lo[k]) || ins.lo[k] < sim.box.lo[k] || ins.hi[k] > sim.box.hi[k])
           throw InputError(file.where(s, "region_hi") + ": the insertion region must be a non-empty box "
                            "inside [domain] lo..hi");
+      check_fill(s, ins);
       sim.insertions.push_back(ins);
     }
     for (const auto& s : file.sections_with_prefix("particle.")) {
@@ -163,12 +199,31 @@ struct SceneBuilder {
   template <class T>
   std::unique_ptr<T> plugin(const std::string& sect, const std::string& kind, const ParamSpecs& kernel,
                             const std::string& model, ParamSet* kernel_values) {
-    const PluginEntry& e = registry.require(kind, model, file.where(sect, "model"));
+    const PluginEntry& e = find_plugin(kind, model, file.where(sect, "model"));
     const ParamSpecs specs = sections::merged(kernel, e.params, e.name);
     const ParamSet all = section(sect, specs, "the " + e.name + " " + kind + " plugin");
     if (kernel_values) *kernel_values = all;
     sim.plugin_names.emplace_back(kind, e.name);
-    return registry.create_as<T>(e, all, ctx);
+    return create<T>(e, all, ctx);
+  }
+
+  // The registry quotes the name as the run file gives it: escaped here.
+  const PluginEntry& find_plugin(const std::string& kind, const std::string& name, const std::string& where) {
+    try {
+      return registry.require(kind, name, where);
+    } catch (const InputError& err) {
+      throw InputError(echo(err.what(), 4000));
+    }
+  }
+
+  // The registry names the section; the message also names the file.
+  template <class T>
+  std::unique_ptr<T> create(const PluginEntry& e, const ParamSet& values, const PluginContext& c) {
+    try {
+      return registry.create_as<T>(e, values, c);
+    } catch (const InputError& err) {
+      throw InputError(echo(file.path, 400) + " " + echo(err.what(), 2000));  // plugins may quote values
+    }
   }
 
   // [walls] and [wall.FACE] in the model's keys, then every material to the model.
@@ -200,7 +255,9 @@ struct SceneBuilder {
     const std::string fluid_model = file.get("fluid", "model", "none");
     sim.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
     const GridRequest g = sim.fluid->grid();
-    if (g.nx <= 0 || g.ny <= 0 || g.nz <= 0) {
+    const bool gridded = g.nx > 0 && g.ny > 0 && g.nz > 0;
+    check_memory(file, sim, gridded ? static_cast<double>(g.nx) * g.ny * g.nz : 0);
+    if (!gridded) {
       require_absent("drag", "the scene has no gas ([fluid] model = " + fluid_model +
                      "), so a drag law would not be used; remove [drag] or choose a fluid solver");
       require_absent("gas", "the scene has no gas ([fluid] model = " + fluid_model +
@@ -224,26 +281,37 @@ struct SceneBuilder {
                                            g.ny > 1 ? sim.cells->spacing.y : 1e300});
     for (const auto& t : sim.particles.types)
       if (smallest_cell < t.d_v && fluid_values.real("smoothing_width") == 0)
-        sim.warnings.push_back("cells (" + std::to_string(smallest_cell) + " m) are smaller than particle type " +
-                               t.name + " (d_v " + std::to_string(t.d_v) + " m): porosity will be noisy; set "
+        sim.warnings.push_back("cells (" + num(smallest_cell) + " m) are smaller than particle type " +
+                               t.name + " (d_v " + num(t.d_v) + " m): porosity will be noisy; set "
                                "[fluid] smoothing_width to about 2 d_v");
   }
 
+  // Writers are made even without an output folder (ovoid check, the check
+  // before a run creates its folder), so their own checks of their values run
+  // too; a writer creates no file before its first write (writer.hpp), and
+  // the stand-in folder below cannot hold one.
   void writers() {
+    std::map<std::string, std::string> files_of;  // writer and prefix -> the section writing those files
     for (const auto& s : file.sections_with_prefix("output.")) {
       const std::string label = s.substr(7);
       std::string name = file.get(s, "writer", label);
-      const PluginEntry& e = registry.require("output", name, file.where(s, file.find(s)->values.count("writer") ? "writer" : ""));
+      const PluginEntry& e = find_plugin("output", name, file.where(s, file.find(s)->values.count("writer") ? "writer" : ""));
       const ParamSet all = section(s, sections::merged(sections::output(), e.params, e.name), "the " + e.name + " writer");
       WriterSlot slot;
       slot.label = label;
       slot.name = e.name;
       slot.interval = static_cast<std::uint64_t>(all.integer("interval"));
       sim.plugin_names.emplace_back("output", e.name);
-      if (!options.output_dir.empty()) {
-        PluginContext wctx = ctx;
-        slot.writer = registry.create_as<Writer>(e, all, wctx);
+      if (all.has("prefix")) {
+        const auto [it, fresh] = files_of.emplace(e.name + "\n" + all.text("prefix"), s);
+        if (!fresh)
+          throw InputError(file.where(s, "prefix") + " = '" + echo(all.text("prefix")) + "': [" + it->second +
+                           "] writes the same " + e.name + " files; give one of them another prefix");
       }
+      PluginContext wctx = ctx;
+      if (options.output_dir.empty()) wctx.output_dir = "/dev/null/ovoid-check";
+      std::unique_ptr<Writer> writer = create<Writer>(e, all, wctx);
+      if (!options.output_dir.empty()) slot.writer = std::move(writer);
       sim.writers.push_back(std::move(slot));
     }
     if (sim.writers.empty()) sim.left_out.push_back("output: no [output.*] section (only summary.json is written)");
@@ -301,24 +369,19 @@ void choose_time_step(SceneBuilder& b, const ParamSet& run) {
   const TimeStepLimit lim = sim.contact->time_step_limit(sim.particles, impact);
   if (run.is_auto("dt")) {
     sim.dt = lim.recommended;
-    sim.dt_reason = "auto: " + lim.reason + " at impact speed " + std::to_string(impact) + " m/s";
+    sim.dt_reason = "auto: " + lim.reason + " at impact speed " + num(impact) + " m/s";
     return;
   }
   sim.dt = run.real("dt");
   sim.dt_reason = "given";
-  const auto s = [](double seconds) {  // 4 significant digits: dt spans 1e-9 ... 1e-3 s
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", seconds);
-    return std::string(buf);
-  };
   if (sim.dt > lim.hard_limit)
-    throw InputError(b.file.where("run", "dt") + " = " + s(sim.dt) + " s is above the stable limit " +
-                     s(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
-                     std::to_string(impact) + " m/s); use dt = auto or dt <= " + s(lim.recommended));
+    throw InputError(b.file.where("run", "dt") + " = " + num(sim.dt) + " s is above the stable limit " +
+                     num(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
+                     num(impact) + " m/s); use dt = auto or dt <= " + num(lim.recommended));
   if (sim.dt > lim.recommended)
-    sim.warnings.push_back("[run] dt = " + s(sim.dt) + " s is above the recommended " + s(lim.recommended) +
+    sim.warnings.push_back("[run] dt = " + num(sim.dt) + " s is above the recommended " + num(lim.recommended) +
                            " s (" + lim.reason + "): contacts are resolved coarsely; " +
-                           restitution_warning(lim, sim.dt) + "use dt = auto or dt <= " + s(lim.recommended));
+                           restitution_warning(lim, sim.dt) + "use dt = auto or dt <= " + num(lim.recommended));
 }
 }  // namespace
 
@@ -341,6 +404,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->balance_by_time = run.text("thread_balance") == "measured";
   sim->average_from = run.has("average_from") ? run.real("average_from") : -1;
   sim->average_interval = static_cast<std::uint64_t>(run.integer("average_interval"));
+  sim->run_file = echo(file.path, 400);
   sim->name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
   b.domain();
   const ParamSet gas = b.section("gas", sections::gas(), "the gas");
@@ -354,6 +418,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   b.types();
   b.placements();
   sim->scene_particles = sim->particles.size();
+  check_initial_particles(file, *sim);
+  b.ctx.particle_count = scene_particle_count(*sim);
   b.physics();
   if (sim->fluid && sim->cells) {
     b.ctx.gas_density = sim->gas.density;
@@ -368,7 +434,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
   choose_time_step(b, run);
-  strict_parse(file, b.schema);
+  check_step_count(file, *sim);
+  check_all_validated(file, b.schema);
   for (int k = 0; k < 3; ++k)
     if (sim->box.periodic[k] && !sim->particles.types.empty()) {
       double r = 0;

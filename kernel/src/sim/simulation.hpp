@@ -75,6 +75,8 @@ class Simulation : public StateSource {
 
   // The phase plan and what the scene leaves out (for `ovoid check`).
   std::string plan() const;
+  // "2000 steps": how many steps the run will take (logged before a run).
+  std::string steps_text() const;
   // Runs to the end time (or settling). Calls progress(fraction, this) now and then.
   // Returns "completed", "settled", "interrupted" (stop_requested() turned
   // true: the run ends after the current step, with its final frame, as a
@@ -124,6 +126,7 @@ class Simulation : public StateSource {
   std::uint64_t scene_particles = 0;  // placed by [particle.*] sections
   // All the scene's particles: [particle.*] and every [insert.*] count.
   std::uint64_t planned_particles() const;
+  std::string run_file;        // path of the run file it was built from, for messages
   std::string restart_from;    // [run] restart, resolved; "" when none
   // Time averages of the monitors from average_from (s; < 0: off), sampled
   // every average_interval steps: what converges in a chaotic fluidized bed.

@@ -1,6 +1,7 @@
 #include "fluid_common.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ovoid::fluid {
@@ -15,9 +16,11 @@ void declare_inlet(ParamSpecs& specs) {
 TimeSchedule parse_inlet(const ParamSet& params) {
   try {
     TimeSchedule s = TimeSchedule::parse(params.text("superficial_velocity"));
+    // Beyond 1e4 m/s (the kernel's bound on particle speeds) drag forces
+    // leave the doubles; 1e9 s is the kernel's bound on times.
     for (const auto& [t, u] : s.points())
-      if (!std::isfinite(t) || !std::isfinite(u))
-        throw std::invalid_argument("values must be finite");
+      if (!std::isfinite(t) || !std::isfinite(u) || std::fabs(u) > 1e4 || std::fabs(t) > 1e9)
+        throw std::invalid_argument("values must be finite, speeds within +-1e4 m/s and times within 1e9 s");
     return s;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("[" + params.section() + "] superficial_velocity: " + e.what() +
@@ -28,10 +31,10 @@ TimeSchedule parse_inlet(const ParamSet& params) {
 void check_gas_properties(double density, double viscosity) {
   if (!std::isfinite(density) || density < 0)
     throw std::invalid_argument("[gas] density must be a finite number >= 0 kg/m^3, got " +
-                                std::to_string(density));
+                                figure(density));
   if (!std::isfinite(viscosity) || viscosity < 0)
     throw std::invalid_argument("[gas] viscosity must be a finite number >= 0 Pa s, got " +
-                                std::to_string(viscosity));
+                                figure(viscosity));
 }
 
 void require_gas_properties(double density, double viscosity, const std::string& solver) {
@@ -39,7 +42,14 @@ void require_gas_properties(double density, double viscosity, const std::string&
   if (density <= 0 || viscosity <= 0)
     throw std::invalid_argument("fluid solver '" + solver +
                                 "' needs [gas] density > 0 (kg/m^3) and viscosity > 0 (Pa s); got " +
-                                std::to_string(density) + " and " + std::to_string(viscosity));
+                                figure(density) + " and " + figure(viscosity));
+}
+
+std::string figure(double value) {
+  std::ostringstream o;
+  o.precision(4);
+  o << value;
+  return o.str();
 }
 
 bool porosity_unset(const std::vector<double>& porosity) {
@@ -50,8 +60,7 @@ bool porosity_unset(const std::vector<double>& porosity) {
 
 int positive_count(double value, const std::string& what) {
   if (!std::isfinite(value) || value < 1 || value > 1e6 || std::floor(value) != value)
-    throw std::invalid_argument(what + " must be a whole number >= 1, got " +
-                                std::to_string(value));
+    throw std::invalid_argument(what + " must be a whole number from 1 to 1e6, got " + figure(value));
   return static_cast<int>(value);
 }
 
