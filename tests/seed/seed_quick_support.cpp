@@ -72,6 +72,7 @@ QuickRun run_quick(const std::string& stem) {
   if (r.status != 0) return r;
   r.series = read_series(r.dir + "/series.csv");
   r.summary = nlohmann::json::parse(read_file(r.dir + "/summary.json"));
+  r.report = read_file(r.dir + "/report.html");
   return r;
 }
 

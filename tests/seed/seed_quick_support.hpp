@@ -22,6 +22,7 @@ struct QuickRun {
   std::string dir, err;
   Series series;
   nlohmann::json summary;
+  std::string report;  // report.html
 };
 
 // Runs sims/quick/<stem>.ini (one thread) into a fresh temporary folder.

@@ -54,6 +54,14 @@ double mean_abs_az(const QuickRun& r) {
 void check_bed(const std::string& shape) {
   const QuickRun& r = quick(shape);
   ASSERT_EQ(r.status, 0) << r.err;
+  // summary.json's W is the hand computation above; the report shows dP/W
+  // against U, and the packed porosity is the series' before the gas (0.7 s).
+  ASSERT_TRUE(r.summary.contains("fluidization"));
+  const auto& f = r.summary["fluidization"];
+  EXPECT_NEAR(f["bed_weight_per_area"].get<double>(), kWeightPerArea, 1e-9 * kWeightPerArea);
+  EXPECT_LT(f["packed"]["time"].get<double>(), 0.7);
+  EXPECT_NEAR(f["packed"]["porosity"].get<double>(), packed_porosity(r), 0.01);
+  EXPECT_NE(r.report.find("id=\"plot-pressure_drop_per_weight_vs_velocity\""), std::string::npos);
   const double eps = packed_porosity(r);
   ::testing::Test::RecordProperty("packed_porosity", std::to_string(eps));
   EXPECT_GT(eps, 0.30);

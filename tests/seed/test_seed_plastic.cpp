@@ -60,6 +60,10 @@ void check_bed(const std::string& stem) {
   const double plateau = sum / n / kWeightPerArea;
   ::testing::Test::RecordProperty("plateau_over_weight", std::to_string(plateau));
   EXPECT_NEAR(plateau, 1.0, 0.10) << "fluidized pressure drop / (bed weight per area)";
+  // summary.json's W is the hand computation above; the report shows dP/W against U.
+  ASSERT_TRUE(r.summary.contains("fluidization"));
+  EXPECT_NEAR(r.summary["fluidization"]["bed_weight_per_area"].get<double>(), kWeightPerArea, 1e-9 * kWeightPerArea);
+  EXPECT_NE(r.report.find("id=\"plot-pressure_drop_per_weight_vs_velocity\""), std::string::npos);
 }
 }  // namespace
 

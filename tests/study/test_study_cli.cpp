@@ -126,7 +126,7 @@ TEST(Study, HertzImpactMaxOverlapConvergesAtSecondOrderInDt) {
 
   const std::string svg = read_file(out + "/study.svg");
   EXPECT_EQ(xml_problem(svg), "");
-  EXPECT_EQ(count(svg, "<svg"), 1u);
+  EXPECT_EQ(count(svg, "<svg"), 3u);  // one document of two panels
   EXPECT_EQ(count(svg, "class=\"point\""), 10u);  // 5 rows in each of the two plots
   EXPECT_EQ(count(svg, "<polyline"), 2u);
   EXPECT_NE(svg.find("wall time of Simulation::run (s)"), std::string::npos);

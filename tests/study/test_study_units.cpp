@@ -8,7 +8,6 @@
 #include "ovoid/errors.hpp"
 #include "ovoid_testing.hpp"
 #include "runfile/runfile.hpp"
-#include "study/loglog_svg.hpp"
 #include "study/study.hpp"
 
 using namespace ovoid::study;
@@ -93,23 +92,6 @@ TEST(StudyUnits, SummaryValuesFollowDottedKeysAndNameWhatIsThere) {
   EXPECT_THROW(summary_values(j, {"status"}, "s.json"), ovoid::InputError);
   EXPECT_THROW(summary_values("not json", {"a"}, "s.json"), ovoid::InputError);
 }
-
-TEST(StudyUnits, LogLogPlotPlacesPointsByDecade) {
-  // Points at x = 1e-3, 1e-2 (the axis spans exactly those decades) and one
-  // non-positive point that must be left out.
-  LogLogPanel p{"t", "x <label>", "y", {{{1e-3, 1e-2, 0.0}, {1e-6, 1e-4, 1e-5}, "#000"}}};
-  const std::string svg = loglog_svg({p});
-  std::size_t points = 0;
-  for (auto k = svg.find("class=\"point\""); k != std::string::npos; k = svg.find("class=\"point\"", k + 1)) ++points;
-  EXPECT_EQ(points, 2u);
-  // x axis from pixel 80 (1e-3) to 400 (1e-2); y axis from 260 (1e-6) to 40 (1e-4).
-  EXPECT_NE(svg.find("cx=\"80.00\" cy=\"260.00\""), std::string::npos) << svg;
-  EXPECT_NE(svg.find("cx=\"400.00\" cy=\"40.00\""), std::string::npos) << svg;
-  EXPECT_NE(svg.find(">1e-3<"), std::string::npos);
-  EXPECT_NE(svg.find(">1e-5<"), std::string::npos);
-  EXPECT_NE(svg.find("x &lt;label&gt;"), std::string::npos);
-}
-
 
 TEST(StudyUnits, ExampleSceneOfTheDocsIsTheTestedScene) {
   // tests/study/hertz-impact.ini (the scene of docs/study.md) against the generator of the tests.

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ovoid/fluidization.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -90,6 +91,12 @@ void Simulation::compute_monitors() {
   for (const auto& ph : phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
   if (fluid && cells) {
     fluid->monitors(*cells, monitors);
+    // The bed's buoyant weight per floor area: the frictional pressure drop
+    // of a fluidized bed, to which the fluid's pressure_drop is compared.
+    const double w = buoyant_weight_per_area(particles, gas.density, norm(gravity), floor_area());
+    monitors.set("bed_weight_per_area", w, "Pa");
+    if (const Figure* dp = monitors.find("pressure_drop"))
+      monitors.set("pressure_drop_per_weight", w > 0 ? dp->value / w : std::nan(""), "-");
     Vec3 total;
     for (std::size_t i = 0; i < particles.size(); ++i) total += particles.fluid_force[i];
     monitors.set("fluid_force_z", total.z, "N");

@@ -295,10 +295,12 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
       if (stopping) break;
       if (step % 200 == 0) {
         progress(total ? static_cast<double>(step) / total : 0);
+        bool all_in = true;
+        for (const auto& ins : insertions) all_in = all_in && ins.done;
+        static_assert(FluidizationRecord::interval_steps == 200, "sampled with the progress check");
+        if (cells || settle_speed > 0) compute_monitors();
+        if (cells) fluidization.sample(time, monitors, all_in);
         if (settle_speed > 0) {
-          bool all_in = true;
-          for (const auto& ins : insertions) all_in = all_in && ins.done;
-          compute_monitors();
           const Figure* rms = monitors.find("rms_speed");
           if (all_in && rms && rms->value < settle_speed) { status = "settled"; break; }
         }

@@ -20,6 +20,7 @@
 #include "ovoid/particles.hpp"
 #include "ovoid/writer.hpp"
 #include "sim/box.hpp"
+#include "sim/fluidization_record.hpp"
 #include "sim/contact_phase.hpp"
 #include "sim/coupling.hpp"
 #include "sim/guards.hpp"
@@ -125,6 +126,9 @@ class Simulation : public StateSource {
   std::uint64_t average_interval = 100;
   std::vector<Mean> means;
   void accumulate_means();
+  // Scenes with gas: samples for summary.json's "fluidization" figures.
+  FluidizationRecord fluidization;
+  double floor_area() const { return (box.hi.x - box.lo.x) * (box.hi.y - box.lo.y); }  // m^2
   double wall_seconds = 0;
   double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;

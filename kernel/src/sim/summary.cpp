@@ -57,6 +57,8 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["memory_bytes_per_particle"] =
       sim.particles.size() ? static_cast<double>(sim.memory_bytes()) / sim.particles.size() : 0.0;
   if (sim.cells) j["cells"] = {sim.cells->nx, sim.cells->ny, sim.cells->nz};
+  if (sim.cells && sim.fluidization.samples() > 0)
+    j["fluidization"] = sim.fluidization.summary(sim.monitors, sim.floor_area());
   auto add_figures = [&](const char* key, const Plugin* p) {
     if (!p) return;
     Figures f;

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "study/loglog_svg.hpp"
+#include "ovoid/svg.hpp"
 #include "study/study.hpp"
 
 namespace ovoid::study {
@@ -97,19 +97,32 @@ std::string csv_text(const StudyResult& r) {
   return s.str();
 }
 
+// Two log-log panels: max error against wall time and against the varied value.
 std::string svg_text(const StudyResult& r) {
-  PlotSeries by_time, by_h;
-  for (const auto& row : r.rows) {
-    if (!row.max_error) continue;
-    by_time.x.push_back(row.wall_seconds);
-    by_time.y.push_back(*row.max_error);
-    by_h.x.push_back(row.value);
-    by_h.y.push_back(*row.max_error);
-  }
   const bool any_abs = std::find(r.absolute.begin(), r.absolute.end(), true) != r.absolute.end();
   const std::string y = any_abs ? "max error (absolute where q_ref = 0)" : "max relative error";
-  return loglog_svg({{"error against run time", "wall time of Simulation::run (s)", y, {by_time}},
-                     {"error against " + r.plan.dotted(), r.plan.dotted(), y, {by_h}}});
+  auto panel = [&](const char* id, const std::string& title, const std::string& x) {
+    LinePlot p;
+    p.id = id;
+    p.title = title;
+    p.x_label = x;
+    p.y_label = y;
+    p.log_x = p.log_y = true;
+    p.width = 420;
+    p.height = 320;
+    p.series.push_back({"max error", "#1f77b4", {}, {}, true});
+    return p;
+  };
+  LinePlot by_time = panel("study-time", "error against run time", "wall time of Simulation::run (s)");
+  LinePlot by_h = panel("study-value", "error against " + r.plan.dotted(), r.plan.dotted());
+  for (const auto& row : r.rows) {
+    if (!row.max_error) continue;
+    by_time.series[0].x.push_back(row.wall_seconds);
+    by_time.series[0].y.push_back(*row.max_error);
+    by_h.series[0].x.push_back(row.value);
+    by_h.series[0].y.push_back(*row.max_error);
+  }
+  return svg_panels({by_time, by_h});
 }
 
 }  // namespace ovoid::study

@@ -1,4 +1,4 @@
-set(OVOID_REPORT_SOURCES report_writer.cpp report_html.cpp report_plots.cpp side_view.cpp monitor_history.cpp)
+set(OVOID_REPORT_SOURCES report_writer.cpp report_html.cpp report_plots.cpp report_fluidization.cpp side_view.cpp monitor_history.cpp)
 ovoid_add_plugin(report SOURCES report.cpp ${OVOID_REPORT_SOURCES} LIBRARIES ovoid_output_plots)
 
 if(OVOID_TESTS)

@@ -5,7 +5,8 @@
 #include <ctime>
 
 #include "output_common/orientation_svg.hpp"
-#include "output_common/svg_text.hpp"
+#include "ovoid/svg.hpp"
+#include "report_fluidization.hpp"
 #include "report_plots.hpp"
 
 namespace ovoid::output {
@@ -26,7 +27,9 @@ const char* const css =
     "font-family:monospace}th{background:#eee}"
     ".row{display:flex;flex-wrap:wrap;gap:16px;align-items:flex-start}"
     ".grid{display:flex;flex-wrap:wrap;gap:10px}svg{background:white;border:1px solid #ddd}"
-    ".note{color:#666;font-size:12px}";
+    ".note{color:#666;font-size:12px}"
+    "figure{margin:0;background:white;border:1px solid #ddd;padding:4px}figure svg{border:none}"
+    "figcaption{max-width:552px;font-size:12px;color:#444;padding:2px 4px}";
 
 std::string number(double v) { return short_number(v, 6); }
 
@@ -84,12 +87,23 @@ std::string monitors(const ReportPage& p) {
 std::string plots(const ReportPage& p) {
   const MonitorHistory& h = *p.history;
   std::string s = "<section id=\"plots\"><h2>Time series</h2>\n<div class=\"grid\">\n";
-  for (const std::string& svg : report_plots(h, p.bed_weight_per_area)) s += svg;
+  for (const PlotFigure& f : report_plots(h, p.bed_weight_per_area)) s += figure_html(f);
   s += "</div>\n<p class=\"note\">" + std::to_string(h.frames()) + " frames; each point is the mean of " +
        std::to_string(h.stride()) + (h.stride() == 1 ? " frame" : " consecutive frames") + " (at most " +
        std::to_string(h.capacity()) + " points per series are kept; pairs are merged beyond that)";
   if (h.ignored_monitors() > 0) s += "; " + std::to_string(h.ignored_monitors()) + " monitors not collected";
   return s + ".</p>\n</section>\n";
+}
+
+// Bed weight, dP/W, the packed bed, U_mf and the dP/W and expansion plots.
+std::string fluidization(const ReportPage& p) {
+  const FluidizationView v = fluidization_view(*p.history, p.bed_weight_per_area);
+  if (!v.has_gas) return "";
+  std::string s = "<section id=\"fluidization-section\"><h2>Fluidization</h2>\n" + fluidization_table(v);
+  s += "<div class=\"grid\">\n";
+  for (const PlotFigure& f : fluidization_plots(v)) s += figure_html(f);
+  return s + "</div>\n<p class=\"note\">From this page's rows (the series above); summary.json's "
+             "\"fluidization\" gives the same figures from samples every 200 steps.</p>\n</section>\n";
 }
 
 std::string side_view(const ReportPage& p) {
@@ -128,6 +142,7 @@ std::string report_html(const ReportPage& p) {
        std::to_string(p.frame->step) + ", t = " + number(p.frame->time) + " s</p>\n";
   s += "<div class=\"row\">\n<div>\n" + summary(p) + monitors(p) + "</div>\n<div>\n" + side_view(p) +
        "</div>\n</div>\n";
+  s += fluidization(p);
   s += plots(p);
   s += roses(p);
   s += "<p class=\"note\">Written by the ovoid report writer at " + utc_now() +

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "output_common/svg_plot.hpp"
-#include "output_common/svg_text.hpp"
+#include "ovoid/svg.hpp"
 
 namespace ovoid::output {
 
@@ -17,22 +16,30 @@ struct PlotSpec {
   const char* x;                  // monitor on x, or nullptr for time
   std::vector<const char*> y;     // monitors on y (the first one must be present)
   bool log_if_wide = false;       // log y when the values span more than 3 decades
-  bool markers = false;
   bool weight_reference = false;  // draw the bed weight per area
+  const char* caption;
 };
 
 const std::vector<PlotSpec>& specs() {
   static const std::vector<PlotSpec> all = {
-      {"kinetic_energy", "Kinetic energy", nullptr, {"kinetic_energy"}, true},
-      {"contacts", "Contacts", nullptr, {"contacts", "wall_contacts"}},
-      {"coordination_number", "Coordination number", nullptr, {"coordination_number"}},
-      {"bed_height", "Bed height", nullptr, {"bed_height"}},
-      {"porosity", "Bed porosity", nullptr, {"porosity"}},
-      {"rms_speed", "RMS particle speed", nullptr, {"rms_speed"}, true},
-      {"pressure_drop", "Pressure drop", nullptr, {"pressure_drop"}, false, false, true},
-      {"superficial_velocity", "Superficial gas velocity", nullptr, {"superficial_velocity"}},
-      {"pressure_drop_vs_velocity", "Pressure drop against superficial velocity", "superficial_velocity",
-       {"pressure_drop"}, false, true, true},
+      {"kinetic_energy", "Kinetic energy", nullptr, {"kinetic_energy"}, true, false,
+       "Kinetic energy of the particles (translation and rotation) against time; a log axis when it spans more "
+       "than three decades."},
+      {"contacts", "Contacts", nullptr, {"contacts", "wall_contacts"}, false, false,
+       "Particle-particle (contacts) and particle-wall contacts (wall contacts) against time."},
+      {"coordination_number", "Coordination number", nullptr, {"coordination_number"}, false, false,
+       "Mean number of contacts per particle, 2 x particle-particle contacts / particles, against time."},
+      {"bed_height", "Bed height", nullptr, {"bed_height"}, false, false,
+       "Bed height, twice the mean height of the particle centres above the floor, against time."},
+      {"porosity", "Bed porosity", nullptr, {"porosity"}, false, false,
+       "Bed porosity, the void fraction of the sampling box inside the bed (docs/output.md), against time."},
+      {"rms_speed", "RMS particle speed", nullptr, {"rms_speed"}, true, false,
+       "Root mean square speed of the particles against time."},
+      {"pressure_drop", "Pressure drop", nullptr, {"pressure_drop"}, false, true,
+       "Frictional pressure drop across the bed (inlet pressure less the gas's own hydrostatic head) against "
+       "time; dashed: the bed's buoyant weight per floor area W, the pressure drop of a fluidized bed."},
+      {"superficial_velocity", "Superficial gas velocity", nullptr, {"superficial_velocity"}, false, false,
+       "Superficial gas velocity at the inlet against time."},
   };
   return all;
 }
@@ -59,6 +66,7 @@ bool spans_decades(const std::vector<double>& v) {
 }  // namespace
 
 bool plotted_monitor(const std::string& name) {
+  if (name == "pressure_drop_per_weight" || name == "bed_weight_per_area") return true;  // fluidization section
   for (const PlotSpec& spec : specs()) {
     if (spec.x && name == spec.x) return true;
     for (const char* y : spec.y)
@@ -67,8 +75,13 @@ bool plotted_monitor(const std::string& name) {
   return false;
 }
 
-std::vector<std::string> report_plots(const MonitorHistory& h, double bed_weight_per_area) {
-  std::vector<std::string> out;
+std::string figure_html(const PlotFigure& f) {
+  return "<figure class=\"plot-figure\">\n" + f.svg + "<figcaption>" + xml_escape(f.caption) +
+         "</figcaption>\n</figure>\n";
+}
+
+std::vector<PlotFigure> report_plots(const MonitorHistory& h, double bed_weight_per_area) {
+  std::vector<PlotFigure> out;
   const std::vector<double> time = h.times();
   for (const PlotSpec& spec : specs()) {
     if (!h.has(spec.y.front()) || (spec.x && !h.has(spec.x))) continue;
@@ -80,13 +93,13 @@ std::vector<std::string> report_plots(const MonitorHistory& h, double bed_weight
     const std::vector<double> x = spec.x ? h.column(spec.x) : time;
     for (std::size_t k = 0; k < spec.y.size(); ++k) {
       if (!h.has(spec.y[k])) continue;
-      plot.series.push_back({spaced(spec.y[k]), palette[k % 4], x, h.column(spec.y[k]), spec.markers});
+      plot.series.push_back({spaced(spec.y[k]), palette[k % 4], x, h.column(spec.y[k])});
     }
     plot.log_y = spec.log_if_wide && spans_decades(plot.series.front().y);
     if (spec.weight_reference && bed_weight_per_area > 0)
       plot.references.push_back(
-          {bed_weight_per_area, "buoyant bed weight / area = " + short_number(bed_weight_per_area, 4) + " Pa"});
-    out.push_back(svg_line_plot(plot));
+          {bed_weight_per_area, "buoyant bed weight / area W = " + short_number(bed_weight_per_area, 4) + " Pa"});
+    out.push_back({svg_line_plot(plot), spec.caption});
   }
   return out;
 }

@@ -7,15 +7,23 @@
 
 namespace ovoid::output {
 
+// One plot and the caption saying what it shows.
+struct PlotFigure {
+  std::string svg, caption;
+};
+
 // One <svg id="plot-KEY"> per plot whose monitors occur in the history:
 // kinetic energy, contacts, coordination number, bed height, porosity, rms
-// speed, pressure drop and superficial velocity against time, and pressure
-// drop against superficial velocity (seed Figures 2 and 6). A positive
+// speed, pressure drop and superficial velocity against time. A positive
 // bed_weight_per_area (Pa) is drawn as a reference line in the pressure-drop
-// plots: the frictional pressure drop of a fluidized bed.
-std::vector<std::string> report_plots(const MonitorHistory& history, double bed_weight_per_area);
+// plot: the frictional pressure drop of a fluidized bed.
+std::vector<PlotFigure> report_plots(const MonitorHistory& history, double bed_weight_per_area);
 
-// Whether a monitor is drawn in one of those plots.
+// <figure> with the plot and its caption.
+std::string figure_html(const PlotFigure& f);
+
+// Whether a monitor is kept in the history (drawn in a plot or used by the
+// fluidization section).
 bool plotted_monitor(const std::string& name);
 
 }  // namespace ovoid::output

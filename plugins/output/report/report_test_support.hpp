@@ -85,6 +85,8 @@ inline Figures bed_monitors(std::size_t k, std::size_t frames) {
   m.set("porosity", 0.38 + 0.1 * s, "-");
   m.set("superficial_velocity", 1.5 * s, "m/s");
   m.set("pressure_drop", std::min(900.0, 1500 * s), "Pa");
+  m.set("bed_weight_per_area", 900, "Pa");
+  m.set("pressure_drop_per_weight", std::min(900.0, 1500 * s) / 900, "-");
   return m;
 }
 

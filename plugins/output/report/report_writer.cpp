@@ -6,6 +6,7 @@
 #include "output_common/atomic_file.hpp"
 #include "output_common/output_files.hpp"
 #include "output_common/state_io.hpp"
+#include "ovoid/fluidization.hpp"
 #include "report_html.hpp"
 #include "report_plots.hpp"
 
@@ -86,20 +87,12 @@ void ReportWriter::finish(const Frame& last, const std::string& status) {
   render(last, status, true);
 }
 
-// Buoyant weight of the owned particles per unit floor area of the box: the
+// The bed's buoyant weight per floor area (ovoid/fluidization.hpp): the
 // frictional pressure drop across a fully fluidized bed. 0 when unknown.
 double ReportWriter::bed_weight_per_area(const Frame& frame) const {
   if (!frame.particles) return 0;
   const double area = (ctx_.domain_hi.x - ctx_.domain_lo.x) * (ctx_.domain_hi.y - ctx_.domain_lo.y);
-  const double g = norm(ctx_.gravity);
-  if (!(area > 0) || !(g > 0)) return 0;
-  double weight = 0;
-  const ParticleStore& p = *frame.particles;
-  for (std::size_t i = 0; i < p.owned(); ++i) {
-    const ParticleType& t = p.type_of(i);
-    weight += (t.mass - ctx_.gas_density * t.volume) * g;
-  }
-  return weight / area;
+  return buoyant_weight_per_area(*frame.particles, ctx_.gas_density, norm(ctx_.gravity), area);
 }
 
 void ReportWriter::render(const Frame& frame, const std::string& status, bool final) {

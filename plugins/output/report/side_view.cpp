@@ -4,8 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "output_common/svg_plot.hpp"
-#include "output_common/svg_text.hpp"
+#include "ovoid/svg.hpp"
 
 namespace ovoid::output {
 

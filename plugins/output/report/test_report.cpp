@@ -6,10 +6,11 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "monitor_history.hpp"
-#include "output_common/svg_text.hpp"
 #include "output_common/testing.hpp"
+#include "ovoid/svg.hpp"
 #include "ovoid_testing.hpp"
 #include "report_test_support.hpp"
 #include "report_writer.hpp"
@@ -74,22 +75,45 @@ TEST(OutputReport, PageIsWellFormedSelfContainedWithOnePointPerFrame) {
   const ptree& body = doc.get_child("html.body");
 
   for (const char* id : {"plot-kinetic_energy", "plot-coordination_number", "plot-bed_height", "plot-porosity",
-                         "plot-pressure_drop", "plot-superficial_velocity", "plot-pressure_drop_vs_velocity"}) {
+                         "plot-pressure_drop", "plot-superficial_velocity"}) {
     const ptree* plot = find_id(body, id);
     ASSERT_NE(plot, nullptr) << id;
     EXPECT_EQ(polyline_points(*plot), frames) << id;
   }
   EXPECT_EQ(polyline_points(*find_id(body, "plot-contacts")), 2 * frames) << "pair and wall contacts";
-  EXPECT_EQ(find_tag(*find_id(body, "plot-pressure_drop_vs_velocity"), "circle").size(), frames);
+  // dP/W against U: one marker per velocity bin of the rising branch (frames
+  // 1..36; frame 0 is no branch), bins of U_max / 20; the fit is a line.
+  const ptree* dpw = find_id(body, "plot-pressure_drop_per_weight_vs_velocity");
+  ASSERT_NE(dpw, nullptr);
+  std::set<long> bins;
+  const double u_max = 1.5 * double(frames - 1) / double(frames);
+  for (std::size_t k = 1; k < frames; ++k) bins.insert(long(std::floor(1.5 * double(k) / double(frames) / (u_max / 20))));
+  std::size_t points = 0;
+  for (const ptree* c : find_tag(*dpw, "circle")) points += attr(*c, "class") == "point";
+  EXPECT_EQ(points, bins.size());
+  EXPECT_NE(find_id(body, "plot-bed_expansion_vs_velocity"), nullptr);
   EXPECT_EQ(find_id(body, "plot-rms_speed"), nullptr) << "no rms_speed monitor, no plot";
-  EXPECT_NE(html.find("superficial velocity [m/s]"), std::string::npos) << "x axis of the dP-U plot";
+  EXPECT_NE(html.find("superficial velocity U [m/s]"), std::string::npos) << "x axis of the dP/W-U plot";
   EXPECT_NE(html.find("pressure drop [Pa]"), std::string::npos);
   EXPECT_NE(html.find("time [s]"), std::string::npos);
   // bed weight: 3 particles of 1000 kg/m^3 on a 0.04 x 0.01 m floor
   const double v = 4.0 / 3.0 * pi * 3e-9;
   const double weight = 3 * (1000 - 1.2) * v * 9.81 / (0.04 * 0.01);
-  EXPECT_NE(html.find("buoyant bed weight / area = " + ovoid::output::short_number(weight, 4) + " Pa"),
+  EXPECT_NE(html.find("buoyant bed weight / area W = " + ovoid::short_number(weight, 4) + " Pa"),
             std::string::npos);
+  // Every plot is a <figure> with a caption.
+  EXPECT_EQ(count_of(html, "<figure"), count_of(html, "class=\"plot\""));
+  EXPECT_EQ(count_of(html, "<figcaption>"), count_of(html, "<figure"));
+  // The fluidization table: U rose only, so no falling branch; the rising
+  // branch's U_mf is where 1500 U / 1.5 / 900 meets 1: U = 0.9 m/s.
+  const ptree* table = find_id(body, "fluidization");
+  ASSERT_NE(table, nullptr);
+  EXPECT_NE(html.find("no falling branch"), std::string::npos);
+  std::map<std::string, std::string> fl;
+  for (const ptree* tr : find_tag(*table, "tr")) fl[tr->get<std::string>("th")] = tr->get<std::string>("td");
+  EXPECT_EQ(fl["U_mf, rising branch [m/s]"], "0.9");
+  EXPECT_EQ(fl["bed weight per floor area W (buoyancy subtracted) [Pa]"], ovoid::short_number(weight, 5))
+      << "the writer's own W of the frame's particles";
 
   EXPECT_EQ(attr(*find_tag(body, "span").front(), "class"), "status status-ok");
   EXPECT_EQ(find_tag(body, "span").front()->data(), "completed");

@@ -181,9 +181,10 @@ TEST(OutputReportBrowser, RealRunWritesAFinalReport) {
   const ptree& body = doc.get_child("html.body");
   EXPECT_EQ(doc.get<std::string>("html.body.h1"), "plastic bed under a rising inlet");
   EXPECT_EQ(find_tag(body, "span").front()->data(), "completed");
-  const ptree* dp_u = find_id(body, "plot-pressure_drop_vs_velocity");
-  ASSERT_NE(dp_u, nullptr);
-  EXPECT_EQ(polyline_points(*dp_u), 1200u / 20 + 1) << "frames at steps 0, 20, ..., 1200";
+  const ptree* dp_u = find_id(body, "plot-pressure_drop_per_weight_vs_velocity");
+  ASSERT_NE(dp_u, nullptr) << "the kernel's pressure_drop_per_weight monitor is collected";
+  EXPECT_GE(find_tag(*dp_u, "circle").size(), 10u) << "binned means of the rising branch";
+  EXPECT_NE(find_id(body, "fluidization"), nullptr);
   EXPECT_EQ(count_of(html, "<ellipse"), 100u);
   if (!exists(chromium)) GTEST_SKIP() << chromium << " is absent (Debian package chromium)";
   expect_rendered(screenshot(out + "/report.html", dir, "report_real_run"));

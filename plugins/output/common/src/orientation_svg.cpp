@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "output_common/svg_text.hpp"
+#include "ovoid/svg.hpp"
+
 
 namespace ovoid::output {
 

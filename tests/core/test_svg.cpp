@@ -1,6 +1,7 @@
-// Unit tests of the shared SVG plot helpers: tick values, polylines (one
-// point per finite pair, gaps split the line), log axes, the empty plot, the
-// colour map and the text helpers.
+// Unit tests of the SVG helper (ovoid/svg.hpp): tick values, polylines (one
+// point per finite pair, gaps split the line), log axes, log-log panels,
+// markers, error bars and the legend, the empty plot, the colour map and the
+// text helpers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,10 +11,9 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
-#include "output_common/svg_plot.hpp"
-#include "output_common/svg_text.hpp"
+#include "ovoid/svg.hpp"
 
-namespace out = ovoid::output;
+namespace out = ovoid;
 using boost::property_tree::ptree;
 
 namespace {
@@ -42,6 +42,9 @@ std::vector<std::string> texts(const ptree& svg_root) {
   std::vector<std::string> all;
   for (const auto& [tag, child] : svg_root)
     if (tag == "text") all.push_back(child.data());
+    else if (tag == "g")
+      for (const auto& [t, e] : child)
+        if (t == "text") all.push_back(e.data());
   return all;
 }
 bool has(const std::vector<std::string>& v, const std::string& s) {
@@ -94,7 +97,7 @@ TEST(OutputSvgPlot, LogAxisHasDecadesAndDropsNonPositiveValues) {
   const ptree& svg = doc.get_child("svg");
   EXPECT_EQ(polyline_points(svg), (std::vector<std::size_t>{1, 2}));
   const auto t = texts(svg);
-  for (const char* d : {"1e-06", "1e-05", "0.0001", "0.001", "0.01", "0.1"}) EXPECT_TRUE(has(t, d)) << d;
+  for (const char* d : {"1e-6", "1e-5", "1e-4", "1e-3", "0.01", "0.1"}) EXPECT_TRUE(has(t, d)) << d;
   std::size_t circles = 0;
   for (const auto& [tag, g] : svg)
     if (tag == "g")
@@ -130,4 +133,55 @@ TEST(OutputSvgText, EscapesAndFormats) {
   EXPECT_EQ(out::svg_fixed(3, 1), "3.0");
   EXPECT_EQ(out::short_number(0.000123456, 3), "0.000123");
   EXPECT_EQ(out::short_number(1e-5, 3), "1e-05");
+}
+
+// Both axes logarithmic (the study's panels): a point at each end decade of
+// the axes lands on the corners of the plot area; a non-positive one is left
+// out. Plot area: x from 74 to 404 px (width 420 less the margins 74 and
+// 16), y from 276 (height 320 less the bottom margin 44) up to 30.
+TEST(OutputSvgPlot, LogLogPlacesPointsByDecade) {
+  out::LinePlot p;
+  p.id = "ll";
+  p.log_x = p.log_y = true;
+  p.width = 420;
+  p.height = 320;
+  p.x_label = "x <label>";
+  p.series.push_back({"e", "#000", {1e-3, 1e-2, 0.0}, {1e-6, 1e-4, 1e-5}, true});
+  const std::string svg = out::svg_panels({p});
+  std::size_t points = 0;
+  for (auto k = svg.find("class=\"point\""); k != std::string::npos; k = svg.find("class=\"point\"", k + 1)) ++points;
+  EXPECT_EQ(points, 2u);
+  EXPECT_NE(svg.find("cx=\"74.0\" cy=\"276.0\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("cx=\"404.0\" cy=\"30.0\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find(">1e-3<"), std::string::npos);
+  EXPECT_NE(svg.find(">1e-5<"), std::string::npos);
+  EXPECT_NE(svg.find("x &lt;label&gt;"), std::string::npos);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << "a standalone document";
+}
+
+// Error bars span y - e to y + e; the legend (two series and a reference)
+// lies below the x-axis label, outside the plot area, and shows each
+// series' marker shape.
+TEST(OutputSvgPlot, ErrorBarsAndLegendBelowTheAxes) {
+  out::LinePlot p;
+  p.id = "eb";
+  p.width = 560;
+  p.height = 300;
+  p.x_label = "U [m/s]";
+  out::PlotSeries up{"rising", "#1f77b4", {0, 1}, {0, 1}, true, out::Marker::circle, true, {0, 0.5}};
+  out::PlotSeries down{"falling", "#d62728", {0, 1}, {0, 0.8}, true, out::Marker::triangle, false, {}};
+  p.series = {up, down};
+  p.references.push_back({0.5, "U_mf", true});
+  const std::string svg = out::svg_line_plot(p);
+  EXPECT_NO_THROW(parse(svg));
+  EXPECT_EQ(svg.find("<polyline data-series=\"falling\""), std::string::npos) << "line = false";
+  EXPECT_NE(svg.find("<polygon class=\"point\""), std::string::npos) << "triangles";
+  // Three short legend entries fit one row: the plot area ends 16 px higher
+  // than without a legend, at 300 - 44 - 16 = 240 px (210 px tall).
+  EXPECT_NE(svg.find("height=\"210.0\" fill=\"none\""), std::string::npos) << svg;
+  const auto legend_at = svg.find("<g class=\"legend\">");
+  ASSERT_NE(legend_at, std::string::npos);
+  EXPECT_NE(svg.find(">U_mf<", legend_at), std::string::npos);
+  // The y axis reaches the top of the error bar, 1.5: its ticks go to 1.5.
+  EXPECT_TRUE(has(texts(parse(svg).get_child("svg")), "1.5"));
 }
