@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Seed Figure 4 from one vtk-writer frame (Python 3 standard library).
 
-    python3 scripts/seed/snapshot.py particles_000151508.vtp out.svg [--title T] [--xmax M] [--zmax M]
+    python3 scripts/seed/snapshot.py particles_000151508.vtp out.svg [--title T] [--xmax M] [--zmax M] [--raster]
+    python3 scripts/seed/snapshot.py particles_000151508.vtp out.png [--panels ...]
     python3 scripts/seed/snapshot.py FRAME.vtp --stats      # orientation figures of the frame
 
 Reads a .vtp of ovoid's vtk writer (binary base64 with UInt64 headers, or ascii)
@@ -9,6 +10,10 @@ and draws four x-z side views (seen from -y): (a) particle-particle contact
 force |F_c|, (b) particle-fluid force |F_f|, each particle as the exact x-z
 projection of its ellipsoid coloured on a grey-to-red scale, (c) axis a as a
 line through each centre, (d) velocity as a line from each centre (scaled).
+An .svg has the panel labels, a height scale in mm, the colour scale of (a)
+and (b) and the velocity scale of (d); with --raster its particles are drawn
+as one embedded PNG (for beds of thousands of particles), otherwise as SVG
+shapes. A .png holds the panels alone (no text).
 """
 import argparse
 import base64
@@ -91,12 +96,74 @@ class Raster:
         self.line(x0, y0, x0, y0 + h, c)
         self.line(x0 + w, y0, x0 + w, y0 + h, c)
 
-    def png(self, path):
+    def png_bytes(self):
         raw = b"".join(b"\x00" + bytes(self.px[3 * y * self.w:3 * (y + 1) * self.w]) for y in range(self.h))
         chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+        return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", self.w, self.h, 8, 2, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+    def png(self, path):
         with open(path, "wb") as f:
-            f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", self.w, self.h, 8, 2, 0, 0, 0)) +
-                    chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+            f.write(self.png_bytes())
+
+
+PANEL_TITLES = {"fc": "(a) contact force |F_c|", "ff": "(b) particle-fluid force |F_f|", "ax": "(c) axis a",
+                "v": "(d) velocity", "shape": "bed structure"}
+
+
+def nice_step(span, target=6):
+    raw = span / target
+    mag = 10 ** math.floor(math.log10(raw))
+    f = raw / mag
+    return (1 if f < 1.5 else 2 if f < 3 else 5 if f < 7 else 10) * mag
+
+
+def labelled_svg(img, kinds, pwp, php, zmax, xmax, fc95, ff95, vmax, title):
+    """The raster's panels in an SVG with panel labels, a height scale (mm),
+    the colour scale of (a) and (b) and the velocity scale of (d)."""
+    left, top, bottom = 56, 44, 78
+    w, h = img.w + left + 10, img.h + top + bottom
+    o = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" '
+         'font-family="sans-serif" font-size="13">',
+         f'<rect width="{w}" height="{h}" fill="white"/>',
+         f'<text x="{left}" y="18" font-size="15" font-weight="bold">{title}</text>',
+         f'<image x="{left}" y="{top}" width="{img.w}" height="{img.h}" '
+         f'href="data:image/png;base64,{base64.b64encode(img.png_bytes()).decode()}"/>']
+    sc = pwp / xmax
+    y_floor = top + 6 + php
+    step = nice_step(zmax * 1000)
+    z = 0.0
+    while z <= zmax * 1000 + 1e-9:  # height scale left of the first panel
+        y = y_floor - z / 1000 * sc
+        o.append(f'<line x1="{left + 6}" y1="{y:.1f}" x2="{left + 12}" y2="{y:.1f}" stroke="black"/>')
+        o.append(f'<text x="{left + 2}" y="{y + 4:.1f}" text-anchor="end">{z:g}</text>')
+        z += step
+    o.append(f'<text x="14" y="{top + img.h / 2:.0f}" text-anchor="middle" '
+             f'transform="rotate(-90 14 {top + img.h / 2:.0f})">height z [mm]</text>')
+    for k, kind in enumerate(kinds):
+        x0 = left + 12 + k * (pwp + 12)
+        o.append(f'<text x="{x0}" y="{top - 8}" font-weight="bold">{PANEL_TITLES.get(kind, kind)}</text>')
+        yb = y_floor + 14
+        o.append(f'<text x="{x0 + pwp / 2:.0f}" y="{yb + 2:.0f}" text-anchor="middle" font-size="11">'
+                 f'x: 0 to {xmax * 1000:.3g} mm</text>')
+        if kind in ("fc", "ff"):  # colour scale: grey (0) to red (95th percentile and above)
+            top95 = fc95 if kind == "fc" else ff95
+            gid = f"scale-{kind}"
+            o.append(f'<linearGradient id="{gid}">' + "".join(
+                f'<stop offset="{t / 8:.3f}" stop-color="{colour(t / 8)}"/>' for t in range(9)) + "</linearGradient>")
+            o.append(f'<rect x="{x0}" y="{yb + 12}" width="{pwp}" height="12" fill="url(#{gid})" stroke="#555"/>')
+            o.append(f'<text x="{x0}" y="{yb + 40}">0</text>')
+            o.append(f'<text x="{x0 + pwp}" y="{yb + 40}" text-anchor="end">{top95:.3g} N and above '
+                     '(95th percentile)</text>')
+        elif kind == "v":
+            # the raster draws v as a line of 15 px / vmax per m/s: the longest is 15 px
+            o.append(f'<line x1="{x0}" y1="{yb + 18}" x2="{x0 + 15:.1f}" y2="{yb + 18}" stroke="#1f4fbf" '
+                     'stroke-width="2"/>')
+            o.append(f'<text x="{x0 + 22}" y="{yb + 22}">{vmax:.2f} m/s (the longest line)</text>')
+        elif kind == "ax":
+            o.append(f'<text x="{x0}" y="{yb + 22}">a line of fixed length along axis a</text>')
+    o.append("</svg>")
+    return "\n".join(o) + "\n"
 
 
 def main():
@@ -107,6 +174,7 @@ def main():
     ap.add_argument("--xmax", type=float, default=None)
     ap.add_argument("--zmax", type=float, default=None)
     ap.add_argument("--stats", action="store_true")
+    ap.add_argument("--raster", action="store_true", help="an .svg whose particles are one embedded PNG")
     ap.add_argument("--panels", default="fc,ff,ax,v",
                     help="comma-separated of fc, ff, ax, v, shape (grey ellipses: the bed structure, Figure 3)")
     a = ap.parse_args()
@@ -141,7 +209,7 @@ def main():
               ("(b) fluid force |F_f|, red = 95th pct %.3g N" % ff95, "ff"),
               ("(c) axis a", "ax"), ("(d) velocity, longest %.2f m/s" % vmax, "v")]
     order = sorted(range(n), key=lambda i: -pts[3 * i + 1])  # far (large y) first
-    if a.svg.endswith(".png"):
+    if a.svg.endswith(".png") or a.raster:
         pwp = 300
         sc = pwp / xmax
         php = int(zmax * sc)
@@ -170,7 +238,11 @@ def main():
                     L = 15.0 / vmax
                     img.line(cx, cz, cx + vel[3 * i] * L, cz - vel[3 * i + 2] * L, (31, 79, 191))
             img.rect(x0, y0, pwp, php, (0, 0, 0))
-        img.png(a.svg)
+        if a.svg.endswith(".png"):
+            img.png(a.svg)
+        else:
+            with open(a.svg, "w") as f:
+                f.write(labelled_svg(img, kinds, pwp, php, zmax, xmax, fc95, ff95, vmax, a.title))
         print("panels: " + "; ".join(p[0] for p in panels))
         return
     o = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W:.0f}" height="{H:.0f}" font-family="sans-serif" font-size="11">',

@@ -33,8 +33,11 @@ Axis linear_axis(double lo, double hi, int target) {
   Axis a;
   const std::vector<double> t = nice_ticks(lo, hi, target);
   const double step = t.size() > 1 ? t[1] - t[0] : hi - lo;
-  a.lo = std::floor(lo / step + 1e-9) * step;
-  a.hi = std::ceil(hi / step - 1e-9) * step;
+  // Ends on ticks; a value past a tick by less than 0.1 % of a step (a run
+  // ending at 2.00002 s) does not add a step of empty axis (it is clipped by
+  // less than a pixel).
+  a.lo = std::floor(lo / step + 1e-3) * step;
+  a.hi = std::ceil(hi / step - 1e-3) * step;
   if (!(a.hi > a.lo)) a.hi = a.lo + step;
   a.ticks = nice_ticks(a.lo, a.hi, target);
   return a;
@@ -83,6 +86,25 @@ std::string axes_and_ticks(const PlotArea& f) {
          "\" stroke=\"#ddd\"/>\n<text class=\"tick\" x=\"" + px(f.left - 7) + "\" y=\"" + px(y + 4) +
          "\" text-anchor=\"end\">" + tick_label(f.y, t) + "</text>\n";
   }
+  // Unlabelled ticks at 2..9 times each decade of a log axis of three decades or fewer.
+  auto minor = [&](const Axis& a, bool horizontal) {
+    if (!a.log || a.hi - a.lo > 3) return;
+    for (double d = a.lo; d < a.hi - 1e-9; d += 1)
+      for (int m = 2; m <= 9; ++m) {
+        const double t = (d + std::log10(m) - a.lo) / (a.hi - a.lo);
+        if (horizontal) {
+          const double x = f.left + t * f.w;
+          s += "<line class=\"minor-tick\" x1=\"" + px(x) + "\" y1=\"" + px(f.top + f.h) + "\" x2=\"" + px(x) +
+               "\" y2=\"" + px(f.top + f.h + 3) + "\" stroke=\"#444\"/>\n";
+        } else {
+          const double y = f.top + f.h - t * f.h;
+          s += "<line class=\"minor-tick\" x1=\"" + px(f.left - 3) + "\" y1=\"" + px(y) + "\" x2=\"" + px(f.left) +
+               "\" y2=\"" + px(y) + "\" stroke=\"#444\"/>\n";
+        }
+      }
+  };
+  minor(f.x, true);
+  minor(f.y, false);
   s += "<rect x=\"" + px(f.left) + "\" y=\"" + px(f.top) + "\" width=\"" + px(f.w) + "\" height=\"" + px(f.h) +
        "\" fill=\"none\" stroke=\"#444\"/>\n";
   return s;

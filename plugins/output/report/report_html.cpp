@@ -110,8 +110,10 @@ std::string side_view(const ReportPage& p) {
   std::string s = "<section id=\"particles\"><h2>Particles</h2>\n";
   if (!p.frame->particles) return s + "<p class=\"note\">no particle data in this frame</p></section>\n";
   if (p.side_view.max_particles == 0) return s + "<p class=\"note\">side view off (max_particles_drawn = 0)</p></section>\n";
-  return s + side_view_svg(*p.frame->particles, p.side_view) +
-         "<p class=\"note\">Each ellipsoid drawn as its projection on the x-z plane, coloured by speed.</p>\n"
+  return s + figure_html({side_view_svg(*p.frame->particles, p.side_view),
+                          "The particles at t = " + number(p.frame->time) +
+                              " s seen from -y: each ellipsoid drawn as its exact projection on the x-z plane, "
+                              "filled by its speed on the colour bar (m/s); far particles drawn first."}) +
          "</section>\n";
 }
 
@@ -126,7 +128,13 @@ std::string roses(const ReportPage& p) {
   const std::string caption = "axis a of " + std::to_string(stats.samples()) + " particles at t = " +
                               short_number(p.frame->time, 6) + " s; bins of 3 deg" +
                               (stats.samples() ? order : "");
-  return s + orientation_svg_element(stats, caption) + "</section>\n";
+  return s + figure_html({orientation_svg_element(stats, caption),
+                          "Roses of the direction of each particle's axis a projected on the X-O-Y, X-O-Z and "
+                          "Y-O-Z planes: the length of each 3-degree sector is the number of particles in it "
+                          "(the outer ring's count is written under each rose, with the particles whose axis "
+                          "is normal to the plane); S is the order parameter (near 0 random, 1 all aligned; "
+                          "docs/output.md)."}) +
+         "</section>\n";
 }
 }  // namespace
 

@@ -102,7 +102,7 @@ TEST(OutputReport, PageIsWellFormedSelfContainedWithOnePointPerFrame) {
   EXPECT_NE(html.find("buoyant bed weight / area W = " + ovoid::short_number(weight, 4) + " Pa"),
             std::string::npos);
   // Every plot is a <figure> with a caption.
-  EXPECT_EQ(count_of(html, "<figure"), count_of(html, "class=\"plot\""));
+  EXPECT_EQ(count_of(html, "<figure"), count_of(html, "class=\"plot\"") + 2) << "plots, side view, roses";
   EXPECT_EQ(count_of(html, "<figcaption>"), count_of(html, "<figure"));
   // The fluidization table: U rose only, so no falling branch; the rising
   // branch's U_mf is where 1500 U / 1.5 / 900 meets 1: U = 0.9 m/s.
