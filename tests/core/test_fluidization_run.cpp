@@ -40,6 +40,9 @@ model = hertz-mindlin
 
 [output.series]
 interval = 200
+
+[output.checkpoint]
+interval = 1000000
 )";
   if (gas)
     s += R"(
@@ -58,10 +61,13 @@ model = holzer-sommerfeld
   return s;
 }
 
-nlohmann::json run(const std::string& name, bool gas, std::string* series = nullptr) {
+nlohmann::json run(const std::string& name, bool gas, std::string* series = nullptr,
+                   const std::vector<std::string>& extra = {}) {
   const std::string dir = ovoid::testing::temp_dir("ovoid-fluidization-" + name);
   const std::string file = ovoid::testing::write_file(dir + "/bed.ini", bed(gas));
-  const auto r = ovoid::testing::run_ovoid({"run", file, "--out", dir + "/out", "--quiet", "--force"});
+  std::vector<std::string> args = {"run", file, "--out", dir + "/out", "--quiet", "--force"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = ovoid::testing::run_ovoid(args);
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   if (series) *series = read_file(dir + "/out/series.csv");
   return nlohmann::json::parse(read_file(dir + "/out/summary.json"));
@@ -110,4 +116,26 @@ TEST(FluidizationRun, SceneWithoutGasHasNone) {
   EXPECT_FALSE(j.contains("fluidization"));
   EXPECT_FALSE(j.contains("bed_weight_per_area"));
   EXPECT_FALSE(j.contains("pressure_drop_per_weight"));
+}
+
+// A run continued from a checkpoint (step 10000 of 20292, on the rising
+// branch) ends with the same fluidization figures as the run straight
+// through: the samples are part of the checkpoint, and the sample of the
+// checkpoint's own step is taken once.
+TEST(FluidizationRun, ContinuedRunHasTheFiguresOfTheWholeRun) {
+  const nlohmann::json straight = run("straight", true, nullptr, {"--set", "output.checkpoint.interval=5000"});
+  const std::string dir = ovoid::testing::temp_dir("ovoid-fluidization-restart");
+  const std::string file = ovoid::testing::write_file(dir + "/bed.ini", bed(true));
+  const auto first = ovoid::testing::run_ovoid({"run", file, "--out", dir + "/first", "--quiet", "--set",
+                                                "run.end_time=0.3696", "--set", "output.checkpoint.interval=5000"});
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto second = ovoid::testing::run_ovoid({"run", file, "--out", dir + "/second", "--quiet", "--restart",
+                                                 dir + "/first", "--set", "output.checkpoint.interval=5000"});
+  ASSERT_EQ(second.status, 0) << second.err;
+  const nlohmann::json continued = nlohmann::json::parse(read_file(dir + "/second/summary.json"));
+  ASSERT_TRUE(continued.contains("fluidization"));
+  EXPECT_EQ(continued["fluidization"]["samples"], straight["fluidization"]["samples"]);
+  EXPECT_EQ(continued["fluidization"]["packed"], straight["fluidization"]["packed"]) << "from before the checkpoint";
+  EXPECT_TRUE(continued["fluidization"] == straight["fluidization"])
+      << continued["fluidization"].dump(1) << "\n" << straight["fluidization"].dump(1);
 }

@@ -15,8 +15,9 @@ namespace ovoid {
 
 namespace {
 const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
-// 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states
-const std::uint32_t kFormat = 4;
+// 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states;
+// 5: the fluidization samples (scenes with gas)
+const std::uint32_t kFormat = 5;
 const std::uint32_t kOldestFormat = 2;
 
 void put_types(std::ostream& out, const ParticleStore& p) {
@@ -165,7 +166,8 @@ void Simulation::save(std::ostream& out) const {
   for (const auto& m : means) {
     io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
   }
-  save_writers(out);  // last: format 3 is format 4 without it
+  save_writers(out);  // format 3 is format 4 without it
+  if (cells) fluidization.save(out);
 }
 
 void Simulation::restore(std::istream& in) {
@@ -222,6 +224,7 @@ void Simulation::restore(std::istream& in) {
     io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
   }
   if (format >= 4) load_writers(in);
+  if (format >= 5 && cells) fluidization.load(in);
   setup_phases();
   restored_ = true;
 }

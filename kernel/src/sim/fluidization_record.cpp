@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "ovoid/errors.hpp"
+#include "sim/binary_io.hpp"
+
 #include "ovoid/fluidization.hpp"
 
 namespace ovoid {
@@ -31,7 +34,9 @@ nlohmann::ordered_json fit_json(const MinimumFluidization& m) {
 }
 }  // namespace
 
-void FluidizationRecord::sample(double time, const Figures& monitors, bool all_inserted) {
+void FluidizationRecord::sample(std::uint64_t step, double time, const Figures& monitors, bool all_inserted) {
+  if (last_step_ && *last_step_ == step) return;
+  last_step_ = step;
   const double u = value_of(monitors, "superficial_velocity");
   if (!gas_started_ && std::isfinite(u) && u > 0) gas_started_ = true;
   if (!gas_started_ && all_inserted) {
@@ -89,6 +94,32 @@ nlohmann::ordered_json FluidizationRecord::summary(const Figures& latest, double
     j["u_mf_branch"] = "falling";
   }
   return j;
+}
+
+void FluidizationRecord::save(std::ostream& out) const {
+  io::put(out, time_); io::put(out, velocity_); io::put(out, dp_per_weight_); io::put(out, bed_height_);
+  io::put(out, static_cast<std::uint8_t>(last_step_.has_value()));
+  io::put(out, last_step_.value_or(0));
+  io::put(out, static_cast<std::uint8_t>(gas_started_));
+  io::put(out, static_cast<std::uint8_t>(packed_known_));
+  io::put(out, packed_time_); io::put(out, packed_porosity_); io::put(out, packed_height_);
+}
+
+void FluidizationRecord::load(std::istream& in) {
+  FluidizationRecord r;
+  io::get(in, r.time_); io::get(in, r.velocity_); io::get(in, r.dp_per_weight_); io::get(in, r.bed_height_);
+  const std::size_t n = r.time_.size();
+  if (r.velocity_.size() != n || r.dp_per_weight_.size() != n || r.bed_height_.size() != n)
+    throw InputError("checkpoint's fluidization samples are damaged (columns of unequal length)");
+  std::uint8_t has_last = 0, started = 0, packed = 0;
+  std::uint64_t last = 0;
+  io::get(in, has_last); io::get(in, last);
+  if (has_last) r.last_step_ = last;
+  io::get(in, started); io::get(in, packed);
+  r.gas_started_ = started;
+  r.packed_known_ = packed;
+  io::get(in, r.packed_time_); io::get(in, r.packed_porosity_); io::get(in, r.packed_height_);
+  *this = std::move(r);
 }
 
 }  // namespace ovoid

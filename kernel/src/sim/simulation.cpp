@@ -272,6 +272,10 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
   try {
     if (restored_) resume_writers();
     else initial_forces();
+    // A checkpoint of a sampling step was written before that step's sample
+    // (the frames come first): the continued run takes it, as the
+    // uninterrupted one did.
+    if (restored_ && cells && fluidization.due(step)) sample_fluidization();
     // After a restart this is the checkpoint's own step once more: the
     // writers' restored states are from before its frame (writer.hpp), and a
     // writer whose files already hold it skips it.
@@ -295,14 +299,12 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
       if (stopping) break;
       if (step % 200 == 0) {
         progress(total ? static_cast<double>(step) / total : 0);
-        bool all_in = true;
-        for (const auto& ins : insertions) all_in = all_in && ins.done;
         static_assert(FluidizationRecord::interval_steps == 200, "sampled with the progress check");
-        if (cells || settle_speed > 0) compute_monitors();
-        if (cells) fluidization.sample(time, monitors, all_in);
+        if (cells) sample_fluidization();
         if (settle_speed > 0) {
+          if (!cells) compute_monitors();  // else just computed for the sample
           const Figure* rms = monitors.find("rms_speed");
-          if (all_in && rms && rms->value < settle_speed) { status = "settled"; break; }
+          if (all_inserted() && rms && rms->value < settle_speed) { status = "settled"; break; }
         }
       }
     }
@@ -340,6 +342,17 @@ std::uint64_t Simulation::steps_to_next_event() const {
     k = std::min(k, left > 3 ? static_cast<std::uint64_t>(left) - 2 : 1);
   }
   return std::max<std::uint64_t>(k, 1);
+}
+
+bool Simulation::all_inserted() const {
+  for (const auto& ins : insertions)
+    if (!ins.done) return false;
+  return true;
+}
+
+void Simulation::sample_fluidization() {
+  compute_monitors();
+  fluidization.sample(step, time, monitors, all_inserted());
 }
 
 void Simulation::accumulate_means() {

@@ -128,6 +128,8 @@ class Simulation : public StateSource {
   void accumulate_means();
   // Scenes with gas: samples for summary.json's "fluidization" figures.
   FluidizationRecord fluidization;
+  void sample_fluidization();
+  bool all_inserted() const;  // no insertion is still to come
   double floor_area() const { return (box.hi.x - box.lo.x) * (box.hi.y - box.lo.y); }  // m^2
   double wall_seconds = 0;
   double overlap_stop_ratio = 0.5;
