@@ -84,10 +84,40 @@ def packed_row(rows, t_end):
 
 
 # ---------------------------------------------------------------- SVG helpers
+def branch_bins(pts, width):
+    """(U, y) samples in time order split by the way U went (rising, falling;
+    a held U joins neither) and binned by U: per branch, [(mean U, mean y,
+    std y)] per bin of `width` m/s."""
+    out = {"rising": {}, "falling": {}}
+    for (u0, _), (u1, y1) in zip(pts, pts[1:]):
+        if u1 == u0 or not math.isfinite(y1):
+            continue
+        b = out["rising" if u1 > u0 else "falling"].setdefault(int(u1 // width), [])
+        b.append((u1, y1))
+    res = {}
+    for name, bins in out.items():
+        rows = []
+        for k in sorted(bins):
+            us, ys = [u for u, _ in bins[k]], [y for _, y in bins[k]]
+            m = sum(ys) / len(ys)
+            rows.append((sum(us) / len(us), m, math.sqrt(max(0.0, sum(y * y for y in ys) / len(ys) - m * m))))
+        res[name] = rows
+    return res
+
+
 def svg_plot(path, title, xlabel, ylabel, series, xmax, ymax, hline=None, w=560, h=380):
-    """series: list of (label, colour, [(x, y)], marker 'line'|'dot')."""
+    """series: list of (label, colour, [(x, y)], marker 'line'|'dot'|'branches'); 'branches':
+    samples in time order drawn as the binned means (+- one standard deviation) of the
+    rising branch (filled circles, solid line) and of the falling one (open triangles,
+    dashed line), bins of xmax / 40."""
+    legend = []
+    for label, col, pts, kind in series:
+        if kind == "branches":
+            legend += [(label + ", U rising", col, "rising"), (label + ", U falling", col, "falling")]
+        else:
+            legend.append((label, col, kind))
     # the legend sits right of the plot: room for the longest label, plot kept as wide
-    R = max(150, 40 + 7 * max((len(s[0]) for s in series), default=0))
+    R = max(150, 40 + 7 * max((len(e[0]) for e in legend), default=0))
     w += R - 150
     L, T, B = 74, 34, 48
     pw, ph = w - L - R, h - T - B
@@ -108,16 +138,39 @@ def svg_plot(path, title, xlabel, ylabel, series, xmax, ymax, hline=None, w=560,
     o.append(f'<text x="14" y="{T+ph/2}" text-anchor="middle" transform="rotate(-90 14 {T+ph/2})">{ylabel}</text>')
     if hline is not None:
         o.append(f'<line x1="{L}" y1="{Y(hline):.1f}" x2="{L+pw}" y2="{Y(hline):.1f}" stroke="grey" stroke-dasharray="5,4"/>')
-    for k, (label, col, pts, kind) in enumerate(series):
-        pts = [(x, y) for x, y in pts if 0 <= x <= xmax and -0.05 * ymax <= y <= ymax and math.isfinite(y)]
+    def mark(x, y, col, branch):
+        if branch == "falling":
+            return (f'<polygon points="{x:.1f},{y - 4.5:.1f} {x - 4:.1f},{y + 3:.1f} {x + 4:.1f},{y + 3:.1f}" '
+                    f'fill="white" stroke="{col}" stroke-width="1.5"/>')
+        return f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{col}"/>'
+    inside = lambda x, y: 0 <= x <= xmax and -0.05 * ymax <= y <= ymax and math.isfinite(y)
+    for label, col, pts, kind in series:
+        if kind == "branches":
+            for branch, rows in branch_bins(pts, xmax / 40).items():
+                rows = [r for r in rows if inside(r[0], r[1])]
+                dash = ' stroke-dasharray="5,3"' if branch == "falling" else ""
+                if rows:
+                    d = " ".join(f"{X(u):.1f},{Y(m):.1f}" for u, m, _ in rows)
+                    o.append(f'<polyline points="{d}" fill="none" stroke="{col}" stroke-width="1.2"{dash}/>')
+                for u, m, sd in rows:
+                    if sd > 0:
+                        o.append(f'<line x1="{X(u):.1f}" y1="{Y(max(0.0, m - sd)):.1f}" x2="{X(u):.1f}" '
+                                 f'y2="{Y(min(ymax, m + sd)):.1f}" stroke="{col}" stroke-width="1"/>')
+                    o.append(mark(X(u), Y(m), col, branch))
+            continue
+        pts = [(x, y) for x, y in pts if inside(x, y)]
         if kind == "line" and pts:
             d = " ".join(f"{X(x):.1f},{Y(y):.1f}" for x, y in pts)
             o.append(f'<polyline points="{d}" fill="none" stroke="{col}" stroke-width="1.5"/>')
         else:
             for x, y in pts:
                 o.append(f'<circle cx="{X(x):.1f}" cy="{Y(y):.1f}" r="3" fill="{col}"/>')
+    for k, (label, col, kind) in enumerate(legend):
         ly = T + 14 + 18 * k
-        o.append(f'<line x1="{L+pw+10}" y1="{ly-4}" x2="{L+pw+28}" y2="{ly-4}" stroke="{col}" stroke-width="3"/>')
+        dash = ' stroke-dasharray="5,3"' if kind == "falling" else ""
+        o.append(f'<line x1="{L+pw+10}" y1="{ly-4}" x2="{L+pw+28}" y2="{ly-4}" stroke="{col}" stroke-width="2"{dash}/>')
+        if kind in ("rising", "falling"):
+            o.append(mark(L + pw + 19, ly - 4, col, kind))
         o.append(f'<text x="{L+pw+32}" y="{ly}">{label}</text>')
     o.append("</svg>")
     with open(path, "w") as f:
@@ -205,7 +258,7 @@ def fluidization_report(fl, figures, heading, plots):
               f"{umf_wen_yu(dv, rho):.2f} | {s['wall_seconds']:.0f} | {phases} |" if s else
               f"| {name} ({n:.0f}) | {status} | {eps:.3f} | {fmt(umf, '.2f')} | - | - | - | - | - | - | - |")
         after = [r for r in rows if r["time"] >= t0]
-        plots_dp.append((name, col, [(r["superficial_velocity"], r["pressure_drop"] / w) for r in after], "dot"))
+        plots_dp.append((name, col, [(r["superficial_velocity"], r["pressure_drop"] / w) for r in after], "branches"))
         if name.startswith("case"):
             plots_c.append((name + " up", col, [(r["superficial_velocity"], r["contacts"]) for r in upr], "line"))
     print()
