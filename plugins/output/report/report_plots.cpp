@@ -13,8 +13,7 @@ const char* const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"};
 struct PlotSpec {
   const char* key;                // id "plot-KEY"
   const char* title;
-  const char* x;                  // monitor on x, or nullptr for time
-  std::vector<const char*> y;     // monitors on y (the first one must be present)
+  std::vector<const char*> y;     // monitors on y against time (the first one must be present)
   bool log_if_wide = false;       // log y when the values span more than 3 decades
   bool weight_reference = false;  // draw the bed weight per area
   const char* caption;
@@ -22,23 +21,23 @@ struct PlotSpec {
 
 const std::vector<PlotSpec>& specs() {
   static const std::vector<PlotSpec> all = {
-      {"kinetic_energy", "Kinetic energy", nullptr, {"kinetic_energy"}, true, false,
+      {"kinetic_energy", "Kinetic energy", {"kinetic_energy"}, true, false,
        "Kinetic energy of the particles (translation and rotation) against time; a log axis when it spans more "
        "than three decades."},
-      {"contacts", "Contacts", nullptr, {"contacts", "wall_contacts"}, false, false,
+      {"contacts", "Contacts", {"contacts", "wall_contacts"}, false, false,
        "Particle-particle (contacts) and particle-wall contacts (wall contacts) against time."},
-      {"coordination_number", "Coordination number", nullptr, {"coordination_number"}, false, false,
+      {"coordination_number", "Coordination number", {"coordination_number"}, false, false,
        "Mean number of contacts per particle, 2 x particle-particle contacts / particles, against time."},
-      {"bed_height", "Bed height", nullptr, {"bed_height"}, false, false,
+      {"bed_height", "Bed height", {"bed_height"}, false, false,
        "Bed height, twice the mean height of the particle centres above the floor, against time."},
-      {"porosity", "Bed porosity", nullptr, {"porosity"}, false, false,
+      {"porosity", "Bed porosity", {"porosity"}, false, false,
        "Bed porosity, the void fraction of the sampling box inside the bed (docs/output.md), against time."},
-      {"rms_speed", "RMS particle speed", nullptr, {"rms_speed"}, true, false,
+      {"rms_speed", "RMS particle speed", {"rms_speed"}, true, false,
        "Root mean square speed of the particles against time."},
-      {"pressure_drop", "Pressure drop", nullptr, {"pressure_drop"}, false, true,
+      {"pressure_drop", "Pressure drop", {"pressure_drop"}, false, true,
        "Frictional pressure drop across the bed (inlet pressure less the gas's own hydrostatic head) against "
        "time; dashed: the bed's buoyant weight per floor area W, the pressure drop of a fluidized bed."},
-      {"superficial_velocity", "Superficial gas velocity", nullptr, {"superficial_velocity"}, false, false,
+      {"superficial_velocity", "Superficial gas velocity", {"superficial_velocity"}, false, false,
        "Superficial gas velocity at the inlet against time."},
   };
   return all;
@@ -68,7 +67,6 @@ bool spans_decades(const std::vector<double>& v) {
 bool plotted_monitor(const std::string& name) {
   if (name == "pressure_drop_per_weight" || name == "bed_weight_per_area") return true;  // fluidization section
   for (const PlotSpec& spec : specs()) {
-    if (spec.x && name == spec.x) return true;
     for (const char* y : spec.y)
       if (name == y) return true;
   }
@@ -84,16 +82,15 @@ std::vector<PlotFigure> report_plots(const MonitorHistory& h, double bed_weight_
   std::vector<PlotFigure> out;
   const std::vector<double> time = h.times();
   for (const PlotSpec& spec : specs()) {
-    if (!h.has(spec.y.front()) || (spec.x && !h.has(spec.x))) continue;
+    if (!h.has(spec.y.front())) continue;
     LinePlot plot;
     plot.id = std::string("plot-") + spec.key;
     plot.title = spec.title;
-    plot.x_label = spec.x ? label(h, spec.x, spaced(spec.x)) : "time [s]";
+    plot.x_label = "time [s]";
     plot.y_label = label(h, spec.y.front(), spec.y.size() > 1 ? spec.title : spaced(spec.y.front()));
-    const std::vector<double> x = spec.x ? h.column(spec.x) : time;
     for (std::size_t k = 0; k < spec.y.size(); ++k) {
       if (!h.has(spec.y[k])) continue;
-      plot.series.push_back({spaced(spec.y[k]), palette[k % 4], x, h.column(spec.y[k])});
+      plot.series.push_back({spaced(spec.y[k]), palette[k % 4], time, h.column(spec.y[k])});
     }
     plot.log_y = spec.log_if_wide && spans_decades(plot.series.front().y);
     if (spec.weight_reference && bed_weight_per_area > 0)
