@@ -191,8 +191,7 @@ void Simulation::initial_forces() {
 // the other per-particle state follows, and the thread ranges are recut.
 // A list that the fastest particle will outlive by only a few steps (a pour,
 // a bubbling bed) is not worth grouping: the grouping costs about as much as
-// ~50 steps gain from it (0.2 ms for the 2,400-sphere bench bed against
-// ~4 us a step on far vCPUs). The guess is from the state alone, so a
+// some tens of steps gain from it. The guess is from the state alone, so a
 // restarted run decides as the uninterrupted one did.
 void Simulation::after_list_build() {
   renumber_others(neighbours.renumbered);
@@ -235,11 +234,13 @@ void Simulation::write_frame(bool final) {
   timed(ph_output_, [&] {
     compute_monitors();
     const Frame f = frame(final);
-    for (auto& w : writers)
+    for (auto& w : writers) {
+      if (final && skip_final_output && skip_final_output()) break;
       if (w.writer && (final || step % w.interval == 0)) {
         keep_state_before_frame(w);
         w.writer->write(f);
       }
+    }
   });
 }
 
@@ -257,6 +258,7 @@ void Simulation::finish_writers(const std::string& status, bool failed) {
   const Frame last = frame(true);
   for (auto& w : writers) {
     if (!w.writer) continue;
+    if (skip_final_output && skip_final_output()) break;
     try {
       keep_state_before_frame(w);
       w.writer->finish(last, status);

@@ -1,8 +1,7 @@
 // The kernel's OpenMP threads, each kept on one CPU. A thread sweeps the same
 // range of particles every step (ThreadRanges), so its particles stay in its
-// core's cache, unless the scheduler moves it to the other core; on the
-// two-core reference machine unbound threads were moved often enough to cost
-// ~20 % of a sphere bed's two-thread speed (docs/performance.md).
+// core's cache, unless the scheduler moves it to another core, which then
+// reloads the range from memory (docs/performance.md).
 #pragma once
 #include <string>
 #include <vector>
@@ -21,6 +20,14 @@ struct ThreadBinding {
 // (OMP_PROC_BIND, OMP_PLACES or GOMP_CPU_AFFINITY set), with one thread, or
 // when there are fewer CPUs than threads.
 ThreadBinding set_threads(int threads);
+
+// Thread counts a run accepts: 1 to kThreadsPerCpu per CPU the process may
+// run on. More only slow a run down, and far more end in libgomp's own abort
+// when it cannot create them (no summary). Returns "" when `threads` is
+// accepted, else what is accepted and why, for the `--threads` message.
+constexpr int kThreadsPerCpu = 4;
+int max_threads();
+std::string thread_count_problem(int threads);
 
 // The CPUs the process may run on, as they were at the first call (once a
 // thread is bound, its own mask is a single CPU).
