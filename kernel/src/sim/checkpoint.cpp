@@ -18,8 +18,9 @@ namespace ovoid {
 namespace {
 const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
 // 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states;
-// 5: the body behind its size and checksum, opened by the scene it belongs to
-const std::uint32_t kFormat = 5;
+// 5: the body behind its size and checksum, opened by the scene it belongs to;
+// 6: the fluidization samples (scenes with gas)
+const std::uint32_t kFormat = 6;
 const std::uint32_t kOldestFormat = 2;
 
 void put_types(std::ostream& out, const ParticleStore& p) {
@@ -179,7 +180,8 @@ void Simulation::save(std::ostream& sealed) const {
   for (const auto& m : means) {
     io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
   }
-  save_writers(out);  // last: format 3 is format 4 without it
+  save_writers(out);  // format 3 is format 4 without it
+  if (cells) fluidization.save(out);
   checkpoint::put_sealed(sealed, out.str());
 }
 
@@ -242,6 +244,7 @@ void Simulation::restore(std::istream& file) {
     io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
   }
   if (format >= 4) load_writers(in);
+  if (format >= 6 && cells) fluidization.load(in);
   if (format >= 5 && io::bytes_left(in) != 0)
     throw DamagedCheckpoint("checkpoint has data after its last part: it is damaged or of another build");
   checkpoint::check_particles(*this);
