@@ -1,6 +1,6 @@
 # Deliberately broken plugins, in their own folder so no run ever finds them.
 set(OVOID_BAD_PLUGIN_DIR "${PROJECT_BINARY_DIR}/tests/bad_plugins")
-foreach(bad wrong_api no_factory unresolved)
+foreach(bad wrong_api no_factory unresolved misnamed)
   string(REPLACE "_" "-" file_name "${bad}")
   add_library(ovoid_bad_${bad} MODULE bad_plugins/${bad}.cpp)
   target_link_libraries(ovoid_bad_${bad} PRIVATE ovoid_kernel)

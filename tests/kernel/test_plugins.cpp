@@ -49,6 +49,13 @@ TEST(Plugins, LibraryThatFailsToLoadIsRefusedWithTheLoaderMessage) {
   EXPECT_NE(msg.find("ovoid_symbol_that_does_not_exist"), std::string::npos) << msg;
 }
 
+// Its code would abort the test if it ran: the name is read from the file.
+TEST(Plugins, MisnamedLibraryIsRefusedBeforeAnyOfItsCodeRuns) {
+  const std::string msg = refusal("misnamed");
+  EXPECT_NE(msg.find("declares the name 'other-name'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("rename the file to ovoid-other-name.so"), std::string::npos) << msg;
+}
+
 TEST(Plugins, TextFileNamedLikeAPluginIsRefused) {
   const std::string msg = refusal("not-a-library");
   EXPECT_NE(msg.find("cannot be read as a shared library"), std::string::npos) << msg;
@@ -57,7 +64,7 @@ TEST(Plugins, TextFileNamedLikeAPluginIsRefused) {
 TEST(Plugins, LoadAllListsGoodOnesAndRefusesBadOnes) {
   PluginRegistry r({bad_dir(), ovoid::testing::plugin_dir()});
   r.load_all();
-  EXPECT_EQ(r.problems().size(), 4u);
+  EXPECT_EQ(r.problems().size(), 5u);
   bool found = false;
   for (const auto* e : r.entries()) found = found || e->name == "hertz-mindlin";
   EXPECT_TRUE(found);

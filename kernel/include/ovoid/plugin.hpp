@@ -120,4 +120,8 @@ void declare_material_of(MaterialKeys& keys) {
       &ovoid_create_plugin, &ovoid_declare_material};                                       \
   }                                                                                         \
   BOOST_DLL_ALIAS_SECTIONED(ovoid_api_version_value, ovoid_api_version, ovoid)              \
-  BOOST_DLL_ALIAS_SECTIONED(ovoid_plugin_info_value, ovoid_plugin, ovoid)
+  BOOST_DLL_ALIAS_SECTIONED(ovoid_plugin_info_value, ovoid_plugin, ovoid)                    \
+  /* The name as a section of its own, "ovoid.name." NAME: the registry reads it */          \
+  /* from the file, before loading, so a misnamed library runs none of its code. */         \
+  extern "C" __attribute__((section("ovoid.name." NAME), used))                               \
+  const char ovoid_plugin_name_section[] = NAME;

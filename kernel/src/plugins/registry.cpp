@@ -35,6 +35,16 @@ std::string plugin_name_of(const fs::path& file) {
 std::string check_exports(const std::string& path) {
   try {
     boost::dll::library_info info(path, /*throw_if_not_native=*/true);
+    const std::string name_section = "ovoid.name.", expected = plugin_name_of(path);
+    std::string declared;
+    for (const auto& section : info.sections())
+      if (section.compare(0, name_section.size(), name_section) == 0) declared = section.substr(name_section.size());
+    if (declared.empty())
+      return path + " names no plugin in its export table (section 'ovoid.name.NAME'): it is not an ovoid "
+             "plugin, or was built against an older ovoid; rebuild it with ovoid_add_plugin and OVOID_PLUGIN(...)";
+    if (declared != expected)
+      return path + " declares the name '" + declared + "' but its file says '" + expected +
+             "': rename the file to " + kPrefix + declared + kSuffix;
     const auto symbols = info.symbols("ovoid");
     const bool has_version =
         std::find(symbols.begin(), symbols.end(), "ovoid_api_version") != symbols.end();
@@ -128,13 +138,6 @@ const PluginEntry* PluginRegistry::load_file(const std::string& path, std::strin
   entry->info = &info;
   info.declare(entry->params);
   if (info.declare_material) info.declare_material(entry->material);
-  const std::string expected = plugin_name_of(path);
-  if (entry->name != expected) {
-    problem = path + " declares the name '" + entry->name + "' but its file says '" + expected +
-              "': rename the file to " + kPrefix + entry->name + kSuffix;
-    keep_loaded(std::move(lib));
-    return nullptr;
-  }
   keep_loaded(std::move(lib));
   const PluginEntry* raw = entry.get();
   by_file_[path] = std::move(entry);

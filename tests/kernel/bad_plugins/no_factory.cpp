@@ -5,3 +5,4 @@ extern "C" {
 const int ovoid_api_version_value = OVOID_API_VERSION;
 }
 BOOST_DLL_ALIAS_SECTIONED(ovoid_api_version_value, ovoid_api_version, ovoid)
+extern "C" __attribute__((section("ovoid.name.no-factory"), used)) const char ovoid_plugin_name_section[] = "no-factory";

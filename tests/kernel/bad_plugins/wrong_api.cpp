@@ -9,3 +9,4 @@ const ovoid::PluginInfo ovoid_plugin_info_value = {OVOID_API_VERSION + 1000, "dr
 }
 BOOST_DLL_ALIAS_SECTIONED(ovoid_api_version_value, ovoid_api_version, ovoid)
 BOOST_DLL_ALIAS_SECTIONED(ovoid_plugin_info_value, ovoid_plugin, ovoid)
+extern "C" __attribute__((section("ovoid.name.wrong-api"), used)) const char ovoid_plugin_name_section[] = "wrong-api";
