@@ -35,8 +35,8 @@ Curve ergun_then_plateau(double a, double b, double level, double u_top, int n) 
 // buoyancy it would be 4.0064731); a gas of 500 kg/m^3: 2.4655219 Pa.
 TEST(Fluidization, BuoyantWeightPerAreaIsTheHandComputation) {
   ParticleStore p;
-  p.types = {ParticleType::make("sphere", 1e-3, 1e-3, 1e-3, 2500, {}),
-             ParticleType::make("ellipsoid", 1e-3, 2e-3, 3e-3, 1000, {})};
+  p.types = {ParticleType::make("sphere", 1e-3, 1e-3, 1e-3, 2500),
+             ParticleType::make("ellipsoid", 1e-3, 2e-3, 3e-3, 1000)};
   for (int i = 0; i < 3; ++i) p.add(0, {0.001 * i, 0, 0}, Quat{}, {});
   for (int i = 0; i < 2; ++i) p.add(1, {0.001 * i, 0.005, 0}, Quat{}, {});
   const double area = 0.01 * 0.02;

@@ -175,12 +175,11 @@ int cmd_run(const Args& args) {
     boost::system::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + dir.string() + " exists and is not a folder");
-    // Validate fully before creating anything on disk.
-    {
-      RunOptions probe;
-      const auto checked = Simulation::build(file, registry, probe);
-      if (restart.empty()) restart = checked->restart_from;  // --restart wins over [run] restart
-    }
+    // Validate fully before creating anything on disk: building writes
+    // nothing (writers create their files at their first write).
+    options.output_dir = dir.string();
+    sim = Simulation::build(file, registry, options);
+    if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
     // Continuing a run in the folder its checkpoint is in is what --restart is for: no --force needed.
     const bool continues_here = !restart.empty() && same_folder(checkpoint_folder(restart), dir);
     if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
@@ -188,8 +187,6 @@ int cmd_run(const Args& args) {
                        "add --force to write into it, or --restart " + dir.string() + " to continue its run");
     fs::create_directories(dir, ec);
     if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
-    options.output_dir = dir.string();
-    sim = Simulation::build(file, registry, options);
     if (!restart.empty())
       restore_checkpoint(sim, restart, [&] { return Simulation::build(file, registry, options); });
   } catch (const InputError& e) {
