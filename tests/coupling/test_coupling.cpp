@@ -3,6 +3,7 @@
 // the cells where it lies.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 
 #include "ovoid/drag.hpp"
@@ -100,4 +101,45 @@ TEST(Coupling, ParticleAcrossACellFaceIsSplitByVolume) {
   // reference: by symmetry half the sphere in each cell
   EXPECT_NEAR(cells.solid_fraction_raw[0], cells.solid_fraction_raw[1], 1e-12);
   EXPECT_NEAR(cells.solid_fraction_raw[0] * cells.cell_volume, 0.5 * p.types[0].volume, 1e-12 * p.types[0].volume);
+}
+
+// The couple phase over two particle ranges (two threads): each range sums
+// into cells of its own and the sums are added in range order, so two runs
+// on the same cut agree bit for bit, and they agree with the one-range loop
+// (the reference: the plain sum over all particles) to round-off. A range
+// left out or counted twice would be off by its share, ~50 %.
+TEST(Coupling, TwoRangesRepeatBitForBitAndMatchOneRange) {
+  const auto couple = [](const ThreadRanges& ranges) {
+    auto s = std::make_unique<Scene>();
+    for (std::size_t k = 0; k < s->cells.size(); ++k) s->cells.gas_velocity[k] = {0.1 * k, -0.3, 0.5 + 0.2 * (k % 3)};
+    Coupling c;
+    c.configure(3, 0.01, 0.012);
+    auto drag = ovoid::testing::make_plugin<DragLaw>("drag", "di-felice");
+    CouplingStats stats;
+    c.particles_to_cells(s->p, s->cells, *drag, s->gas, stats, ranges);
+    c.cells_to_particles(s->p, s->cells, ranges);
+    return s;
+  };
+  ThreadRanges one, two;
+  one.balance(200, nullptr, nullptr, 1);
+  two.balance(200, nullptr, nullptr, 2);
+  ASSERT_EQ(two.count(), 2);
+  ASSERT_GT(two.begin(1), 0u);
+  const auto a = couple(one), b = couple(two), b2 = couple(two);
+  double beta_total = 0;
+  for (std::size_t k = 0; k < a->cells.size(); ++k) beta_total += a->cells.drag_beta[k];
+  ASSERT_GT(beta_total, 0);
+  for (std::size_t k = 0; k < a->cells.size(); ++k) {
+    EXPECT_EQ(b->cells.drag_beta[k], b2->cells.drag_beta[k]) << "cell " << k;
+    EXPECT_EQ(b->cells.porosity[k], b2->cells.porosity[k]) << "cell " << k;
+    EXPECT_EQ(b->cells.drag_solid_momentum[k].z, b2->cells.drag_solid_momentum[k].z) << "cell " << k;
+    EXPECT_NEAR(b->cells.drag_beta[k], a->cells.drag_beta[k], 1e-12 * beta_total) << "cell " << k;
+    EXPECT_NEAR(b->cells.porosity[k], a->cells.porosity[k], 1e-12) << "cell " << k;
+    EXPECT_NEAR(b->cells.solid_fraction_raw[k], a->cells.solid_fraction_raw[k], 1e-12) << "cell " << k;
+  }
+  for (std::size_t i = 0; i < a->p.size(); ++i) {
+    EXPECT_EQ(b->p.drag_coefficient[i], b2->p.drag_coefficient[i]) << "particle " << i;
+    EXPECT_NEAR(b->p.drag_coefficient[i], a->p.drag_coefficient[i], 1e-10 * a->p.drag_coefficient[i]) << "particle " << i;
+    EXPECT_NEAR(b->p.gas_velocity[i].z, a->p.gas_velocity[i].z, 1e-12) << "particle " << i;
+  }
 }

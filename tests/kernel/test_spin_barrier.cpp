@@ -5,16 +5,29 @@
 // than this machine's CPUs, so the waits must give the CPU away), over many
 // rounds in which each thread writes its slot, waits, reads all slots,
 // waits again. A barrier that let a thread through early fails at once: with
-// two or more threads the next write overtakes the reads.
+// two or more threads the next write overtakes the reads. And a long wait
+// sleeps instead of spinning.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <time.h>
+
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 #include "sim/spin_barrier.hpp"
 
 using namespace ovoid;
+
+namespace {
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 
 TEST(SpinBarrier, EveryThreadSeesEveryWriteBeforeTheBarrier) {
   for (const int threads : {1, 2, 3, 5}) {
@@ -40,4 +53,34 @@ TEST(SpinBarrier, EveryThreadSeesEveryWriteBeforeTheBarrier) {
     ASSERT_EQ(team.load(), threads) << "OpenMP gave fewer threads than asked for";
     EXPECT_EQ(wrong.load(), 0) << threads << " threads: a value written before the barrier was not seen after it";
   }
+}
+
+// A thread that waits long at the barrier sleeps rather than spin: while its
+// partner works 300 ms before arriving, the waiting thread's own CPU time
+// (CLOCK_THREAD_CPUTIME_ID) stays near the bounded spin (50 us) plus its
+// wake-up, far below the 300 ms a spinning or yielding wait burns on an
+// otherwise idle CPU. Reference: the wall time the partner is away; the bound
+// (30 ms, a tenth of it) leaves room for a loaded machine's clock.
+TEST(SpinBarrier, AWaitingThreadGivesItsCpuBack) {
+  SpinBarrier barrier(2);
+  double waiter_cpu_s = -1;
+  std::atomic<int> team{0};
+  #pragma omp parallel num_threads(2)
+  {
+    const int t = omp_get_thread_num();
+    if (t == 0) team = omp_get_num_threads();
+    if (omp_get_num_threads() == 2) {
+      if (t == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        barrier.wait(t);
+      } else {
+        const double before = thread_cpu_seconds();
+        barrier.wait(t);
+        waiter_cpu_s = thread_cpu_seconds() - before;
+      }
+    }
+  }
+  ASSERT_EQ(team.load(), 2) << "OpenMP gave fewer threads than asked for";
+  EXPECT_GE(waiter_cpu_s, 0);
+  EXPECT_LT(waiter_cpu_s, 0.03) << "the waiting thread used the CPU while it waited";
 }

@@ -56,20 +56,7 @@ double law_terminal_speed(const Simulation& sim) {
   const ParticleType& t = sim.particles.types[0];
   const double weight = (t.mass - sim.gas.density * t.volume) * 9.81;
   auto drag = [&](double v) {
-    const Vec3 slip{0, 0, v};
-    const double eps = 1;
-    const std::uint32_t type = 0;
-    const Quat q;
-    double K = 0;
-    DragBatch b;
-    b.count = 1;
-    b.type = &type;
-    b.orientation = &q;
-    b.slip_velocity = &slip;
-    b.porosity = &eps;
-    b.drag_coefficient = &K;
-    law->compute(DragContext{&sim.particles, sim.gas}, b);
-    return K * v;
+    return single_particle_drag(*law, DragContext{&sim.particles, sim.gas}, 0, Quat{}, Vec3{0, 0, v}, 1.0) * v;
   };
   double lo = 0, hi = 10;
   for (int k = 0; k < 200; ++k) (drag(0.5 * (lo + hi)) < weight ? lo : hi) = 0.5 * (lo + hi);

@@ -43,6 +43,52 @@ velocity = -5,0,0
 model = hertz-mindlin
 )";
 
+// Ellipsoids poured in two batches into a gas that is blown through them,
+// coupled every 10 steps: plain steps run between the couplings and the
+// insertions, and the couple phase sums over the thread ranges.
+const char* kGasPour = R"([run]
+dt = 3.696e-5
+end_time = 1
+seed = 3
+[domain]
+lo = 0, 0, 0
+hi = 0.03, 0.033, 0.1
+walls = x-, x+, y-, y+, z-, z+
+[type.plastic]
+semi_axes = 0.000841, 0.00275, 0.00275
+density = 950
+youngs_modulus = 1e7
+poisson_ratio = 0.3
+friction = 0.3
+restitution = 0.5
+[insert.first]
+type = plastic
+count = 50
+region_lo = 0, 0, 0.003
+region_hi = 0.03, 0.033, 0.06
+velocity = 0, 0, -0.5
+[insert.second]
+type = plastic
+count = 30
+region_lo = 0, 0, 0.06
+region_hi = 0.03, 0.033, 0.098
+velocity = 0, 0, -0.5
+time = 0.02
+[contact]
+model = hertz-mindlin
+[gas]
+density = 1.2
+viscosity = 1.8e-5
+[fluid]
+model = fvm
+cells = 3, 1, 8
+superficial_velocity = 0:0.5
+viscosity_model = laminar
+coupling_interval = 10
+[drag]
+model = holzer-sommerfeld
+)";
+
 std::unique_ptr<Simulation> scene(const char* text, int threads) {
   auto sim = stability::build_scene(text);
   omp_set_num_threads(threads);
@@ -90,6 +136,27 @@ TEST(PlainSteps, SameStateAsOneRegionPerPhase) {
     EXPECT_EQ(by_phase->contact_stats.wall_contacts, plain->contact_stats.wall_contacts);
     EXPECT_GT(plain->contact_stats.pair_contacts, 20u);
     EXPECT_EQ(by_phase->guards.worst_overlap_ratio, plain->guards.worst_overlap_ratio);
+  }
+}
+
+// With gas and insertions to come, the steps between two couplings and
+// before an insertion are plain; the reference is step_once throughout.
+TEST(PlainSteps, GasSceneWithInsertionsSameStateAsOneRegionPerPhase) {
+  constexpr std::uint64_t kSteps = 1500;  // past the second insertion (step 541)
+  for (int threads : {1, 2}) {
+    auto by_phase = scene(kGasPour, threads);
+    auto plain = scene(kGasPour, threads);
+    EXPECT_EQ(step_by_phase(*by_phase, kSteps), "");
+    EXPECT_EQ(step_plain(*plain, kSteps), "");
+    omp_set_num_threads(1);
+    stability::expect_same_state(*by_phase, *plain);
+    EXPECT_EQ(plain->particles.size(), 80u);
+    EXPECT_TRUE(stability::same_bits(by_phase->cells->drag_beta, plain->cells->drag_beta));
+    EXPECT_TRUE(stability::same_bits(by_phase->cells->pressure, plain->cells->pressure));
+    EXPECT_EQ(by_phase->plain_steps, 0u);
+    // At most nine steps in ten are plain (every tenth couples the gas).
+    EXPECT_GT(plain->plain_steps, kSteps / 2) << threads << " threads";
+    EXPECT_LE(plain->plain_steps, 9 * kSteps / 10) << threads << " threads";
   }
 }
 

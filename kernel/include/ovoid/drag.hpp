@@ -40,4 +40,23 @@ class DragLaw : public Plugin {
   virtual std::uint64_t porosity_clamps() const { return 0; }
 };
 
+// K (kg/s) in F = K (u - v) for one particle of `type` (an index into
+// ctx.particles->types) with orientation q, slip u - v (m/s) and local
+// porosity: the law asked with a batch of one, the way the kernel's coupling
+// asks it for many. `ovoid drag`, the elutriation guard and the drag tests
+// all go through this.
+inline double single_particle_drag(DragLaw& law, const DragContext& ctx, std::uint32_t type, Quat q, Vec3 slip,
+                                   double porosity) {
+  double k = 0;
+  DragBatch batch;
+  batch.count = 1;
+  batch.type = &type;
+  batch.orientation = &q;
+  batch.slip_velocity = &slip;
+  batch.porosity = &porosity;
+  batch.drag_coefficient = &k;
+  law.compute(ctx, batch);
+  return k;
+}
+
 }  // namespace ovoid

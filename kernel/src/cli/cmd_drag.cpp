@@ -17,7 +17,6 @@
 #include "ovoid/errors.hpp"
 #include "ovoid/particles.hpp"
 #include "plugins/registry.hpp"
-#include "sim/single_particle.hpp"
 
 namespace ovoid::cli {
 
@@ -108,7 +107,7 @@ bool law_values(const PluginEntry& e, const std::map<std::string, std::string>& 
 double particle_k(DragLaw& law, const ParticleStore& store, double slip_speed, double angle_rad,
                   double porosity, const GasProperties& gas) {
   const Vec3 slip = slip_speed * Vec3{std::cos(angle_rad), std::sin(angle_rad), 0};
-  return single_particle_drag(law, store, 0, store.orientation[0], slip, porosity, gas);
+  return single_particle_drag(law, DragContext{&store, gas}, 0, store.orientation[0], slip, porosity);
 }
 
 struct Row { double cd, k, slip; };

@@ -153,11 +153,11 @@ int cmd_run(const Args& args) {
   if (help) return 0;
   if (c.file.empty()) { std::cerr << "ovoid run: give the run file\n"; return 2; }
   if (threads < 1) { std::cerr << "ovoid run: --threads must be at least 1\n"; return 2; }
-  const ThreadBinding binding = set_threads(threads);
+  ThreadBinding binding;
   PluginRegistry registry(PluginRegistry::search_path(c.plugin_paths));
   std::unique_ptr<Simulation> sim;
   RunOptions options;
-  options.threads = threads;
+  options.threads = options.threads_asked = threads;
   options.overrides = c.sets;
   fs::path dir;
   try {
@@ -172,6 +172,9 @@ int cmd_run(const Args& args) {
       RunOptions probe;
       const auto checked = Simulation::build(file, registry, probe);
       if (restart.empty()) restart = checked->restart_from;  // --restart wins over [run] restart
+      const ThreadChoice choice = threads_for_scene(threads, checked->most_particles());
+      options.threads = choice.used;
+      options.threads_reason = choice.why;
     }
     // Continuing a run in the folder its checkpoint is in is what --restart is for: no --force needed.
     const bool continues_here = !restart.empty() && same_folder(checkpoint_folder(restart), dir);
@@ -181,6 +184,7 @@ int cmd_run(const Args& args) {
     fs::create_directories(dir, ec);
     if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     options.output_dir = dir.string();
+    binding = set_threads(options.threads);
     sim = Simulation::build(file, registry, options);
     if (!restart.empty()) restore_checkpoint(*sim, restart);
   } catch (const InputError& e) {
@@ -188,6 +192,8 @@ int cmd_run(const Args& args) {
     return 2;
   }
   for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  if (!options.threads_reason.empty())
+    spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "ovoid/shape.hpp"
-#include "sim/binary_io.hpp"
-#include "sim/renumber.hpp"
+#include "core/binary_io.hpp"
+#include "core/renumber.hpp"
 
 namespace ovoid {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {

@@ -5,9 +5,9 @@
 #include <limits>
 
 #include "ovoid/contact_geometry.hpp"
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 #include "sim/range_loop.hpp"
-#include "sim/renumber.hpp"
+#include "core/renumber.hpp"
 
 namespace ovoid {
 

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/binary_io.hpp"
-#include "sim/renumber.hpp"
+#include "core/binary_io.hpp"
+#include "core/renumber.hpp"
+#include "sim/range_loop.hpp"
 
 namespace ovoid {
 
@@ -16,7 +17,10 @@ void Coupling::configure(int samples_per_axis, double porosity_floor, double smo
 
 std::size_t Coupling::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(first_) + cap(cell_) + cap(weight_) + cap(pressure_force_) + cap(slip_);
+  std::size_t b = cap(pressure_force_) + cap(slip_);
+  for (const RangePart& r : parts_)
+    b += cap(r.first) + cap(r.cell) + cap(r.weight) + cap(r.solid) + cap(r.beta) + cap(r.momentum);
+  return b;
 }
 
 namespace {
@@ -39,18 +43,22 @@ int cell_along(double x, double lo, double h, int n) {
 }
 }  // namespace
 
-void Coupling::build_weights(const ParticleStore& p, const CellStore& cells) {
-  if (type_samples_.size() != p.types.size()) {
-    type_samples_.clear();
-    for (const auto& t : p.types) type_samples_.push_back(body_samples(t, samples_));
-  }
-  const std::size_t n = p.owned();
-  first_.assign(n + 1, 0);
-  cell_.clear();
-  weight_.clear();
+// The cut the loops run on: the step's, or one range over all particles.
+const ThreadRanges& Coupling::fitted(const ThreadRanges& ranges, std::size_t n) {
+  if (ranges.count() > 0 && ranges.fits(n, ranges.count())) return ranges;
+  if (!one_range_.fits(n, 1)) one_range_.balance(n, nullptr, nullptr, 1);
+  return one_range_;
+}
+
+void Coupling::build_weights(const ParticleStore& p, const CellStore& cells, RangePart& part,
+                             std::size_t end) const {
+  const std::size_t begin = part.begin;
+  part.first.assign(end - begin + 1, 0);
+  part.cell.clear();
+  part.weight.clear();
   std::vector<std::pair<std::uint32_t, double>> local;
-  for (std::size_t i = 0; i < n; ++i) {
-    first_[i] = static_cast<std::uint32_t>(cell_.size());
+  for (std::size_t i = begin; i < end; ++i) {
+    part.first[i - begin] = static_cast<std::uint32_t>(part.cell.size());
     const auto& samples = type_samples_[p.type[i]];
     const double w = 1.0 / samples.size();
     local.clear();
@@ -64,9 +72,9 @@ void Coupling::build_weights(const ParticleStore& p, const CellStore& cells) {
       if (it == local.end()) local.emplace_back(c, w);
       else it->second += w;
     }
-    for (const auto& [c, wc] : local) { cell_.push_back(c); weight_.push_back(wc); }
+    for (const auto& [c, wc] : local) { part.cell.push_back(c); part.weight.push_back(wc); }
   }
-  first_[n] = static_cast<std::uint32_t>(cell_.size());
+  part.first[end - begin] = static_cast<std::uint32_t>(part.cell.size());
 }
 
 void Coupling::smooth(CellStore& cells, std::vector<double>& solid) const {  // solid: any cell field
@@ -118,15 +126,42 @@ const std::vector<Vec3>& Coupling::seen_by_particles(CellStore& cells, const std
   return smoothed_;
 }
 
-void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag,
-                                  const GasProperties& gas, CouplingStats& stats) {
-  build_weights(p, cells);
-  const std::size_t n = p.owned();
-  std::vector<double> solid(cells.size(), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double vol = p.types[p.type[i]].volume / cells.cell_volume;
-    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) solid[cell_[k]] += weight_[k] * vol;
+namespace {
+// sum[c] = the parts' field[c] added in part order (the first part's as it is).
+template <class T, class Field>
+void add_parts(std::vector<T>& sum, const std::vector<Field>& parts, std::vector<T> Field::*field) {
+  sum = parts.front().*field;
+  for (std::size_t r = 1; r < parts.size(); ++r) {
+    const std::vector<T>& add = parts[r].*field;
+    for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += add[c];
   }
+}
+}  // namespace
+
+void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag,
+                                  const GasProperties& gas, CouplingStats& stats, const ThreadRanges& cut) {
+  if (type_samples_.size() != p.types.size()) {
+    type_samples_.clear();
+    for (const auto& t : p.types) type_samples_.push_back(body_samples(t, samples_));
+  }
+  const std::size_t n = p.owned();
+  const ThreadRanges& ranges = fitted(cut, p.size());
+  parts_.resize(static_cast<std::size_t>(ranges.count()));
+  const double inv_cell_volume = 1.0 / cells.cell_volume;
+  // Weights and each range's solid volume per cell.
+  for_each_range(ranges, [&](int r, std::size_t begin, std::size_t end) {
+    RangePart& part = parts_[static_cast<std::size_t>(r)];
+    part.begin = std::min(begin, n);
+    build_weights(p, cells, part, std::min(end, n));
+    part.solid.assign(cells.size(), 0.0);
+    for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
+      const double vol = p.types[p.type[i]].volume / cells.cell_volume;
+      for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k)
+        part.solid[part.cell[k]] += part.weight[k] * vol;
+    }
+  });
+  std::vector<double> solid;
+  add_parts(solid, parts_, &RangePart::solid);
   cells.solid_fraction_raw = solid;
   if (smoothing_width_ > 0) smooth(cells, solid);
   stats.min_porosity = 1;
@@ -141,17 +176,20 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
   // Porosity and slip at each particle, then the drag law.
   slip_.resize(n);
   const std::vector<Vec3>& gas_u = seen_by_particles(cells, cells.gas_velocity);
-  for (std::size_t i = 0; i < n; ++i) {
-    double eps = 0;
-    Vec3 u;
-    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
-      eps += weight_[k] * cells.porosity[cell_[k]];
-      u += weight_[k] * gas_u[cell_[k]];
+  for_each_range(ranges, [&](int r, std::size_t, std::size_t end) {
+    const RangePart& part = parts_[static_cast<std::size_t>(r)];
+    for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
+      double eps = 0;
+      Vec3 u;
+      for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k) {
+        eps += part.weight[k] * cells.porosity[part.cell[k]];
+        u += part.weight[k] * gas_u[part.cell[k]];
+      }
+      p.porosity[i] = eps;
+      p.gas_velocity[i] = u;
+      slip_[i] = u - p.velocity[i];
     }
-    p.porosity[i] = eps;
-    p.gas_velocity[i] = u;
-    slip_[i] = u - p.velocity[i];
-  }
+  });
   DragBatch batch;
   batch.count = n;
   batch.type = p.type.data();
@@ -160,42 +198,50 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
   batch.porosity = p.porosity.data();
   batch.drag_coefficient = p.drag_coefficient.data();
   drag.compute(DragContext{&p, gas}, batch);
-  std::fill(cells.drag_beta.begin(), cells.drag_beta.end(), 0.0);
-  std::fill(cells.drag_solid_momentum.begin(), cells.drag_solid_momentum.end(), Vec3{});
-  const double inv_dv = 1.0 / cells.cell_volume;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double K = p.drag_coefficient[i];
-    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
-      const double wk = weight_[k] * K * inv_dv;
-      cells.drag_beta[cell_[k]] += wk;
-      cells.drag_solid_momentum[cell_[k]] += wk * p.velocity[i];
+  for_each_range(ranges, [&](int r, std::size_t, std::size_t end) {
+    RangePart& part = parts_[static_cast<std::size_t>(r)];
+    part.beta.assign(cells.size(), 0.0);
+    part.momentum.assign(cells.size(), Vec3{});
+    for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
+      const double K = p.drag_coefficient[i];
+      for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k) {
+        const double wk = part.weight[k] * K * inv_cell_volume;
+        part.beta[part.cell[k]] += wk;
+        part.momentum[part.cell[k]] += wk * p.velocity[i];
+      }
     }
-  }
+  });
+  add_parts(cells.drag_beta, parts_, &RangePart::beta);
+  add_parts(cells.drag_solid_momentum, parts_, &RangePart::momentum);
   if (smoothing_width_ > 0) {  // the drag is spread like the solid volume
     smooth(cells, cells.drag_beta);
     smooth(cells, cells.drag_solid_momentum);
   }
 }
 
-void Coupling::cells_to_particles(ParticleStore& p, CellStore& cells) {
+void Coupling::cells_to_particles(ParticleStore& p, CellStore& cells, const ThreadRanges& cut) {
   const std::size_t n = p.owned();
-  pressure_force_.assign(n, Vec3{});
+  const ThreadRanges& ranges = fitted(cut, p.size());
+  pressure_force_.resize(n);
   std::vector<Vec3> grad_p = seen_by_particles(cells, cells.pressure_gradient);
   const std::vector<Vec3>& gas_u = seen_by_particles(cells, cells.gas_velocity);
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 u, grad;
-    for (std::uint32_t k = first_[i]; k < first_[i + 1]; ++k) {
-      u += weight_[k] * gas_u[cell_[k]];
-      grad += weight_[k] * grad_p[cell_[k]];
+  for_each_range(ranges, [&](int r, std::size_t, std::size_t end) {
+    const RangePart& part = parts_[static_cast<std::size_t>(r)];
+    for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
+      Vec3 u, grad;
+      for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k) {
+        u += part.weight[k] * gas_u[part.cell[k]];
+        grad += part.weight[k] * grad_p[part.cell[k]];
+      }
+      p.gas_velocity[i] = u;
+      pressure_force_[i] = -p.types[p.type[i]].volume * grad;
     }
-    p.gas_velocity[i] = u;
-    pressure_force_[i] = -p.types[p.type[i]].volume * grad;
-  }
+  });
 }
 
-void Coupling::apply_fluid_forces(ParticleStore& p) const {
-  const std::size_t n = std::min(p.owned(), pressure_force_.size());
-  for (std::size_t i = 0; i < n; ++i) {
+void Coupling::apply_fluid_forces(ParticleStore& p, std::size_t begin, std::size_t end) const {
+  end = std::min({end, p.owned(), pressure_force_.size()});
+  for (std::size_t i = begin; i < end; ++i) {
     p.force[i] += pressure_force_[i];
     p.fluid_force[i] = p.drag_coefficient[i] * (p.gas_velocity[i] - p.velocity[i]) + pressure_force_[i];
   }

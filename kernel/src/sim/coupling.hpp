@@ -13,6 +13,7 @@
 #include "ovoid/cells.hpp"
 #include "ovoid/drag.hpp"
 #include "ovoid/particles.hpp"
+#include "sim/thread_ranges.hpp"
 
 namespace ovoid {
 
@@ -21,17 +22,24 @@ struct CouplingStats {
   double min_porosity = 1, max_porosity = 0;  // raw, last coupling step
 };
 
+// The per-particle loops run over the step's particle ranges (`ranges`,
+// for_each_range; one range over all particles when they do not fit). Sums
+// over particles into cells are made per range and added range by range in
+// range order, so a run repeats bit for bit on the same cut, and on one
+// range the sums are the plain loop's.
 class Coupling {
  public:
   void configure(int samples_per_axis, double porosity_floor, double smoothing_width);
   // couple: porosity in cells, porosity and slip at particles, drag K from the
   // law, then beta = sum w K / dV and S = sum w K v / dV in cells.
   void particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
-                          CouplingStats& stats);
+                          CouplingStats& stats, const ThreadRanges& ranges = {});
   // After the fluid step: gas velocity and pressure-gradient force at particles.
-  void cells_to_particles(ParticleStore& p, CellStore& cells);
-  // Every step: add -V grad p to the particle force and refresh fluid_force.
-  void apply_fluid_forces(ParticleStore& p) const;
+  void cells_to_particles(ParticleStore& p, CellStore& cells, const ThreadRanges& ranges = {});
+  // Every step: add -V grad p to the particle force and refresh fluid_force,
+  // for the particles [begin, end).
+  void apply_fluid_forces(ParticleStore& p, std::size_t begin, std::size_t end) const;
+  void apply_fluid_forces(ParticleStore& p) const { apply_fluid_forces(p, 0, p.size()); }
   std::size_t bytes() const;
   // Follows a renumbering of the particles (NeighbourList::renumbered).
   void renumber_particles(const std::vector<std::uint32_t>& order);
@@ -39,7 +47,17 @@ class Coupling {
   void load(std::istream& in);
 
  private:
-  void build_weights(const ParticleStore& p, const CellStore& cells);
+  // One range's weights (CSR over its particles, cell, weight) and its
+  // partial cell sums.
+  struct RangePart {
+    std::size_t begin = 0;
+    std::vector<std::uint32_t> first, cell;
+    std::vector<double> weight;
+    std::vector<double> solid, beta;
+    std::vector<Vec3> momentum;
+  };
+  const ThreadRanges& fitted(const ThreadRanges& ranges, std::size_t n);
+  void build_weights(const ParticleStore& p, const CellStore& cells, RangePart& part, std::size_t end) const;
   void smooth(CellStore& cells, std::vector<double>& field) const;
   void smooth(CellStore& cells, std::vector<Vec3>& field) const;
   const std::vector<Vec3>& seen_by_particles(CellStore& cells, const std::vector<Vec3>& field);
@@ -47,8 +65,8 @@ class Coupling {
   double floor_ = 0.1;
   double smoothing_width_ = 0;
   std::vector<std::vector<Vec3>> type_samples_;  // body-frame sample offsets per type
-  std::vector<std::uint32_t> first_, cell_;      // CSR: particle -> (cell, weight)
-  std::vector<double> weight_;
+  std::vector<RangePart> parts_;                 // per range: particle -> (cell, weight)
+  ThreadRanges one_range_;
   std::vector<Vec3> pressure_force_;             // -V grad p per particle, N
   std::vector<Vec3> slip_;
   std::vector<Vec3> smoothed_;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/binary_io.hpp"
-#include "sim/renumber.hpp"
+#include "core/binary_io.hpp"
+#include "core/renumber.hpp"
 
 namespace ovoid {
 

@@ -115,7 +115,7 @@ void Simulation::couple_and_solve() {
   FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
   timed(ph_couple_, [&] {
     try {
-      coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats);
+      coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats, ranges_);
       if (porosity_history_stale_) fluid->reset_porosity_history(*cells);
       porosity_history_stale_ = false;
     } catch (const RunError& e) {
@@ -129,9 +129,16 @@ void Simulation::couple_and_solve() {
       ++guards.fluid_failures;
       throw RunError(fluid_failure_message(*this, "fluid", e.what()));
     }
-    coupling_.cells_to_particles(particles, *cells);
+    coupling_.cells_to_particles(particles, *cells, ranges_);
   });
   after_fluid_step(*this);
+}
+
+std::size_t Simulation::most_particles() const {
+  std::size_t n = particles.size();
+  for (const auto& ins : insertions)
+    if (!ins.done) n += ins.count;
+  return n;
 }
 
 std::string Simulation::plugin_of(const std::string& kind) const {

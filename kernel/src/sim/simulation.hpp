@@ -61,7 +61,9 @@ struct WriterSlot {
 
 struct RunOptions {
   std::string output_dir;
-  int threads = 1;
+  int threads = 1;         // threads used
+  int threads_asked = 1;   // --threads
+  std::string threads_reason;  // why fewer were used than asked (threads_for_scene)
   std::vector<std::string> overrides;  // --set, for the summary
 };
 
@@ -75,6 +77,9 @@ class Simulation : public StateSource {
 
   // The phase plan and what the scene leaves out (for `ovoid check`).
   std::string plan() const;
+  // The particles the scene will hold at most: those placed plus the
+  // insertions to come.
+  std::size_t most_particles() const;
   // Runs to the end time (or settling). Calls progress(fraction, this) now and then.
   // Returns "completed", "settled", "interrupted" (stop_requested() turned
   // true: the run ends after the current step, with its final frame, as a
@@ -184,6 +189,7 @@ class Simulation : public StateSource {
   // `steps` steps, the last one's tail deferred.
   void advance_deferred(std::uint64_t steps);
   bool plain_steps_allowed() const;
+  std::uint64_t plain_steps_ahead(std::uint64_t steps) const;
   std::uint64_t run_plain_steps(std::uint64_t steps);
   void rebalance_by_time();
   // Per thread, since the last measured recut: the seconds it spent in the

@@ -2,27 +2,13 @@
 
 namespace ovoid {
 
-double single_particle_drag(DragLaw& law, const ParticleStore& store, std::uint32_t type, Quat q, Vec3 slip,
-                            double porosity, const GasProperties& gas) {
-  double k = 0;
-  DragBatch batch;
-  batch.count = 1;
-  batch.type = &type;
-  batch.orientation = &q;
-  batch.slip_velocity = &slip;
-  batch.porosity = &porosity;
-  batch.drag_coefficient = &k;
-  law.compute(DragContext{&store, gas}, batch);
-  return k;
-}
-
 double terminal_speed(DragLaw& law, const ParticleStore& store, std::uint32_t type, Quat q, Vec3 down,
                       double gravity, double porosity, const GasProperties& gas) {
   const ParticleType& t = store.types[type];
   const double weight = (t.mass - gas.density * t.volume) * gravity;
   if (!(weight > 0)) return 0;
   auto drag_force = [&](double v) {  // gas at rest, particle falling at v: u - v = -v down
-    return single_particle_drag(law, store, type, q, -v * down, porosity, gas) * v;
+    return single_particle_drag(law, DragContext{&store, gas}, type, q, -v * down, porosity) * v;
   };
   double lo = 0, hi = 1e-3;
   while (drag_force(hi) < weight && hi < 1e6) hi *= 2;

@@ -1,17 +1,12 @@
-// One isolated particle against a drag law: the drag coefficient for a given
-// slip, and the terminal speed in still gas. Used by `ovoid drag`, the
-// elutriation guard and the tests, so the law is asked the same way everywhere.
+// One isolated particle against a drag law: the terminal speed in still gas
+// (the drag coefficient for one slip is ovoid::single_particle_drag,
+// ovoid/drag.hpp). Used by `ovoid drag`, the elutriation guard and the tests.
 #pragma once
 #include <cstdint>
 
 #include "ovoid/drag.hpp"
 
 namespace ovoid {
-
-// K (kg/s) in F = K (u - v) for one particle of `type` with orientation q,
-// slip u - v (m/s) and local porosity: a batch of one.
-double single_particle_drag(DragLaw& law, const ParticleStore& store, std::uint32_t type, Quat q, Vec3 slip,
-                            double porosity, const GasProperties& gas);
 
 // Speed (m/s) at which drag balances weight less buoyancy, K(v) v = (m - rho_f V) g,
 // for a particle falling along the unit vector `down` through gas at rest, by

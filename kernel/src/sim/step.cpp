@@ -61,7 +61,8 @@ void Simulation::advance_deferred(std::uint64_t steps) {
     // A window of measured steps ends a region, so advance(n) can recut too.
     const std::uint64_t plain =
         balance_by_time ? std::min(steps, kBalanceWindow - std::min(busy_steps_, kBalanceWindow - 1)) : steps;
-    const std::uint64_t done = plain_steps_allowed() ? run_plain_steps(plain) : 0;
+    const std::uint64_t ahead = plain_steps_allowed() ? plain_steps_ahead(plain) : 0;
+    const std::uint64_t done = ahead > 0 ? run_plain_steps(ahead) : 0;
     if (done > 0 && balance_by_time) rebalance_by_time();
     if (done > 0) {
       steps -= done;
@@ -163,7 +164,11 @@ void Simulation::rest_of_step(const StepFlags& flags) {
   }
   if (has_fluid_phase_) {
     if (step % static_cast<std::uint64_t>(coupling_interval) == 0) couple_and_solve();
-    timed(ph_fluid_forces_, [&] { coupling_.apply_fluid_forces(particles); });
+    timed(ph_fluid_forces_, [&] {
+      for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+        coupling_.apply_fluid_forces(particles, begin, end);
+      });
+    });
   }
   // This step's tail waits for the next step's first pass, or for
   // complete_step().
@@ -171,14 +176,27 @@ void Simulation::rest_of_step(const StepFlags& flags) {
   check_overlap(*this);
 }
 
-// Steps of a scene of particles alone, with no insertion to come and the
-// thread ranges current: between their phases there is nothing serial
-// unless the list must be rebuilt, which the first pass tells.
+// Steps with contacts and the thread ranges current: between their phases
+// there is nothing serial unless the list must be rebuilt (the first pass
+// tells), an insertion is due or the gas is coupled (plain_steps_ahead).
 bool Simulation::plain_steps_allowed() const {
-  if (!contact || has_fluid_phase_) return false;
-  for (const auto& ins : insertions)
-    if (!ins.done) return false;
-  return ranges_.fits(particles.size(), omp_get_max_threads());
+  return contact && ranges_.fits(particles.size(), omp_get_max_threads());
+}
+
+// How many of the next `steps` steps come before the first that couples the
+// gas or inserts particles: those need serial work between their phases
+// (step_once). The clock advances here as the steps will advance it, so the
+// step an insertion falls on is the same.
+std::uint64_t Simulation::plain_steps_ahead(std::uint64_t steps) const {
+  const auto interval = static_cast<std::uint64_t>(coupling_interval);
+  double t = time;
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    t += dt;
+    if (has_fluid_phase_ && (step + k + 1) % interval == 0) return k;
+    for (const auto& ins : insertions)
+      if (!ins.done && !(t + 0.5 * dt < ins.time)) return k;
+  }
+  return steps;
 }
 
 // Up to `steps` plain steps in one parallel region: each a first pass, a
@@ -258,6 +276,7 @@ std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
       work([&] {
         for (int r = t; r < count; r += nt) {
           contact_phase_.sweep_range(particles, neighbours, box, r, ranges_.begin(r), ranges_.end(r), dt);
+          if (has_fluid_phase_) coupling_.apply_fluid_forces(particles, ranges_.begin(r), ranges_.end(r));
           const double ratio = contact_phase_.overlap_ratio(r);
           worst = std::max(worst, ratio);
           if (ratio > overlap_stop_ratio) overlapped.store(true, std::memory_order_relaxed);

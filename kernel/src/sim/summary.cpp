@@ -19,6 +19,8 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["wall_seconds"] = sim.wall_seconds;
   j["particles"] = sim.particles.size();
   j["threads"] = options.threads;
+  j["threads_asked"] = options.threads_asked;
+  if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
   j["thread_balance"] = sim.balance_by_time ? "measured" : "work";
   if (sim.balance_by_time) {
     j["measured_recuts"] = sim.measured_recuts;

@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <vector>
 
@@ -36,6 +37,17 @@ bool pin_this_thread(int cpu) {
   CPU_ZERO(&one);
   CPU_SET(cpu, &one);
   return pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0;
+}
+
+ThreadChoice threads_for_scene(int asked, std::size_t particles) {
+  ThreadChoice c;
+  c.asked = c.used = asked < 1 ? 1 : asked;
+  const std::size_t useful = std::max<std::size_t>(1, particles / kParticlesPerThread);
+  if (static_cast<std::size_t>(c.used) <= useful) return c;
+  c.used = static_cast<int>(useful);
+  c.why = std::to_string(particles) + " particles: fewer than " + std::to_string(kParticlesPerThread) +
+          " per thread on " + std::to_string(c.asked) + " threads gain nothing from more threads";
+  return c;
 }
 
 ThreadBinding set_threads(int threads) {

@@ -4,6 +4,7 @@
 // two-core reference machine unbound threads were moved often enough to cost
 // ~20 % of a sphere bed's two-thread speed (docs/performance.md).
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,21 @@ struct ThreadBinding {
   bool bound = false;    // each pinned to one CPU of the process's set
   std::string summary;   // what was done and why, for the run's log
 };
+
+// The threads a scene can gain from. Every thread count pays a fixed cost a
+// step (the barriers between the stages, the serial work between regions)
+// that only enough particles per thread outweigh: below
+// kParticlesPerThread per thread a scene runs on fewer threads than asked
+// (at least one). The scene of 300 ellipsoids with gas
+// (sims/quick/fluidize-plastic.ini) still gains on two threads, a few dozen
+// particles do not. `particles`: the most the scene will hold (those
+// already placed plus the insertions to come).
+struct ThreadChoice {
+  int asked = 1, used = 1;
+  std::string why;  // empty when used == asked
+};
+constexpr std::size_t kParticlesPerThread = 100;
+ThreadChoice threads_for_scene(int asked, std::size_t particles);
 
 // omp_set_num_threads(threads), then pins thread t to the t-th CPU the
 // process may run on (sched_getaffinity: taskset and cgroup limits are

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "sim/binary_io.hpp"
-#include "sim/renumber.hpp"
+#include "core/binary_io.hpp"
+#include "core/renumber.hpp"
 
 namespace ovoid {
 

@@ -31,20 +31,7 @@ struct SingleParticle {
            const GasProperties& gas, Quat orientation = {}) const {
     const Vec3 dir_body{std::cos(angle_rad), std::sin(angle_rad), 0};
     const Vec3 slip = slip_speed * rotate(orientation, dir_body);
-    const std::uint32_t t = 0;
-    double out = -1;
-    DragBatch batch;
-    batch.count = 1;
-    batch.type = &t;
-    batch.orientation = &orientation;
-    batch.slip_velocity = &slip;
-    batch.porosity = &porosity;
-    batch.drag_coefficient = &out;
-    DragContext ctx;
-    ctx.particles = &store;
-    ctx.gas = gas;
-    law.compute(ctx, batch);
-    return out;
+    return single_particle_drag(law, DragContext{&store, gas}, 0, orientation, slip, porosity);
   }
 
   // C_D defined back from the force at Reynolds number re (> 0).
