@@ -10,10 +10,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <time.h>
-
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <thread>
 #include <vector>
 
@@ -22,10 +21,13 @@
 using namespace ovoid;
 
 namespace {
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+// Seconds the calling thread has run plus waited runnable on a run queue;
+// -1 without scheduler statistics.
+double runnable_seconds() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  double run_ns = 0, wait_ns = 0;
+  if (!(in >> run_ns >> wait_ns)) return -1;
+  return 1e-9 * (run_ns + wait_ns);
 }
 }  // namespace
 
@@ -55,15 +57,15 @@ TEST(SpinBarrier, EveryThreadSeesEveryWriteBeforeTheBarrier) {
   }
 }
 
-// A thread that waits long at the barrier sleeps rather than spin: while its
-// partner works 300 ms before arriving, the waiting thread's own CPU time
-// (CLOCK_THREAD_CPUTIME_ID) stays near the bounded spin (50 us) plus its
-// wake-up, far below the 300 ms a spinning or yielding wait burns on an
-// otherwise idle CPU. Reference: the wall time the partner is away; the bound
-// (30 ms, a tenth of it) leaves room for a loaded machine's clock.
+// A thread that waits long at the barrier sleeps rather than spin or yield:
+// while its partner is away 300 ms before arriving, the waiting thread is
+// neither on a CPU nor waiting for one (/proc/thread-self/schedstat: time run
+// plus time runnable on a run queue) for more than a tenth of that. A
+// spinning or yielding wait stays runnable the whole 300 ms, however loaded
+// the machine. Reference: the partner's 300 ms away.
 TEST(SpinBarrier, AWaitingThreadGivesItsCpuBack) {
   SpinBarrier barrier(2);
-  double waiter_cpu_s = -1;
+  double waiter_runnable_s = -1;
   std::atomic<int> team{0};
   #pragma omp parallel num_threads(2)
   {
@@ -74,13 +76,13 @@ TEST(SpinBarrier, AWaitingThreadGivesItsCpuBack) {
         std::this_thread::sleep_for(std::chrono::milliseconds(300));
         barrier.wait(t);
       } else {
-        const double before = thread_cpu_seconds();
+        const double before = runnable_seconds();
         barrier.wait(t);
-        waiter_cpu_s = thread_cpu_seconds() - before;
+        waiter_runnable_s = runnable_seconds() - before;
       }
     }
   }
   ASSERT_EQ(team.load(), 2) << "OpenMP gave fewer threads than asked for";
-  EXPECT_GE(waiter_cpu_s, 0);
-  EXPECT_LT(waiter_cpu_s, 0.03) << "the waiting thread used the CPU while it waited";
+  if (waiter_runnable_s < 0) GTEST_SKIP() << "no /proc/thread-self/schedstat";
+  EXPECT_LT(waiter_runnable_s, 0.03) << "the waiting thread held or queued for a CPU while it waited";
 }

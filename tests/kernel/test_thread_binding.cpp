@@ -73,4 +73,23 @@ TEST(ThreadBinding, UserPlacementAndTooManyThreadsLeaveThreadsFree) {
   EXPECT_EQ(omp_get_max_threads(), 1);
 }
 
+// ovoid run's rule (threads_for_scene): one thread per kParticlesPerThread
+// (100) particles the scene will hold, at least one, never more than asked;
+// a reason whenever fewer are used than asked.
+TEST(ThreadBinding, SmallScenesUseFewerThreadsAndSayWhy) {
+  using ovoid::threads_for_scene;
+  EXPECT_EQ(threads_for_scene(2, 300).used, 2);  // the quick fluidized bed
+  EXPECT_TRUE(threads_for_scene(2, 300).why.empty());
+  EXPECT_EQ(threads_for_scene(2, 200).used, 2);
+  EXPECT_EQ(threads_for_scene(2, 199).used, 1);
+  EXPECT_EQ(threads_for_scene(8, 450).used, 4);
+  EXPECT_EQ(threads_for_scene(4, 0).used, 1);
+  const auto small = threads_for_scene(4, 150);
+  EXPECT_EQ(small.asked, 4);
+  EXPECT_EQ(small.used, 1);
+  EXPECT_NE(small.why.find("150 particles"), std::string::npos) << small.why;
+  EXPECT_NE(small.why.find("100"), std::string::npos) << small.why;
+  EXPECT_EQ(threads_for_scene(1, 1000000).used, 1);
+}
+
 }  // namespace

@@ -45,8 +45,8 @@ ThreadChoice threads_for_scene(int asked, std::size_t particles) {
   const std::size_t useful = std::max<std::size_t>(1, particles / kParticlesPerThread);
   if (static_cast<std::size_t>(c.used) <= useful) return c;
   c.used = static_cast<int>(useful);
-  c.why = std::to_string(particles) + " particles: fewer than " + std::to_string(kParticlesPerThread) +
-          " per thread on " + std::to_string(c.asked) + " threads gain nothing from more threads";
+  c.why = "the scene holds at most " + std::to_string(particles) + " particles, and a thread gains only with " +
+          std::to_string(kParticlesPerThread) + " or more of its own";
   return c;
 }
 
