@@ -15,7 +15,7 @@
 #include "plugins/registry.hpp"
 #include "restart_support.hpp"
 #include "runfile/runfile.hpp"
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 #include "sim/simulation.hpp"
 
 using namespace ovoid::testing;

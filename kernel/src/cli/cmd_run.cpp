@@ -16,7 +16,7 @@
 #include "core/text.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 #include "sim/simulation.hpp"
 #include "sim/stop_signals.hpp"
 #include "sim/thread_binding.hpp"
@@ -162,11 +162,11 @@ int cmd_run(const Args& args) {
   // From here on a stop signal ends the run with its summary, even one that
   // comes while the scene is built (sim/stop_signals.hpp).
   stop::install();
-  const ThreadBinding binding = set_threads(threads);
+  ThreadBinding binding;
   PluginRegistry registry(PluginRegistry::search_path(c.plugin_paths));
   std::unique_ptr<Simulation> sim;
   RunOptions options;
-  options.threads = threads;
+  options.threads = options.threads_asked = threads;
   options.overrides = c.sets;
   fs::path dir;
   try {
@@ -180,6 +180,10 @@ int cmd_run(const Args& args) {
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
     if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
+    const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->planned_particles()));
+    options.threads = choice.used;
+    options.threads_reason = choice.why;
+    binding = set_threads(options.threads);
     // Continuing a run in the folder its checkpoint is in is what --restart is for: no --force needed.
     const bool continues_here = !restart.empty() && same_folder(checkpoint_folder(restart), dir);
     if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
@@ -194,6 +198,8 @@ int cmd_run(const Args& args) {
     return 2;
   }
   for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  if (!options.threads_reason.empty())
+    spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
   if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->name, sim->steps_text(), sim->dt, sim->dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);

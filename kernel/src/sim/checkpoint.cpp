@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 #include "sim/checkpoint_checks.hpp"
 #include "sim/simulation.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid::checkpoint {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "ovoid/errors.hpp"
-#include "sim/binary_io.hpp"
+#include "core/binary_io.hpp"
 
 #include "ovoid/fluidization.hpp"
 

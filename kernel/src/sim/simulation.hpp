@@ -62,7 +62,9 @@ struct WriterSlot {
 
 struct RunOptions {
   std::string output_dir;
-  int threads = 1;
+  int threads = 1;         // threads used
+  int threads_asked = 1;   // --threads
+  std::string threads_reason;  // why fewer were used than asked (threads_for_scene)
   std::vector<std::string> overrides;  // --set, for the summary
 };
 
@@ -204,6 +206,7 @@ class Simulation : public StateSource {
   // `steps` steps, the last one's tail deferred.
   void advance_deferred(std::uint64_t steps);
   bool plain_steps_allowed() const;
+  std::uint64_t plain_steps_ahead(std::uint64_t steps) const;
   std::uint64_t run_plain_steps(std::uint64_t steps);
   void rebalance_by_time();
   // Per thread, since the last measured recut: the seconds it spent in the

@@ -20,6 +20,8 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["particles"] = sim.particles.size();
   j["particles_removed"] = sim.particles.added() - sim.particles.size();  // left through an open face
   j["threads"] = options.threads;
+  j["threads_asked"] = options.threads_asked;
+  if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
   j["thread_balance"] = sim.balance_by_time ? "measured" : "work";
   if (sim.balance_by_time) {
     j["measured_recuts"] = sim.measured_recuts;

@@ -53,6 +53,17 @@ bool pin_this_thread(int cpu) {
   return pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0;
 }
 
+ThreadChoice threads_for_scene(int asked, std::size_t particles) {
+  ThreadChoice c;
+  c.asked = c.used = asked < 1 ? 1 : asked;
+  const std::size_t useful = std::max<std::size_t>(1, particles / kParticlesPerThread);
+  if (static_cast<std::size_t>(c.used) <= useful) return c;
+  c.used = static_cast<int>(useful);
+  c.why = "the scene holds at most " + std::to_string(particles) + " particles, and a thread gains only with " +
+          std::to_string(kParticlesPerThread) + " or more of its own";
+  return c;
+}
+
 ThreadBinding set_threads(int threads) {
   ThreadBinding b;
   b.threads = threads;
