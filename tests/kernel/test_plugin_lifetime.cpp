@@ -10,7 +10,6 @@
 #include "ovoid/particles.hpp"
 #include "ovoid_testing.hpp"
 #include "plugins/registry.hpp"
-#include "sim/single_particle.hpp"
 
 using namespace ovoid;
 
@@ -27,8 +26,8 @@ TEST(PluginLifetime, ExceptionFromAPluginOutlivesItsRegistry) {
     store.types.push_back(ParticleType::make("probe", 1e-3, 1e-3, 1e-3, 1000));
     store.add(0, Vec3{});
     // a NaN porosity is refused inside the plugin with a RunError
-    single_particle_drag(*law, store, 0, store.orientation[0], Vec3{1, 0, 0},
-                         std::numeric_limits<double>::quiet_NaN(), GasProperties{1.2, 1.8e-5});
+    single_particle_drag(*law, DragContext{&store, GasProperties{1.2, 1.8e-5}}, 0, store.orientation[0],
+                         Vec3{1, 0, 0}, std::numeric_limits<double>::quiet_NaN());
   } catch (const std::exception& e) {
     message = e.what();  // the registry and the law are gone here
   }
