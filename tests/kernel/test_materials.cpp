@@ -98,19 +98,22 @@ TEST(Materials, WallSections) {
 }
 
 TEST(Materials, RigidWallShortensTheContactAndTheTimeStep) {
-  // The shortest Hertz contact is the sphere on a rigid wall: E* = E/(1 - nu^2)
-  // against E/(2 (1 - nu^2)) for the default wall and the pair (m* = m/2,
-  // R* = R/2), so t_c ~ (m*^2/(R* E*^2))^(1/5) falls by 2^(-2/5) against the
-  // default wall and by 2^(-1/5) against a pair. dt = auto is t_c/10 (Rayleigh
-  // time longer here), so the rigid scene's dt is 2^(-1/5) of the default's.
+  // Hertz contact time t_c ~ (m*^2 / (R* E*^2 v))^(1/5). On the default wall
+  // (the particle's own material, E* = E/(2 (1 - nu^2)), m* = m, R* = R, at
+  // the impact speed v) it is 4^(1/5) times the pair's (m* = m/2, R* = R/2,
+  // the same E*, at 2 v); a rigid wall (E* = E/(1 - nu^2)) takes 2^(-2/5) of
+  // the default wall's. With the walls' restitution 0.2 (150 steps per
+  // contact to meet it, against the pairs' 50 at 0.5) the wall contact sets
+  // dt = auto, so the rigid scene's dt is 2^(-2/5) of the default's.
   PluginRegistry r({ovoid::testing::plugin_dir()});
   const std::string dir = ovoid::testing::temp_dir("materials");
   auto dt_of = [&](const std::string& text) {
     const std::string file = ovoid::testing::write_file(dir + "/dt.ini", text);
     return Simulation::build(read_run_file(file, {}), r, RunOptions{})->dt;
   };
-  const double soft = dt_of(kScene), rigid = dt_of(std::string(kScene) + "[walls]\nrigid = true\n");
-  EXPECT_NEAR(rigid / soft, std::pow(2.0, -0.2), 1e-9);
+  const std::string lossy_walls = std::string(kScene) + "[walls]\nrestitution = 0.2\n";
+  const double soft = dt_of(lossy_walls), rigid = dt_of(lossy_walls + "rigid = true\n");
+  EXPECT_NEAR(rigid / soft, std::pow(2.0, -0.4), 1e-9);
 }
 
 TEST(Materials, DeclaredByThePluginAndDescribed) {

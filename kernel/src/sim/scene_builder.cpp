@@ -94,7 +94,7 @@ struct SceneBuilder {
   // and the wall sections take; null when the file names none.
   const PluginEntry* contact_entry() {
     const std::string model = file.get("contact", "model");
-    return model.empty() ? nullptr : &registry.require("contact", model, file.where("contact", "model"));
+    return model.empty() ? nullptr : &find_plugin("contact", model, file.where("contact", "model"));
   }
 
   void types() {

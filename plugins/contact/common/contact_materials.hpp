@@ -50,7 +50,8 @@ struct SceneMaterials {
 // Declarations. `min_restitution` is the smallest e the model's damping
 // accepts (> 0 when `restitution_above_min`).
 inline void declare_elastic_keys(MaterialKeys& k) {
-  k.push_back({real("youngs_modulus", "1e7", "Pa", "Young's modulus E").positive(),
+  k.push_back({real("youngs_modulus", "1e7", "Pa", "Young's modulus E (at most 1e13 Pa, stiffer than any solid)")
+                     .range(0, 1e13).excluding_min(),
                "1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j (and the shear moduli likewise); "
                "a rigid wall adds nothing"});
   k.push_back({real("poisson_ratio", "0.3", "-", "Poisson ratio nu").range(-1, 0.5).excluding_min(),
