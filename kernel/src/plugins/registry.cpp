@@ -30,31 +30,29 @@ std::string plugin_name_of(const fs::path& file) {
   return f.substr(pre.size(), f.size() - pre.size() - suf.size());
 }
 
-// Reads the export table without loading the library: a file that is not an
-// ovoid plugin is refused before any of its code runs.
+// Reads the file's section names without loading the library: a file that
+// is not an ovoid plugin, or whose name is not the one its plugin declares
+// (OVOID_PLUGIN writes it as a section "ovoid.name.NAME"), is refused before
+// any of its code runs. Section names, not symbols: boost::dll's symbol
+// listing takes the names from the last string table of the file, which is
+// not always the symbols' (seen in a sanitizer build).
 std::string check_exports(const std::string& path) {
   try {
-    boost::dll::library_info info(path, /*throw_if_not_native=*/true);
     const std::string name_section = "ovoid.name.", expected = plugin_name_of(path);
     std::string declared;
-    for (const auto& section : info.sections())
+    bool exports = false;
+    for (const auto& section : boost::dll::library_info(path, /*throw_if_not_native=*/true).sections()) {
       if (section.compare(0, name_section.size(), name_section) == 0) declared = section.substr(name_section.size());
-    if (declared.empty())
-      return path + " names no plugin in its export table (section 'ovoid.name.NAME'): it is not an ovoid "
-             "plugin, or was built against an older ovoid; rebuild it with ovoid_add_plugin and OVOID_PLUGIN(...)";
+      exports = exports || section == "ovoid";
+    }
+    if (declared.empty() || !exports)
+      return path + " is not an ovoid plugin: it has no " +
+             std::string(declared.empty() ? "section 'ovoid.name.NAME' naming its plugin" : "section 'ovoid' of exports") +
+             " (build it with ovoid_add_plugin and end its source with OVOID_PLUGIN(...); a plugin built "
+             "against an older ovoid needs a rebuild)";
     if (declared != expected)
       return path + " declares the name '" + declared + "' but its file says '" + expected +
              "': rename the file to " + kPrefix + declared + kSuffix;
-    const auto symbols = info.symbols("ovoid");
-    const bool has_version =
-        std::find(symbols.begin(), symbols.end(), "ovoid_api_version") != symbols.end();
-    const bool has_factory =
-        std::find(symbols.begin(), symbols.end(), "ovoid_plugin") != symbols.end();
-    if (!has_version || !has_factory)
-      return path + " is not an ovoid plugin: it exports no " +
-             std::string(!has_version ? "ovoid_api_version" : "ovoid_plugin factory") +
-             " in section 'ovoid' (build it with ovoid_add_plugin and end its source with "
-             "OVOID_PLUGIN(...))";
   } catch (const std::exception& e) {
     return path + " cannot be read as a shared library: " + e.what();
   }
@@ -118,6 +116,13 @@ const PluginEntry* PluginRegistry::load_file(const std::string& path, std::strin
     lib->load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
     problem = path + " failed to load: " + e.what();
+    return nullptr;
+  }
+  if (!lib->has("ovoid_api_version") || !lib->has("ovoid_plugin")) {
+    problem = path + " is not an ovoid plugin: it exports no " +
+              std::string(!lib->has("ovoid_api_version") ? "ovoid_api_version" : "ovoid_plugin factory") +
+              " (build it with ovoid_add_plugin and end its source with OVOID_PLUGIN(...))";
+    keep_loaded(std::move(lib));
     return nullptr;
   }
   const int version = lib->get_alias<const int>("ovoid_api_version");

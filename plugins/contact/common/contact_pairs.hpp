@@ -197,4 +197,22 @@ void for_each_type_pair(const ParticleStore& store, std::size_t walls, F&& f) {
   }
 }
 
+// Every kind of contact of a scene, each once, for the time-step limits:
+// f(a, b, i, j, wall, rigid, name) with both sides' types and materials
+// (for a wall, b is a and j the wall's side), whether the wall is rigid, and
+// the pair's name ("glass-steel", "glass-wall z-").
+template <class Pair, class F>
+void for_each_contact_kind(const ParticleStore& store, const PairTable<Pair>& table, F&& f) {
+  table.check(store);
+  const auto& walls = table.materials().walls;
+  for_each_type_pair(store, walls.size(), [&](const ParticleType& a, const ParticleType& b, std::size_t ia,
+                                              std::size_t jb, bool wall) {
+    check_type(a);
+    check_type(b);
+    const TypeMaterial i = type_material(a, table.material(ia));
+    const TypeMaterial j = wall ? wall_material(a, table.material(ia), walls[jb]) : type_material(b, table.material(jb));
+    f(a, b, i, j, wall, wall && walls[jb].rigid, a.name + "-" + (wall ? "wall " + walls[jb].name : b.name));
+  });
+}
+
 }  // namespace ovoid::contact

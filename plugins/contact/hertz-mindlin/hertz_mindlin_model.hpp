@@ -86,17 +86,10 @@ class HertzMindlin final : public ContactModel {
     double contact_time = inf, contact_step = inf, rayleigh = inf, steps = 0, step_restitution = 1;
     double shortest_restitution = 1, shortest_damping = 0;
     std::string contact_pair, step_pair, rayleigh_type;
-    table_.check(store);
-    const auto& walls = table_.materials().walls;
-    for_each_type_pair(store, walls.size(), [&](const ParticleType& a, const ParticleType& b, std::size_t ia,
-                                                std::size_t jb, bool wall) {
-      check_type(a);
-      check_type(b);
-      const TypeMaterial i = type_material(a, table_.material(ia));
-      const TypeMaterial j = wall ? wall_material(a, table_.material(ia), walls[jb])
-                                  : type_material(b, table_.material(jb));
+    for_each_contact_kind(store, table_, [&](const ParticleType& a, const ParticleType& b, const TypeMaterial& i,
+                                             const TypeMaterial& j, bool wall, bool rigid, const std::string& name) {
       PairBase base = mix_pair(i, j, wall);
-      mix_elastic(base, i, j, wall && walls[jb].rigid);
+      mix_elastic(base, i, j, rigid);
       const double ra = largest_curvature_radius(a.a, a.b, a.c);
       const double rb = largest_curvature_radius(b.a, b.b, b.c);
       const double r_star = wall ? ra : ra * rb / (ra + rb);
@@ -105,7 +98,6 @@ class HertzMindlin final : public ContactModel {
       const double c_n = pair_damping(base.restitution);
       const double e = c_n == 0 ? 1.0 : restitution_of_damping(c_n);
       const double n = e > 0 ? steps_for_restitution(impact_acceleration(c_n), kUnitContactTime, e, 0.01, 50) : 50;
-      const std::string name = a.name + "-" + (wall ? "wall " + walls[jb].name : b.name);
       if (t < contact_time) {
         contact_time = t;
         contact_pair = name;

@@ -78,20 +78,12 @@ class LinearSpringDashpot final : public ContactModel {
     const double inf = std::numeric_limits<double>::infinity();
     double t_c = inf, step = inf, steps = 0, shortest_restitution = 1;
     std::string which = "no particle types", step_pair;
-    table_.check(store);
-    const auto& walls = table_.materials().walls;
-    for_each_type_pair(store, walls.size(), [&](const ParticleType& a, const ParticleType& b, std::size_t ia,
-                                                std::size_t jb, bool wall) {
-      check_type(a);
-      check_type(b);
-      const TypeMaterial i = type_material(a, table_.material(ia));
-      const TypeMaterial j = wall ? wall_material(a, table_.material(ia), walls[jb])
-                                  : type_material(b, table_.material(jb));
+    for_each_contact_kind(store, table_, [&](const ParticleType&, const ParticleType&, const TypeMaterial& i,
+                                             const TypeMaterial& j, bool wall, bool, const std::string& name) {
       const PairBase base = mix_pair(i, j, wall);
       const double t = contact_time(normal_stiffness_, base.effective_mass);
       const double e = base.restitution;
       const double n = e > 0 ? steps_for_restitution(oscillator(e), kPi, e, 0.01, 50) : 50;
-      const std::string name = a.name + "-" + (wall ? "wall " + walls[jb].name : b.name);
       if (t < t_c) {
         t_c = t;
         which = name;
