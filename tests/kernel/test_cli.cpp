@@ -9,25 +9,7 @@
 using namespace ovoid::testing;
 
 namespace {
-const char* kScene = R"([run]
-dt = 2e-6
-end_time = 0.002
-[domain]
-lo = 0,0,0
-hi = 0.05,0.05,0.05
-[type.glass]
-semi_axes = 0.002,0.002,0.002
-density = 2500
-youngs_modulus = 1e8
-[particle.one]
-type = glass
-position = 0.025,0.025,0.0021
-[particle.two]
-type = glass
-position = 0.025,0.025,0.0065
-[contact]
-model = hertz-mindlin
-)";
+const std::string kScene = two_glass_spheres();
 
 std::string scene(const std::string& extra = "") {
   return write_file(temp_dir("cli") + "/scene.ini", std::string(kScene) + extra);

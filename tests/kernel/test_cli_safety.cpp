@@ -18,25 +18,7 @@ using namespace ovoid::testing;
 namespace fs = boost::filesystem;
 
 namespace {
-const char* kScene = R"([run]
-dt = 2e-6
-end_time = 0.002
-[domain]
-lo = 0,0,0
-hi = 0.05,0.05,0.05
-[type.glass]
-semi_axes = 0.002,0.002,0.002
-density = 2500
-youngs_modulus = 1e8
-[particle.one]
-type = glass
-position = 0.025,0.025,0.0021
-[particle.two]
-type = glass
-position = 0.025,0.025,0.0065
-[contact]
-model = hertz-mindlin
-)";
+const std::string kScene = two_glass_spheres();
 
 // The output of a command (no shell: the words are the arguments' own).
 std::string command_output(const std::string& command) {

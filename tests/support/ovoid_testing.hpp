@@ -45,6 +45,8 @@ CommandResult run_ovoid(const std::vector<std::string>& args,
 // A fresh empty folder under the system temp dir, removed at process exit.
 std::string temp_dir(const std::string& stem);
 std::string write_file(const std::string& path, const std::string& text);  // returns path
+// A run file of two glass spheres, one resting on the floor and one falling on it (1,000 steps).
+std::string two_glass_spheres();
 std::string read_file(const std::string& path);
 
 }  // namespace ovoid::testing
