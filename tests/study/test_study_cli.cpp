@@ -228,3 +228,19 @@ TEST(Study, NonEmptyOutputFolderIsRefusedUnlessForced) {
   EXPECT_EQ(forced.status, 0) << forced.err;
   EXPECT_EQ(read_file(out + "/keep.txt"), "earlier");
 }
+
+// The impact scene has two particles: like ovoid run, the study runs it on
+// one thread however many are asked (at most one per 100 particles), says so,
+// and each run's summary records both.
+TEST(Study, ASceneTooSmallForTheThreadsRunsOnFewer) {
+  const HertzImpact s;
+  const std::string out = temp_dir("study-out") + "/o";
+  const auto r = run_ovoid({"study", scene_file(analytic_study(s)), "--vary", dt_sweep(s, {40, 80}), "--threads", "2",
+                            "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  EXPECT_NE(r.err.find("--threads 2: running on 1"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(read_file(out + "/runs/0/summary.json"));
+  EXPECT_EQ(j.value("threads", 0), 1);
+  EXPECT_EQ(j.value("threads_asked", 0), 2);
+  EXPECT_NE(j.value("threads_reason", std::string()), "");
+}

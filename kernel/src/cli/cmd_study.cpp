@@ -54,7 +54,6 @@ int cmd_study(const Args& args) {
     std::cerr << "ovoid study: --threads " << bad << "\n";
     return 2;
   }
-  set_threads(o.threads);
   PluginRegistry registry(PluginRegistry::search_path(plugin_paths));
   RawRunFile file;
   study::StudyPlan plan;
@@ -62,7 +61,15 @@ int cmd_study(const Args& args) {
   try {
     file = read_run_file(file_path, o.sets);
     plan = study::make_plan(file, o);
-    study::check_runs(file, registry, plan, o);
+    // As ovoid run does: a scene too small to gain runs on fewer threads.
+    const ThreadChoice choice = threads_for_scene(o.threads, study::check_runs(file, registry, plan, o));
+    o.threads_asked = o.threads;
+    o.threads = choice.used;
+    o.threads_reason = choice.why;
+    if (!choice.why.empty())
+      std::cerr << "ovoid study: --threads " << choice.asked << ": running on " << choice.used << " (" << choice.why
+                << ")\n";
+    set_threads(o.threads);
     dir = out.empty() ? fs::path(default_output_dir(file_path, "-study")) : fs::path(out);
     boost::system::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))

@@ -113,6 +113,8 @@ RawRunFile at_value(const RawRunFile& file, const StudyPlan& plan, std::size_t i
 RunOptions run_options(const StudyPlan& plan, const StudyOptions& o, std::size_t i, const std::string& dir) {
   RunOptions r;
   r.threads = o.threads;
+  r.threads_asked = o.threads_asked;
+  r.threads_reason = o.threads_reason;
   r.output_dir = dir;
   r.overrides = o.sets;
   r.overrides.push_back(plan.dotted() + "=" + plan.value_text[i]);
@@ -137,14 +139,18 @@ StudyPlan make_plan(const RawRunFile& file, const StudyOptions& o) {
   return p;
 }
 
-void check_runs(const RawRunFile& file, PluginRegistry& registry, const StudyPlan& plan, const StudyOptions& o) {
+std::size_t check_runs(const RawRunFile& file, PluginRegistry& registry, const StudyPlan& plan,
+                       const StudyOptions& o) {
+  std::size_t most = 0;
   for (std::size_t i = 0; i < plan.values.size(); ++i) {
     try {
-      Simulation::build(at_value(file, plan, i), registry, run_options(plan, o, i, ""));
+      const auto sim = Simulation::build(at_value(file, plan, i), registry, run_options(plan, o, i, ""));
+      most = std::max(most, static_cast<std::size_t>(sim->planned_particles()));
     } catch (const InputError& e) {
       throw InputError("--vary " + plan.dotted() + " = " + plan.value_text[i] + ": " + e.what());
     }
   }
+  return most;
 }
 
 std::vector<double> summary_values(const std::string& json_text, const std::vector<std::string>& keys,

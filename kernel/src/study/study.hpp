@@ -22,7 +22,9 @@ struct StudyOptions {
   std::string vary;                  // "section.key=V1,V2,..." as given to --vary
   std::string reference;             // "", "analytic", "finest" or a summary.json path
   int repeat = 1;                    // timed runs per value (after one warm-up run)
-  int threads = 1;
+  int threads = 1;                   // threads each run uses
+  int threads_asked = 1;             // --threads
+  std::string threads_reason;        // why fewer were used than asked (threads_for_scene)
   std::vector<std::string> sets;     // --set overrides applied to every run
 };
 
@@ -65,7 +67,8 @@ StudyPlan make_plan(const RawRunFile& file, const StudyOptions& options);
 
 // Builds (without running) the scene at every value, so that a key the scene
 // does not accept, or a value it refuses, stops the study before any run.
-void check_runs(const RawRunFile& file, PluginRegistry& registry, const StudyPlan& plan,
+// Returns the most particles any of the scenes will hold.
+std::size_t check_runs(const RawRunFile& file, PluginRegistry& registry, const StudyPlan& plan,
                 const StudyOptions& options);
 
 // The numbers of a summary.json text at the dotted keys; a missing or
