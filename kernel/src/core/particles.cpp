@@ -74,25 +74,25 @@ void ParticleStore::clear_forces(std::size_t begin, std::size_t end) {
   std::fill(contact_force.begin() + from, contact_force.begin() + to, Vec3{});
 }
 
+namespace {
+// f(array) for every per-particle array of the store: the one list that
+// renumbering, dropping and counting bytes share.
+template <class Store, class F>
+void for_each_array(Store& p, F&& f) {
+  f(p.id); f(p.type); f(p.position); f(p.velocity); f(p.orientation); f(p.angular_velocity);
+  f(p.force); f(p.torque); f(p.contact_force); f(p.contacts);
+  f(p.fluid_force); f(p.drag_coefficient); f(p.gas_velocity); f(p.porosity);
+}
+}  // namespace
+
 void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
-  renumber(id, order); renumber(type, order);
-  renumber(position, order); renumber(velocity, order);
-  renumber(orientation, order); renumber(angular_velocity, order);
-  renumber(force, order); renumber(torque, order);
-  renumber(contact_force, order); renumber(contacts, order);
-  renumber(fluid_force, order); renumber(drag_coefficient, order);
-  renumber(gas_velocity, order); renumber(porosity, order);
+  for_each_array(*this, [&](auto& v) { renumber(v, order); });
 }
 
 void ParticleStore::retain(const std::vector<std::uint32_t>& kept) {
-  if (kept.empty()) {  // renumber() leaves arrays alone for an empty order
-    for (auto* v : {&position, &velocity, &angular_velocity, &force, &torque, &contact_force, &fluid_force,
-                    &gas_velocity})
-      v->clear();
-    id.clear(); type.clear(); orientation.clear(); contacts.clear(); drag_coefficient.clear(); porosity.clear();
-  } else {
-    reorder(kept);
-  }
+  // renumber() leaves the arrays alone for an empty order
+  if (kept.empty()) for_each_array(*this, [](auto& v) { v.clear(); });
+  else reorder(kept);
   owned_ = kept.size();  // no ghosts yet: every particle is owned
 }
 
@@ -101,10 +101,9 @@ std::size_t ParticleStore::index_of(std::uint64_t particle_id) const {
 }
 
 std::size_t ParticleStore::bytes() const {
-  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(id) + cap(type) + cap(position) + cap(velocity) + cap(orientation) +
-         cap(angular_velocity) + cap(force) + cap(torque) + cap(contact_force) + cap(contacts) +
-         cap(fluid_force) + cap(drag_coefficient) + cap(gas_velocity) + cap(porosity);
+  std::size_t n = 0;
+  for_each_array(*this, [&](const auto& v) { n += v.capacity() * sizeof(v[0]); });
+  return n;
 }
 
 }  // namespace ovoid
