@@ -28,8 +28,8 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/simulation.hpp"
-#include "sim/spin_barrier.hpp"
-#include "sim/thread_binding.hpp"
+#include "parallel/spin_barrier.hpp"
+#include "parallel/thread_binding.hpp"
 
 using namespace ovoid;
 
@@ -133,9 +133,8 @@ void settle(Simulation& sim, const char* runfile) {
 
 void print_footer(const Simulation& sim, std::uint64_t builds_before, long timed_steps) {
   for (const auto& p : sim.phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
-  std::printf("  neighbour-list builds %llu in %ld steps; measured recuts %llu in all; work shares",
-              static_cast<unsigned long long>(sim.neighbours.builds - builds_before), timed_steps,
-              static_cast<unsigned long long>(sim.measured_recuts));
+  std::printf("  neighbour-list builds %llu in %ld steps; work shares",
+              static_cast<unsigned long long>(sim.neighbours.builds - builds_before), timed_steps);
   for (const double share : sim.thread_ranges().work_shares()) std::printf(" %.3f", share);
   std::printf("\n");
 }

@@ -2,6 +2,7 @@
 // the phases (to round-off), and the porosity counts a particle's volume in
 // the cells where it lies.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <memory>
 #include <random>
@@ -109,23 +110,26 @@ TEST(Coupling, ParticleAcrossACellFaceIsSplitByVolume) {
 // (the reference: the plain sum over all particles) to round-off. A range
 // left out or counted twice would be off by its share, ~50 %.
 TEST(Coupling, TwoRangesRepeatBitForBitAndMatchOneRange) {
-  const auto couple = [](const ThreadRanges& ranges) {
+  const auto couple = [](int threads) {
+    omp_set_num_threads(threads);
+    Executor executor;
+    executor.ranges().balance(200, nullptr, nullptr, threads);
     auto s = std::make_unique<Scene>();
     for (std::size_t k = 0; k < s->cells.size(); ++k) s->cells.gas_velocity[k] = {0.1 * k, -0.3, 0.5 + 0.2 * (k % 3)};
     Coupling c;
     c.configure(3, 0.01, 0.012);
     auto drag = ovoid::testing::make_plugin<DragLaw>("drag", "di-felice");
     CouplingStats stats;
-    c.particles_to_cells(s->p, s->cells, *drag, s->gas, stats, ranges);
-    c.cells_to_particles(s->p, s->cells, ranges);
+    executor.run([&](Team& team) {
+      c.particles_to_cells(s->p, s->cells, *drag, s->gas, stats, team);
+      c.cells_to_particles(s->p, s->cells, team);
+    });
+    EXPECT_EQ(executor.ranges().count(), threads);
+    EXPECT_GT(executor.ranges().end(0), 0u);
+    omp_set_num_threads(1);
     return s;
   };
-  ThreadRanges one, two;
-  one.balance(200, nullptr, nullptr, 1);
-  two.balance(200, nullptr, nullptr, 2);
-  ASSERT_EQ(two.count(), 2);
-  ASSERT_GT(two.begin(1), 0u);
-  const auto a = couple(one), b = couple(two), b2 = couple(two);
+  const auto a = couple(1), b = couple(2), b2 = couple(2);
   double beta_total = 0;
   for (std::size_t k = 0; k < a->cells.size(); ++k) beta_total += a->cells.drag_beta[k];
   ASSERT_GT(beta_total, 0);

@@ -1,4 +1,4 @@
-// The step loop's barrier (sim/spin_barrier.hpp). Reference: the definition
+// The step loop's barrier (parallel/spin_barrier.hpp). Reference: the definition
 // of a barrier: after a thread's k-th wait it sees every value any thread
 // wrote before its own k-th wait, and no thread leaves its k-th wait before
 // all have entered it. Checked for 1, 2, 3 and 5 threads (5: more threads
@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "sim/spin_barrier.hpp"
+#include "parallel/spin_barrier.hpp"
 
 using namespace ovoid;
 

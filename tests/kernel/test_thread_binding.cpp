@@ -10,7 +10,7 @@
 
 #include <omp.h>
 
-#include "sim/thread_binding.hpp"
+#include "parallel/thread_binding.hpp"
 
 namespace {
 

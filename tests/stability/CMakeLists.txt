@@ -14,10 +14,8 @@ foreach(t stiffness aspect_ratio impact_speed auto_time_step fine_particles gas_
 endforeach()
 ovoid_add_test(test_deferred_kick SOURCES test_deferred_kick.cpp LABELS integration TIMEOUT 120
                PLUGINS ${OVOID_STABILITY_PLUGINS} LIBRARIES ovoid_stability_support)
-ovoid_add_test(test_plain_steps SOURCES test_plain_steps.cpp LABELS integration TIMEOUT 120
+ovoid_add_test(test_step_regions SOURCES test_step_regions.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin fvm holzer-sommerfeld LIBRARIES ovoid_stability_support)
-ovoid_add_test(test_measured_balance SOURCES test_measured_balance.cpp LABELS integration TIMEOUT 120
-               PLUGINS none hertz-mindlin plug-flow di-felice LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_threads SOURCES test_threads.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_range_borders SOURCES test_range_borders.cpp LABELS integration TIMEOUT 120

@@ -1,4 +1,4 @@
-// Each thread range's border particles grouped at its ends (sim/range_borders.hpp)
+// Each thread range's border particles grouped at its ends (parallel/halo.hpp)
 // and the neighbour list following a renumbering (NeighbourList::renumber),
 // on a settled bed of ellipsoids and spheres with a periodic axis and walls.
 // References, exact: the halo of each range (the particles of other ranges
@@ -17,7 +17,7 @@
 #include <tuple>
 #include <vector>
 
-#include "sim/range_borders.hpp"
+#include "parallel/halo.hpp"
 #include "sim/wall_candidates.hpp"
 #include "stability_support.hpp"
 
@@ -85,7 +85,7 @@ TEST(RangeBorders, EachRangesHaloIsABlockAtTheEndsOfItsOwnersRange) {
   for (const int threads : {2, 3}) {
     ThreadRanges ranges;
     ranges.balance(n, nl.first.data(), nl.active.data(), threads);
-    const std::vector<std::uint32_t> order = border_order(nl, ranges, n);
+    const std::vector<std::uint32_t> order = border_order(PairLists{nl.first, nl.partner}, ranges, n);
     ASSERT_EQ(order.size(), n) << "the Morton order alone did not group the borders: nothing tested";
     // A renumbering within each range.
     const std::vector<int> before = range_of(ranges, n);

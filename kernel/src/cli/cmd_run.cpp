@@ -19,7 +19,7 @@
 #include "core/binary_io.hpp"
 #include "sim/simulation.hpp"
 #include "sim/stop_signals.hpp"
-#include "sim/thread_binding.hpp"
+#include "parallel/thread_binding.hpp"
 #include "sim/summary.hpp"
 
 namespace fs = boost::filesystem;

@@ -7,7 +7,7 @@
 #include "ovoid/files.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
-#include "sim/thread_binding.hpp"
+#include "parallel/thread_binding.hpp"
 #include "study/study.hpp"
 
 namespace fs = boost::filesystem;

@@ -6,7 +6,6 @@
 
 #include "ovoid/contact_geometry.hpp"
 #include "core/binary_io.hpp"
-#include "sim/range_loop.hpp"
 #include "core/renumber.hpp"
 
 namespace ovoid {
@@ -57,7 +56,7 @@ void ContactPhase::configure(ContactModel* model, std::size_t walls) {
 std::size_t ContactPhase::bytes() const {
   std::size_t batches = 0;
   for (const Batch& b : batch_) batches += b.bytes();
-  for (const Spill& s : spill_) batches += s.bytes();
+  batches += halos_.bytes();
   return wall_list_.bytes() +
          travel_.capacity() * sizeof(double) + prepared_.capacity() * sizeof(geometry::PreparedEllipsoid) +
          batches;
@@ -80,44 +79,10 @@ bool ContactPhase::tabulate_types(const ParticleStore& p) {
   return ellipsoids;
 }
 
-// This range's spill, its sums cleared (by the thread that writes them).
-ContactPhase::Spill* ContactPhase::spill_for(int range) {
-  Spill& spill = spill_[static_cast<std::size_t>(range)];
-  std::fill(spill.entry.begin(), spill.entry.end(), Spill::Entry{});
-  return &spill;
-}
-
-// Every step, so the check allocates nothing; the halos change only with a
-// list build or a new cut. Another core moved the halo's particles in this
-// step: the sweep prefetches their state first (prefetch_halo).
-void ContactPhase::update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n) {
-  const auto count = static_cast<std::size_t>(ranges.count());
-  bool same = nl.builds == halo_build_ && halo_cut_.size() == count;
-  for (std::size_t r = 0; same && r < count; ++r) same = halo_cut_[r] == ranges.end(static_cast<int>(r));
-  if (same) return;
-  halo_build_ = nl.builds;
-  halo_cut_.clear();
-  for (std::size_t r = 0; r < count; ++r) halo_cut_.push_back(ranges.end(static_cast<int>(r)));
-  const bool listed = nl.first.size() == n + 1;
-  for (int r = 0; r < ranges.count(); ++r) {
-    Spill& s = spill_[static_cast<std::size_t>(r)];
-    s.member.clear();
-    s.slot.assign(n, Spill::kNone);
-    const std::size_t begin = ranges.begin(r), end = ranges.end(r);
-    for (std::size_t k = listed ? nl.first[begin] : 0, last = listed ? nl.first[end] : 0; k < last; ++k) {
-      const std::uint32_t j = nl.partner[k];
-      if ((j >= begin && j < end) || s.slot[j] != Spill::kNone) continue;
-      s.slot[j] = static_cast<std::uint32_t>(s.member.size());
-      s.member.push_back(j);
-    }
-    s.entry.assign(s.member.size(), Spill::Entry{});
-  }
-}
-
 // A hint only: the results do not depend on it.
 void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const {
   const std::size_t n = p.size();
-  for (const std::uint32_t j : spill_[static_cast<std::size_t>(range)].member) {
+  for (const std::uint32_t j : halos_.members(range)) {
     if (j >= n) continue;
     __builtin_prefetch(&p.position[j]);
     __builtin_prefetch(&p.velocity[j]);
@@ -139,11 +104,9 @@ void ContactPhase::prepare_steps(const ParticleStore& p, const NeighbourList& nl
   const auto slots = static_cast<std::size_t>(count);
   if (batch_.size() < slots) batch_.resize(slots);
   if (range_stats_.size() < slots) range_stats_.resize(slots);
-  if (count > 1 && spill_.size() < slots) spill_.resize(slots);
-  if (count > 1) update_halos(nl, ranges, n);
   // Each range's j sides outside it go to its spill (with several ranges),
   // added by the caller after all ranges are swept.
-  spilled_ranges_ = count > 1 ? count : 0;
+  halos_.update(PairLists{nl.first, nl.partner}, nl.builds, ranges, n);
 }
 
 void ContactPhase::begin_step(const ParticleStore& p, double dt) { model_->begin_step(ContactContext{&p, dt}); }
@@ -155,10 +118,10 @@ void ContactPhase::begin_step(const ParticleStore& p, double dt) { model_->begin
 void ContactPhase::sweep_range(ParticleStore& p, NeighbourList& nl, const Box& box, int range, std::size_t begin,
                                std::size_t end, double dt) {
   const auto k = static_cast<std::size_t>(range);
-  const bool spilled = spilled_ranges_ > 0;
+  const bool spilled = halos_.spilled();
   if (spilled) prefetch_halo(p, range, ellipsoids_);
   ContactStats local;  // in registers and on this thread's stack until the end
-  Sink pairs{batch_[k], spilled ? spill_for(range) : nullptr, nl.history.data(), false, !nl.shift.empty(),
+  Sink pairs{batch_[k], spilled ? halos_.cleared(range) : nullptr, nl.history.data(), false, !nl.shift.empty(),
              begin, end};
   pairs.batch.clear();
   this->pairs(p, nl, begin, end, pairs, local, dt, ellipsoids_);
@@ -186,15 +149,15 @@ void ContactPhase::end_step(ContactStats& stats) {
   }
 }
 
-void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-                       ContactStats& stats) {
-  begin_step(p, dt);
-  prepare_steps(p, nl, box, ranges);
-  const auto prepare = [&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); };
-  const auto sweep = [&](int r, std::size_t begin, std::size_t end) { sweep_range(p, nl, box, r, begin, end, dt); };
-  if (ellipsoids_) for_each_range(ranges, prepare, sweep);
-  else for_each_range(ranges, sweep);
-  end_step(stats);
+void ContactPhase::run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt, ContactStats& stats,
+                       Team& team) {
+  team.once([&] {
+    begin_step(p, dt);
+    prepare_steps(p, nl, box, team.ranges());
+  });
+  if (ellipsoids_) team.each_range([&](int, std::size_t begin, std::size_t end) { prepare_range(p, begin, end, dt); });
+  team.each_range([&](int r, std::size_t begin, std::size_t end) { sweep_range(p, nl, box, r, begin, end, dt); });
+  team.once([&] { end_step(stats); });
 }
 
 namespace {
@@ -255,7 +218,7 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   // One pass: each contact's history home, its i side, then its j side
   // (directly, or through the spill when j is outside this range).
   const bool pairs = !sink.is_wall;
-  Spill* spill = sink.spill;
+  RangeHalos::Spill* spill = sink.spill;
   const double* history = b.column(Batch::kHistory);
   const Vec3Arrays<double> force = b.vec3(Batch::kForce), torque_i = b.vec3(Batch::kTorqueI),
                            torque_j = b.vec3(Batch::kTorqueJ);
@@ -273,29 +236,18 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
       p.contact_force[j] -= f;
       p.torque[j] += torque_j[c];
     } else {
-      Spill::Entry& entry = spill->at(j);
-      entry.force -= f;
-      entry.torque += torque_j[c];
+      RangeHalos::Sum& sum = spill->at(j);
+      sum.force -= f;
+      sum.torque += torque_j[c];
     }
   }
   sink.contacts += b.count;
   b.clear();
 }
 
-// The ranges' j sides onto the particles [begin, end), in range order. Only
-// the members of the other ranges' halos are visited: with the particles in
-// Morton order, few of a range's pairs reach outside it, and nothing else of
-// the other thread's spill needs to cross between the cores.
+// The ranges' j sides onto the particles [begin, end), in range order.
 void ContactPhase::add_spills(ParticleStore& p, std::size_t begin, std::size_t end) const {
-  for (int r = 0; r < spilled_ranges_; ++r) {
-    const Spill& s = spill_[static_cast<std::size_t>(r)];
-    for (std::size_t k = 0; k < s.member.size(); ++k) {
-      const std::uint32_t j = s.member[k];
-      if (j < begin || j >= end) continue;
-      p.contact_force[j] += s.entry[k].force;
-      p.torque[j] += s.entry[k].torque;
-    }
-  }
+  halos_.add_to(p.contact_force.data(), p.torque.data(), begin, end);
 }
 
 void ContactPhase::add_contact_forces(ParticleStore& p, std::size_t begin, std::size_t end) {
@@ -315,16 +267,13 @@ void ContactPhase::count_contacts(ParticleStore& p, const NeighbourList& nl) con
         p.contacts[i] += wall_list_.active[k];
 }
 
-std::size_t ContactPhase::Spill::bytes() const {
-  return (slot.capacity() + member.capacity()) * sizeof(std::uint32_t) + entry.capacity() * sizeof(Entry);
-}
 
 }  // namespace ovoid
 
 namespace ovoid {
 
 void ContactPhase::renumber_particles(const std::vector<std::uint32_t>& order) {
-  halo_build_ = UINT64_MAX;  // the halos are in the old indices
+  halos_.invalidate();  // the halos are in the old indices
   wall_list_.renumber_particles(order);
   renumber(travel_, order);
 }

@@ -15,7 +15,8 @@
 #include "ovoid/contact_geometry.hpp"
 #include "sim/box.hpp"
 #include "sim/neighbour.hpp"
-#include "sim/thread_ranges.hpp"
+#include "parallel/executor.hpp"
+#include "parallel/halo.hpp"
 #include "sim/wall_candidates.hpp"
 
 namespace ovoid {
@@ -37,21 +38,18 @@ struct ContactStats {
 class ContactPhase {
  public:
   void configure(ContactModel* model, std::size_t walls);
-  // The step's contacts, each thread over its ranges of particles, into
-  // contact_force and torque (j sides beyond a thread's range into its
-  // spill). They reach the total force only when the caller then runs, for
-  // every particle range, add_spills and then add_contact_forces (the
-  // Simulation does it in the next step's first pass: no stage and no
-  // barrier of its own).
-  void run(ParticleStore& p, NeighbourList& nl, const Box& box, const ThreadRanges& ranges, double dt,
-           ContactStats& stats);
-  // run() in its parts, for a caller that runs many steps in one parallel
-  // region (Simulation::run_plain_steps). prepare_steps: the tables, halos
-  // and sizes that change only with the store, the list or the cut (once
-  // for all such steps); begin_step: the model's, once per step, before any
-  // range is swept; prepare_range (ellipsoid scenes, needs_prepare()) for
-  // every range, then a barrier, then sweep_range for every range; end_step
-  // gathers the step's figures into stats.
+  // The step's contacts, in stages of the team over its ranges of
+  // particles, into contact_force and torque (j sides beyond a range into
+  // its spill). They reach the total force only when the caller then runs,
+  // for every particle range, add_spills and then add_contact_forces (the
+  // Simulation does it in the next step's first pass: no stage of its own).
+  void run(ParticleStore& p, NeighbourList& nl, const Box& box, double dt, ContactStats& stats, Team& team);
+  // run() in its parts, for a step that fuses them with its other stages
+  // (sim/step.cpp). prepare_steps: the tables, halos and sizes that change
+  // only with the store, the list or the cut; begin_step: the model's, once
+  // per step, before any range is swept; prepare_range (ellipsoid scenes,
+  // needs_prepare()) for every range, then sweep_range for every range in
+  // a later stage; end_step gathers the step's figures into stats.
   void prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box, const ThreadRanges& ranges);
   void begin_step(const ParticleStore& p, double dt);
   bool needs_prepare() const { return ellipsoids_; }
@@ -118,29 +116,10 @@ class ContactPhase {
    private:
     void grow(std::size_t entries, int width);
   };
-  // The j sides of one range's pair contacts that fall outside it, added to
-  // the particles after the sweep in range order; j sides within the range
-  // go to the particles at once. One sum per member of the range's halo (the
-  // particles outside it that its pairs reach), listed at each list build or
-  // new cut. Between those, only the sweeping thread writes the sums and only
-  // the owners of the members read them: no per-step bookkeeping that the
-  // other core wrote last (each such line is a transfer between the cores,
-  // stalling the sweep). Unused with one range.
-  struct alignas(64) Spill {
-    static constexpr std::uint32_t kNone = UINT32_MAX;
-    struct Entry {
-      Vec3 force, torque;
-    };
-    std::vector<std::uint32_t> member;  // the halo, in the order its pairs first reach it
-    std::vector<std::uint32_t> slot;    // per particle: its index in member, or kNone
-    std::vector<Entry> entry;           // entry[k]: this step's sums on member[k]
-    Entry& at(std::uint32_t j) { return entry[slot[j]]; }
-    std::size_t bytes() const;
-  };
   // Where one thread's chunk goes when it is full.
   struct Sink {
     Batch& batch;
-    Spill* spill;        // null: add j sides to the particles directly
+    RangeHalos::Spill* spill;  // null: add j sides to the particles directly
     double* home;        // where the history lives between steps
     bool is_wall;
     bool shifted;        // pairs of a periodic scene: the batch carries j's image shifts
@@ -163,11 +142,9 @@ class ContactPhase {
                               const Vec3* shift, Batch& b, double& max_ratio, double& max_overlap) const;
   std::size_t candidate_block(const NeighbourList& nl, std::size_t i, std::size_t end, Batch& b) const;
   bool tabulate_types(const ParticleStore& p);
-  Spill* spill_for(int range);
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void flush(ParticleStore& p, Sink& sink, double dt);
-  void update_halos(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n);
   void prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const;
   // One range's figures of the last sweep (detection_failures: summed over
   // the sweeps since the last end_step). A line each: every thread writes its own.
@@ -181,11 +158,7 @@ class ContactPhase {
   int width_ = 0;
   std::size_t nwalls_ = 0;
   std::vector<Batch> batch_;  // one per range of particles (thread)
-  std::vector<Spill> spill_;  // one per range, with more than one range
-  int spilled_ranges_ = 0;    // ranges whose spills hold sums not yet added (add_spills)
-  // The cut and list build the spills' halos were listed for.
-  std::vector<std::size_t> halo_cut_;
-  std::uint64_t halo_build_ = UINT64_MAX;
+  RangeHalos halos_;           // each range's halo and spill (parallel/halo.hpp)
   WallCandidates wall_list_;  // walls each particle may touch, with their history
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m
   std::vector<double> sphere_r_star_;     // per type pair of a spheres-only scene: r_i r_j / (r_i + r_j), m

@@ -5,7 +5,6 @@
 
 #include "core/binary_io.hpp"
 #include "core/renumber.hpp"
-#include "sim/range_loop.hpp"
 
 namespace ovoid {
 
@@ -43,11 +42,21 @@ int cell_along(double x, double lo, double h, int n) {
 }
 }  // namespace
 
-// The cut the loops run on: the step's, or one range over all particles.
-const ThreadRanges& Coupling::fitted(const ThreadRanges& ranges, std::size_t n) {
-  if (ranges.count() > 0 && ranges.fits(n, ranges.count())) return ranges;
+// The cut the loops run on without a team: one range over all particles.
+const ThreadRanges& Coupling::one_range(std::size_t n) {
   if (!one_range_.fits(n, 1)) one_range_.balance(n, nullptr, nullptr, 1);
   return one_range_;
+}
+
+void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
+                                  CouplingStats& stats) {
+  Team alone(one_range(p.size()));
+  particles_to_cells(p, cells, drag, gas, stats, alone);
+}
+
+void Coupling::cells_to_particles(ParticleStore& p, CellStore& cells) {
+  Team alone(one_range(p.size()));
+  cells_to_particles(p, cells, alone);
 }
 
 void Coupling::build_weights(const ParticleStore& p, const CellStore& cells, RangePart& part,
@@ -138,28 +147,9 @@ void add_parts(std::vector<T>& sum, const std::vector<Field>& parts, std::vector
 }
 }  // namespace
 
-void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag,
-                                  const GasProperties& gas, CouplingStats& stats, const ThreadRanges& cut) {
-  if (type_samples_.size() != p.types.size()) {
-    type_samples_.clear();
-    for (const auto& t : p.types) type_samples_.push_back(body_samples(t, samples_));
-  }
-  const std::size_t n = p.owned();
-  const ThreadRanges& ranges = fitted(cut, p.size());
-  parts_.resize(static_cast<std::size_t>(ranges.count()));
-  const double inv_cell_volume = 1.0 / cells.cell_volume;
-  // Weights and each range's solid volume per cell.
-  for_each_range(ranges, [&](int r, std::size_t begin, std::size_t end) {
-    RangePart& part = parts_[static_cast<std::size_t>(r)];
-    part.begin = std::min(begin, n);
-    build_weights(p, cells, part, std::min(end, n));
-    part.solid.assign(cells.size(), 0.0);
-    for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
-      const double vol = p.types[p.type[i]].volume / cells.cell_volume;
-      for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k)
-        part.solid[part.cell[k]] += part.weight[k] * vol;
-    }
-  });
+// The solid fraction summed over the ranges, smoothed, into the cells'
+// porosity (clamped at the floor, counted).
+void Coupling::cell_porosity(CellStore& cells, CouplingStats& stats) {
   std::vector<double> solid;
   add_parts(solid, parts_, &RangePart::solid);
   cells.solid_fraction_raw = solid;
@@ -173,11 +163,40 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
     if (eps < floor_) ++stats.porosity_clamps;
     cells.porosity[c] = std::clamp(eps, floor_, 1.0);
   }
+}
+
+void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
+                                  CouplingStats& stats, Team& team) {
+  const std::size_t n = p.owned();
+  const double inv_cell_volume = 1.0 / cells.cell_volume;
+  team.once([&] {
+    if (type_samples_.size() != p.types.size()) {
+      type_samples_.clear();
+      for (const auto& t : p.types) type_samples_.push_back(body_samples(t, samples_));
+    }
+    parts_.resize(static_cast<std::size_t>(team.ranges().count()));
+  });
+  // Weights and each range's solid volume per cell.
+  team.each_range([&](int r, std::size_t begin, std::size_t end) {
+    RangePart& part = parts_[static_cast<std::size_t>(r)];
+    part.begin = std::min(begin, n);
+    build_weights(p, cells, part, std::min(end, n));
+    part.solid.assign(cells.size(), 0.0);
+    for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
+      const double vol = p.types[p.type[i]].volume / cells.cell_volume;
+      for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k)
+        part.solid[part.cell[k]] += part.weight[k] * vol;
+    }
+  });
+  team.once([&] {
+    cell_porosity(cells, stats);
+    slip_.resize(n);
+    gas_seen_ = &seen_by_particles(cells, cells.gas_velocity);
+  });
   // Porosity and slip at each particle, then the drag law.
-  slip_.resize(n);
-  const std::vector<Vec3>& gas_u = seen_by_particles(cells, cells.gas_velocity);
-  for_each_range(ranges, [&](int r, std::size_t, std::size_t end) {
+  team.each_range([&](int r, std::size_t, std::size_t end) {
     const RangePart& part = parts_[static_cast<std::size_t>(r)];
+    const std::vector<Vec3>& gas_u = *gas_seen_;
     for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
       double eps = 0;
       Vec3 u;
@@ -190,15 +209,17 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
       slip_[i] = u - p.velocity[i];
     }
   });
-  DragBatch batch;
-  batch.count = n;
-  batch.type = p.type.data();
-  batch.orientation = p.orientation.data();
-  batch.slip_velocity = slip_.data();
-  batch.porosity = p.porosity.data();
-  batch.drag_coefficient = p.drag_coefficient.data();
-  drag.compute(DragContext{&p, gas}, batch);
-  for_each_range(ranges, [&](int r, std::size_t, std::size_t end) {
+  team.once([&] {
+    DragBatch batch;
+    batch.count = n;
+    batch.type = p.type.data();
+    batch.orientation = p.orientation.data();
+    batch.slip_velocity = slip_.data();
+    batch.porosity = p.porosity.data();
+    batch.drag_coefficient = p.drag_coefficient.data();
+    drag.compute(DragContext{&p, gas}, batch);
+  });
+  team.each_range([&](int r, std::size_t, std::size_t end) {
     RangePart& part = parts_[static_cast<std::size_t>(r)];
     part.beta.assign(cells.size(), 0.0);
     part.momentum.assign(cells.size(), Vec3{});
@@ -211,27 +232,31 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
       }
     }
   });
-  add_parts(cells.drag_beta, parts_, &RangePart::beta);
-  add_parts(cells.drag_solid_momentum, parts_, &RangePart::momentum);
-  if (smoothing_width_ > 0) {  // the drag is spread like the solid volume
-    smooth(cells, cells.drag_beta);
-    smooth(cells, cells.drag_solid_momentum);
-  }
+  team.once([&] {
+    add_parts(cells.drag_beta, parts_, &RangePart::beta);
+    add_parts(cells.drag_solid_momentum, parts_, &RangePart::momentum);
+    if (smoothing_width_ > 0) {  // the drag is spread like the solid volume
+      smooth(cells, cells.drag_beta);
+      smooth(cells, cells.drag_solid_momentum);
+    }
+  });
 }
 
-void Coupling::cells_to_particles(ParticleStore& p, CellStore& cells, const ThreadRanges& cut) {
+void Coupling::cells_to_particles(ParticleStore& p, CellStore& cells, Team& team) {
   const std::size_t n = p.owned();
-  const ThreadRanges& ranges = fitted(cut, p.size());
-  pressure_force_.resize(n);
-  std::vector<Vec3> grad_p = seen_by_particles(cells, cells.pressure_gradient);
-  const std::vector<Vec3>& gas_u = seen_by_particles(cells, cells.gas_velocity);
-  for_each_range(ranges, [&](int r, std::size_t, std::size_t end) {
+  team.once([&] {
+    pressure_force_.resize(n);
+    grad_p_seen_ = seen_by_particles(cells, cells.pressure_gradient);
+    gas_seen_ = &seen_by_particles(cells, cells.gas_velocity);
+  });
+  team.each_range([&](int r, std::size_t, std::size_t end) {
     const RangePart& part = parts_[static_cast<std::size_t>(r)];
+    const std::vector<Vec3>& gas_u = *gas_seen_;
     for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
       Vec3 u, grad;
       for (std::uint32_t k = part.first[i - part.begin]; k < part.first[i - part.begin + 1]; ++k) {
         u += part.weight[k] * gas_u[part.cell[k]];
-        grad += part.weight[k] * grad_p[part.cell[k]];
+        grad += part.weight[k] * grad_p_seen_[part.cell[k]];
       }
       p.gas_velocity[i] = u;
       pressure_force_[i] = -p.types[p.type[i]].volume * grad;

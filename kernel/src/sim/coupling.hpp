@@ -13,7 +13,7 @@
 #include "ovoid/cells.hpp"
 #include "ovoid/drag.hpp"
 #include "ovoid/particles.hpp"
-#include "sim/thread_ranges.hpp"
+#include "parallel/executor.hpp"
 
 namespace ovoid {
 
@@ -22,20 +22,23 @@ struct CouplingStats {
   double min_porosity = 1, max_porosity = 0;  // raw, last coupling step
 };
 
-// The per-particle loops run over the step's particle ranges (`ranges`,
-// for_each_range; one range over all particles when they do not fit). Sums
-// over particles into cells are made per range and added range by range in
-// range order, so a run repeats bit for bit on the same cut, and on one
-// range the sums are the plain loop's.
+// The per-particle loops run in stages of the team over its ranges of
+// particles (which must cover the store); without a team, one range over
+// all particles. Sums over particles into cells are made per range and
+// added range by range in range order, so a run repeats bit for bit on the
+// same cut, and on one range the sums are the plain loop's.
 class Coupling {
  public:
   void configure(int samples_per_axis, double porosity_floor, double smoothing_width);
   // couple: porosity in cells, porosity and slip at particles, drag K from the
   // law, then beta = sum w K / dV and S = sum w K v / dV in cells.
   void particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
-                          CouplingStats& stats, const ThreadRanges& ranges = {});
+                          CouplingStats& stats, Team& team);
+  void particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
+                          CouplingStats& stats);
   // After the fluid step: gas velocity and pressure-gradient force at particles.
-  void cells_to_particles(ParticleStore& p, CellStore& cells, const ThreadRanges& ranges = {});
+  void cells_to_particles(ParticleStore& p, CellStore& cells, Team& team);
+  void cells_to_particles(ParticleStore& p, CellStore& cells);
   // Every step: add -V grad p to the particle force and refresh fluid_force,
   // for the particles [begin, end).
   void apply_fluid_forces(ParticleStore& p, std::size_t begin, std::size_t end) const;
@@ -56,7 +59,8 @@ class Coupling {
     std::vector<double> solid, beta;
     std::vector<Vec3> momentum;
   };
-  const ThreadRanges& fitted(const ThreadRanges& ranges, std::size_t n);
+  const ThreadRanges& one_range(std::size_t n);
+  void cell_porosity(CellStore& cells, CouplingStats& stats);
   void build_weights(const ParticleStore& p, const CellStore& cells, RangePart& part, std::size_t end) const;
   void smooth(CellStore& cells, std::vector<double>& field) const;
   void smooth(CellStore& cells, std::vector<Vec3>& field) const;
@@ -70,6 +74,10 @@ class Coupling {
   std::vector<Vec3> pressure_force_;             // -V grad p per particle, N
   std::vector<Vec3> slip_;
   std::vector<Vec3> smoothed_;
+  // Shared by the stages of one call: the gas velocity and pressure
+  // gradient as the particles see them.
+  const std::vector<Vec3>* gas_seen_ = nullptr;
+  std::vector<Vec3> grad_p_seen_;
 };
 
 }  // namespace ovoid

@@ -43,10 +43,6 @@ ParamSpecs run() {
       integer("average_interval", "100", "steps between the samples of those averages").range(1, kMaxSteps),
       path("restart", "", "continue from this checkpoint file or folder (as ovoid run --restart; "
            "relative to the run file)"),
-      choice("thread_balance", "work", {"work", "measured"},
-             "how the particles are shared among threads: work, by a fixed cost model (runs repeat bit for "
-             "bit); measured, also by each thread's measured speed in a scene of particles alone (faster "
-             "on cores of unequal speed; the cut then depends on timings, so runs do not repeat bit for bit)"),
   };
 }
 

@@ -1,6 +1,5 @@
 #include "sim/neighbour.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,12 +30,14 @@ bool NeighbourList::moved_beyond_half_skin(const ParticleStore& p, std::size_t b
   return far != 0;
 }
 
-bool NeighbourList::update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force, bool moved) {
-  // (Ranges that do not cover the store cannot have been checked: rebuilding is always safe.)
-  const bool due = force || moved || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
-  if (!due) return false;
-  for (auto& x : p.position) x = box.wrap(x);
-  renumbered = build(p, box);
+// (Ranges that do not cover the store cannot have been checked: rebuilding is always safe.)
+bool NeighbourList::due(const ParticleStore& p, const ThreadRanges& ranges, bool force, bool moved) const {
+  return force || moved || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
+}
+
+bool NeighbourList::update(ParticleStore& p, const Box& box, Team& team, bool force, bool moved) {
+  if (!due(p, team.ranges(), force, moved)) return false;
+  build(p, box, team);
   return true;
 }
 
@@ -215,54 +216,58 @@ void NeighbourList::find_partners(const ParticleStore& p, const Box& box, const 
   }
 }
 
-std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box) {
-  // The old list, for the history of its touching pairs.
-  OldList old{std::move(first), std::move(partner), std::move(history), std::move(lambda), std::move(active)};
-  const Grid grid = grid_for(p, box);
-  // Particles near in space near in memory: the pair loops then read
-  // neighbours from cache, and each thread's range is a compact block of the
-  // bed, whose pairs mostly stay within it.
-  std::vector<std::uint32_t> order = spatial_order(p, grid);
-  if (!order.empty()) p.reorder(order);
-  const std::size_t n = p.size();
-  const std::size_t ncell = static_cast<std::size_t>(grid.nc[0]) * grid.nc[1] * grid.nc[2];
-  const std::uint32_t none = UINT32_MAX;
-  cell_head_.assign(ncell, none);
-  cell_next_.assign(n, none);
-  for (std::size_t i = n; i-- > 0;) {  // each cell's chain in ascending index
-    const std::size_t c = grid.index(p.position[i]);
-    cell_next_[i] = cell_head_[c];
-    cell_head_[c] = static_cast<std::uint32_t>(i);
-  }
-  // The pair search in parallel, each thread over an equal share of the
-  // particles into its own part; the parts are then joined in order, so the
-  // list is the same for any thread count.
+void NeighbourList::build(ParticleStore& p, const Box& box, Team& team) {
+  Building& b = building_;
+  team.once([&] {
+    for (auto& x : p.position) x = box.wrap(x);
+    // The old list, for the history of its touching pairs.
+    b.old = OldList{std::move(first), std::move(partner), std::move(history), std::move(lambda), std::move(active)};
+    b.grid = grid_for(p, box);
+    // Particles near in space near in memory: the pair loops then read
+    // neighbours from cache, and each thread's range is a compact block of
+    // the bed, whose pairs mostly stay within it.
+    b.order = spatial_order(p, b.grid);
+    if (!b.order.empty()) p.reorder(b.order);
+    const std::size_t n = p.size();
+    const std::size_t ncell = static_cast<std::size_t>(b.grid.nc[0]) * b.grid.nc[1] * b.grid.nc[2];
+    const std::uint32_t none = UINT32_MAX;
+    cell_head_.assign(ncell, none);
+    cell_next_.assign(n, none);
+    for (std::size_t i = n; i-- > 0;) {  // each cell's chain in ascending index
+      const std::size_t c = b.grid.index(p.position[i]);
+      cell_next_[i] = cell_head_[c];
+      cell_head_[c] = static_cast<std::uint32_t>(i);
+    }
+    first.assign(n + 1, 0);
+    b.parts.assign(static_cast<std::size_t>(team.size()), Part{});
+  });
+  // Each share of the particles into its own part; the parts are then
+  // joined in order, so the list is the same for any team.
   const bool periodic = box.periodic[0] || box.periodic[1] || box.periodic[2];
-  first.assign(n + 1, 0);
-  const int threads = omp_get_max_threads();
-  std::vector<Part> parts(static_cast<std::size_t>(threads));  // freed after the join
-  int used = 1;
-  #pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    if (t == 0) used = nt;
-    Part& part = parts[static_cast<std::size_t>(t)];
-    const std::size_t from = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-    const std::size_t to = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+  team.each_share(p.size(), [&](int share, std::size_t from, std::size_t to) {
+    Part& part = b.parts[static_cast<std::size_t>(share)];
     for (std::size_t i = from; i < to; ++i) {
       const std::size_t listed = part.partner.size();
-      find_partners(p, box, grid, i, periodic, part);
+      find_partners(p, box, b.grid, i, periodic, part);
       first[i + 1] = static_cast<std::uint32_t>(part.partner.size() - listed);  // a count for now
     }
-  }
+  });
+  team.once([&] { join_parts(p); });
+}
+
+// The parts of a build's pair search into one list, with the old list's
+// history carried over.
+void NeighbourList::join_parts(const ParticleStore& p) {
+  Building& b = building_;
+  const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
   partner.clear();
   shift.clear();
-  for (int t = 0; t < used; ++t) {
-    const Part& part = parts[static_cast<std::size_t>(t)];
+  for (const Part& part : b.parts) {
     partner.insert(partner.end(), part.partner.begin(), part.partner.end());
     shift.insert(shift.end(), part.shift.begin(), part.shift.end());
   }
+  std::vector<Part>().swap(b.parts);
   first[n] = static_cast<std::uint32_t>(partner.size());
   partner.shrink_to_fit();
   shift.shrink_to_fit();
@@ -271,10 +276,12 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& p, const Box& box
   active.assign(partner.size(), 0);
   gap.assign(partner.size(), 0.0f);
   travel_at_gap.assign(partner.size(), 0.0);
-  carry_history(old, order);
+  carry_history(b.old, b.order);
+  b.old = OldList{};
   reference_ = p.position;
   ++builds;
-  return order;
+  renumbered = std::move(b.order);
+  b.order.clear();
 }
 
 }  // namespace ovoid

@@ -14,18 +14,23 @@
 
 #include "ovoid/particles.hpp"
 #include "sim/box.hpp"
-#include "sim/thread_ranges.hpp"
+#include "parallel/executor.hpp"
 
 namespace ovoid {
 
 class NeighbourList {
  public:
   void configure(double skin, int history_width);
-  // Rebuilds when forced, when `moved` (some particle of the ranges moved
-  // beyond skin / 2: the caller's own pass over the ranges ran
-  // moved_beyond_half_skin), or when the ranges or the store changed; true
-  // then. Wraps periodic positions.
-  bool update(ParticleStore& p, const Box& box, const ThreadRanges& ranges, bool force, bool moved);
+  // A build is due when forced, when `moved` (some particle of the ranges
+  // moved beyond skin / 2: the caller's own pass over the ranges ran
+  // moved_beyond_half_skin), or when the ranges or the store changed.
+  bool due(const ParticleStore& p, const ThreadRanges& ranges, bool force, bool moved) const;
+  // A build, in stages of the team (the pair search over equal shares of
+  // the particles, joined in order: the list is the same on any team).
+  // Wraps periodic positions; `renumbered` then holds its renumbering.
+  void build(ParticleStore& p, const Box& box, Team& team);
+  // due(), then build(); true when it built.
+  bool update(ParticleStore& p, const Box& box, Team& team, bool force, bool moved);
   // True when a particle of [begin, end) moved more than skin / 2 since the
   // last build (or the store changed size).
   bool moved_beyond_half_skin(const ParticleStore& p, std::size_t begin, std::size_t end) const;
@@ -88,7 +93,15 @@ class NeighbourList {
   void find_partners(const ParticleStore& p, const Box& box, const Grid& grid, std::size_t i, bool periodic,
                      Part& part) const;
   std::vector<std::uint32_t> spatial_order(const ParticleStore& p, const Grid& grid) const;
-  std::vector<std::uint32_t> build(ParticleStore& p, const Box& box);  // returns the renumbering
+  // What a build's stages share.
+  struct Building {
+    OldList old;
+    Grid grid;
+    std::vector<std::uint32_t> order;
+    std::vector<Part> parts;  // one per share of the pair search
+  };
+  Building building_;
+  void join_parts(const ParticleStore& p);
   void carry_history(const OldList& old, const std::vector<std::uint32_t>& order);
   std::vector<Vec3> reference_;  // positions at the last build
   std::vector<std::uint32_t> cell_head_, cell_next_;

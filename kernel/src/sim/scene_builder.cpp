@@ -401,7 +401,6 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->seed = static_cast<std::uint64_t>(run.integer("seed"));
   sim->rng.seed(sim->seed);
   sim->restart_from = run.text("restart");
-  sim->balance_by_time = run.text("thread_balance") == "measured";
   sim->average_from = run.has("average_from") ? run.real("average_from") : -1;
   sim->average_interval = static_cast<std::uint64_t>(run.integer("average_interval"));
   sim->run_file = echo(file.path, 400);
@@ -425,11 +424,6 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
     b.ctx.gas_density = sim->gas.density;
     b.ctx.gas_viscosity = sim->gas.viscosity;
   }
-  if (sim->balance_by_time && (sim->has_fluid_phase_ || !sim->contact))
-    sim->warnings.push_back("[run] thread_balance = measured has no effect here: it times the steps of a scene of "
-                            "particles in contact without gas, and this one " +
-                            std::string(sim->has_fluid_phase_ ? "has gas" : "has no contact model") +
-                            "; the threads share the work by the cost model");
   prepare_guards(*sim);  // terminal velocities for the elutriation guard
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");

@@ -8,8 +8,7 @@
 #include "core/text.hpp"
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
-#include "sim/range_borders.hpp"
-#include "sim/range_loop.hpp"
+#include "parallel/halo.hpp"
 #include "sim/scene_checks.hpp"
 
 namespace ovoid {
@@ -108,39 +107,11 @@ void Simulation::insert_due() {
 void Simulation::balance_ranges(bool group) {
   const std::size_t n = particles.size();
   const bool listed = contact && neighbours.first.size() == n + 1;
-  ranges_.balance(n, listed ? neighbours.first.data() : nullptr,
-                  listed && neighbours.active.size() == neighbours.pairs() ? neighbours.active.data() : nullptr,
-                  omp_get_max_threads());
-  const auto count = static_cast<std::size_t>(ranges_.count());
-  if (busy_seconds_.size() != count) {  // another thread count: start timing anew
-    busy_seconds_.assign(count, 0.0);
-    busy_work_.assign(count, 0.0);
-    busy_steps_ = 0;
-  }
+  executor_.ranges().balance(
+      n, listed ? neighbours.first.data() : nullptr,
+      listed && neighbours.active.size() == neighbours.pairs() ? neighbours.active.data() : nullptr,
+      Executor::threads());
   if (listed && group) group_borders();
-}
-
-void Simulation::couple_and_solve() {
-  FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
-  timed(ph_couple_, [&] {
-    try {
-      coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats, ranges_);
-      if (porosity_history_stale_) fluid->reset_porosity_history(*cells);
-      porosity_history_stale_ = false;
-    } catch (const RunError& e) {
-      throw RunError(fluid_failure_message(*this, "couple", e.what()));
-    }
-  });
-  timed(ph_fluid_, [&] {
-    try {
-      fluid->advance(fctx, *cells, dt * coupling_interval);
-    } catch (const RunError& e) {
-      ++guards.fluid_failures;
-      throw RunError(fluid_failure_message(*this, "fluid", e.what()));
-    }
-    coupling_.cells_to_particles(particles, *cells, ranges_);
-  });
-  after_fluid_step(*this);
 }
 
 std::string Simulation::plugin_of(const std::string& kind) const {
@@ -179,21 +150,21 @@ void Simulation::initial_forces() {
   }
   insert_due();
   particles.clear_forces();
-  if (contact) {
-    neighbours.update(particles, box, ranges_, true, false);
-    after_list_build();
-    contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats);
-    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-      contact_phase_.add_spills(particles, begin, end);
-      ContactPhase::add_contact_forces(particles, begin, end);
-    });
-  } else {
-    balance_ranges();
-  }
-  if (has_fluid_phase_) {
-    couple_and_solve();
-    coupling_.apply_fluid_forces(particles);
-  }
+  balance_ranges();
+  executor_.run([&](Team& team) {
+    if (team.leader()) lap_mark_ = std::chrono::steady_clock::now();
+    if (contact) {
+      neighbours.build(particles, box, team);
+      team.once([&] { after_list_build(); });
+      contact_phase_.run(particles, neighbours, box, dt, contact_stats, team);
+      team.each_range([&](int, std::size_t begin, std::size_t end) {
+        contact_phase_.add_spills(particles, begin, end);
+        ContactPhase::add_contact_forces(particles, begin, end);
+      });
+    }
+    if (has_fluid_phase_) couple_on(team);
+  });
+  if (has_fluid_phase_) coupling_.apply_fluid_forces(particles);
 }
 
 // The list build renumbered the particles (near in space, near in memory):
@@ -220,7 +191,7 @@ bool Simulation::list_outlasts(double steps) const {
 // (range_borders.hpp), whether the cut came with a list build or not (a
 // new thread count, a measured recut).
 void Simulation::group_borders() {
-  const std::vector<std::uint32_t> grouped = border_order(neighbours, ranges_, particles.size());
+  const std::vector<std::uint32_t> grouped = border_order(PairLists{neighbours.first, neighbours.partner}, executor_.ranges(), particles.size());
   if (grouped.empty()) return;
   particles.reorder(grouped);
   neighbours.renumber(grouped);

@@ -25,7 +25,7 @@
 #include "sim/coupling.hpp"
 #include "sim/guards.hpp"
 #include "sim/neighbour.hpp"
-#include "sim/thread_ranges.hpp"
+#include "parallel/executor.hpp"
 
 namespace ovoid {
 
@@ -150,11 +150,6 @@ class Simulation : public StateSource {
   double wall_seconds = 0;
   double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;
-  std::uint64_t plain_steps = 0;  // steps run many to a parallel region (sim/step.cpp)
-  // [run] thread_balance = measured: plain steps time each thread and recut
-  // the ranges by its speed (Simulation::rebalance_by_time); recuts counted.
-  bool balance_by_time = false;
-  std::uint64_t measured_recuts = 0;
   GuardState guards;           // run-time guards (sim/guards.hpp)
 
   // plugins (objects die before the registry that made them)
@@ -168,20 +163,17 @@ class Simulation : public StateSource {
   void compute_monitors();
   void insert_due();
   std::size_t memory_bytes() const;
-  // One step, or `steps` steps (public for tests, the study and the bench
-  // commands); the state is whole after the last. Between steps, a step's
-  // tail (adding its contact forces to the total force, its last half kick)
-  // runs in the next step's first pass: one pass over the particles and one
-  // barrier fewer per step, with the same arithmetic bit for bit.
+  // One step, or `steps` steps in one parallel region (public for tests,
+  // the study and the bench commands); the state is whole after the last.
+  // Between steps, a step's tail (adding its contact forces to the total
+  // force, its last half kick) runs in the next step's first pass: one pass
+  // over the particles and one stage fewer per step, with the same
+  // arithmetic bit for bit.
   void advance();
   void advance(std::uint64_t steps);
-  // One step with its tail deferred (the run loop; public for tests).
+  // One step with its tail deferred (public for tests).
   void step_once();
-  // Recuts the thread ranges with shares of the work in proportion to these
-  // speeds, one per thread (ThreadRanges::set_speeds; thread_balance =
-  // measured calls it; public for tests), after completing the step.
-  void set_thread_speeds(std::vector<double> speeds);
-  const ThreadRanges& thread_ranges() const { return ranges_; }
+  const ThreadRanges& thread_ranges() const { return executor_.ranges(); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;
@@ -200,21 +192,26 @@ class Simulation : public StateSource {
   // What a step's first pass found, for the rest of the step (sim/step.cpp).
   struct StepFlags {
     std::atomic<bool> finite{true}, tail_finite{true}, moved{false};
+    void clear() {
+      finite.store(true, std::memory_order_relaxed);
+      tail_finite.store(true, std::memory_order_relaxed);
+      moved.store(false, std::memory_order_relaxed);
+    }
   };
   void first_pass(std::size_t begin, std::size_t end, bool deferred, StepFlags& flags);
-  void rest_of_step(const StepFlags& flags);
   // `steps` steps, the last one's tail deferred.
   void advance_deferred(std::uint64_t steps);
-  bool plain_steps_allowed() const;
-  std::uint64_t plain_steps_ahead(std::uint64_t steps) const;
-  std::uint64_t run_plain_steps(std::uint64_t steps);
-  void rebalance_by_time();
-  // Per thread, since the last measured recut: the seconds it spent in the
-  // plain steps' work (not waiting at barriers), and the work units it did
-  // in them (its range's work each step, whatever cuts the list builds
-  // made); and the steps they cover.
-  std::vector<double> busy_seconds_, busy_work_;
-  std::uint64_t busy_steps_ = 0;
+  bool step_on(Team& team);
+  void step_books(StepFlags& flags, bool moved, bool couples_now);
+  void prepare_contacts();
+  void settle_books();
+  void couple_on(Team& team);
+  void lap(const Team& team, std::size_t phase);
+  StepFlags step_flags_[2];
+  std::atomic<bool> overlapped_{false};  // a sweep of this step overlapped beyond overlap_stop_ratio
+  bool list_due_ = false;       // this step builds the list (step_books)
+  bool books_pending_ = false;  // the last step's end is for the next step's books (settle_books)
+  std::chrono::steady_clock::time_point lap_mark_;
   std::uint64_t steps_to_next_event() const;
   Frame frame(bool final) const;
   void write_frame(bool final);
@@ -224,12 +221,11 @@ class Simulation : public StateSource {
   std::string writer_state(const WriterSlot& slot) const;
   void save_writers(std::ostream& out) const;
   void load_writers(std::istream& in);
-  void couple_and_solve();
   // Removes the particles whose centres are beyond an open face (sim/outflow.cpp);
   // true when it removed any.
   bool remove_escaped();
   ContactPhase contact_phase_;
-  ThreadRanges ranges_;  // each thread's particles in every per-particle loop of a step
+  Executor executor_;  // the threads, their ranges of particles (parallel/executor.hpp)
   Coupling coupling_;
   std::size_t ph_integrate_ = 0, ph_neighbour_ = 0, ph_contact_ = 0, ph_couple_ = 0, ph_fluid_ = 0,
               ph_fluid_forces_ = 0, ph_output_ = 0;

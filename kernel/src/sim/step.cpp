@@ -1,31 +1,20 @@
-// A step of the simulation: the first pass over the particles (the last
-// step's tail, this step's first half kick, the drift), then the neighbour
-// list, the contacts and the gas. step_once runs one step with a parallel
-// region per phase; run_plain_steps runs the steps that need nothing serial
-// between their phases in one region for many steps.
-#include <omp.h>
-
+// The step, defined once (Simulation::step_on), as the stages every thread
+// of a team runs (parallel/executor.hpp): the first pass over the particles
+// (the last step's tail, this step's first half kick, the drift), the
+// step's books (clock, guards, outflow, insertions), the neighbour list when
+// due, the contacts, and the gas when it couples. advance(n) runs n steps in
+// one region; one thread runs the same stages without one.
 #include <algorithm>
 #include <cmath>
-#include <chrono>
-#include <exception>
 
-#include "sim/float_mode.hpp"
+#include "ovoid/errors.hpp"
 #include "sim/guards.hpp"
 #include "sim/integrator.hpp"
-#include "sim/range_loop.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-// Plain steps timed per thread between two recuts (thread_balance = measured):
-// a few tens of milliseconds, long against the clock's reading, short
-// against a run.
-constexpr std::uint64_t kBalanceWindow = 200;
-double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
 double component_sum(Vec3 v) { return v.x + v.y + v.z; }
 double component_sum(const Quat& q) { return q.w + q.x + q.y + q.z; }
 // True when the sum of all components of a[i] and b[i] is finite for every
@@ -56,21 +45,27 @@ void Simulation::advance(std::uint64_t steps) {
   complete_step();
 }
 
+void Simulation::step_once() { advance_deferred(1); }
+
+// `steps` steps in one region, the last one's tail deferred. A step whose
+// contacts overlapped beyond the limit ends the region (settle_books then
+// throws for it).
 void Simulation::advance_deferred(std::uint64_t steps) {
-  while (steps > 0) {
-    // A window of measured steps ends a region, so advance(n) can recut too.
-    const std::uint64_t plain =
-        balance_by_time ? std::min(steps, kBalanceWindow - std::min(busy_steps_, kBalanceWindow - 1)) : steps;
-    const std::uint64_t ahead = plain_steps_allowed() ? plain_steps_ahead(plain) : 0;
-    const std::uint64_t done = ahead > 0 ? run_plain_steps(ahead) : 0;
-    if (done > 0 && balance_by_time) rebalance_by_time();
-    if (done > 0) {
-      steps -= done;
-    } else {
-      step_once();
-      --steps;
-    }
+  if (steps == 0) return;
+  if (!executor_.ranges().fits(particles.size(), Executor::threads())) {
+    complete_step();  // its spills are the old cut's
+    balance_ranges();
   }
+  try {
+    executor_.run([&](Team& team) {
+      for (std::uint64_t s = 0; s < steps; ++s)
+        if (!step_on(team)) break;
+    });
+  } catch (...) {
+    books_pending_ = false;  // the step that failed did not finish
+    throw;
+  }
+  settle_books();
 }
 
 // The last step's tail for the particles [first, last) of a range whose
@@ -90,7 +85,7 @@ void Simulation::complete_step() {
   tail_deferred_ = false;
   std::atomic<bool> finite{true};
   timed(ph_integrate_, [&] {
-    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
+    executor_.each_range([&](int, std::size_t begin, std::size_t end) {
       if (contact) contact_phase_.add_spills(particles, begin, end);
       if (!finish_tail(begin, end)) finite.store(false, std::memory_order_relaxed);
     });
@@ -129,217 +124,129 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, bool deferred, S
   if (range_moved) flags.moved.store(true, std::memory_order_relaxed);
 }
 
-void Simulation::step_once() {
-  if (!ranges_.fits(particles.size(), omp_get_max_threads())) {
-    complete_step();  // its spills are the old cut's
-    balance_ranges();
-  }
-  StepFlags flags;
-  const bool deferred = tail_deferred_;
-  tail_deferred_ = false;
-  timed(ph_integrate_, [&] {
-    for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) { first_pass(begin, end, deferred, flags); });
-  });
-  rest_of_step(flags);
+// The phase clock of a region: the leader adds the time since its last lap
+// to a phase (waits at the stage's end included: the phase's wall time).
+void Simulation::lap(const Team& team, std::size_t phase) {
+  if (!team.leader()) return;
+  const auto now = std::chrono::steady_clock::now();
+  phases[phase].seconds += std::chrono::duration<double>(now - lap_mark_).count();
+  lap_mark_ = now;
 }
 
-// All of a step after its first pass.
-void Simulation::rest_of_step(const StepFlags& flags) {
+// One step on every thread of the team; false when its contacts overlapped
+// beyond the limit (the region then ends, and settle_books throws).
+bool Simulation::step_on(Team& team) {
+  if (team.leader()) lap_mark_ = std::chrono::steady_clock::now();
+  // Two sets of flags, by the step's parity: the books clear the next
+  // step's while every thread may still read this one's.
+  // Every decision between stages is read from values no stage writes
+  // until every thread has read them: the clock moves in the books.
+  StepFlags& flags = step_flags_[step % 2];
+  const bool deferred = tail_deferred_ || books_pending_;
+  const bool couples_now = has_fluid_phase_ && (step + 1) % static_cast<std::uint64_t>(coupling_interval) == 0;
+  team.each_range([&](int, std::size_t begin, std::size_t end) { first_pass(begin, end, deferred, flags); });
+  lap(team, ph_integrate_);
+  const bool moved = flags.moved.load(std::memory_order_relaxed);
+  team.once([&] { step_books(flags, moved, couples_now); });
+  if (contact) {
+    if (list_due_) {
+      neighbours.build(particles, box, team);
+      team.once([&] {
+        after_list_build();
+        prepare_contacts();
+      });
+    }
+    lap(team, ph_neighbour_);
+    if (contact_phase_.needs_prepare())
+      team.each_range([&](int, std::size_t begin, std::size_t end) {
+        contact_phase_.prepare_range(particles, begin, end, dt);
+      });
+    team.each_range([&](int r, std::size_t begin, std::size_t end) {
+      contact_phase_.sweep_range(particles, neighbours, box, r, begin, end, dt);
+      if (has_fluid_phase_ && !couples_now) coupling_.apply_fluid_forces(particles, begin, end);
+      if (contact_phase_.overlap_ratio(r) > overlap_stop_ratio) overlapped_.store(true, std::memory_order_relaxed);
+    });
+    lap(team, ph_contact_);
+    if (overlapped_.load(std::memory_order_relaxed)) return false;
+  }
+  if (has_fluid_phase_ && (couples_now || !contact)) {
+    if (couples_now) couple_on(team);
+    team.each_range([&](int, std::size_t begin, std::size_t end) {
+      coupling_.apply_fluid_forces(particles, begin, end);
+    });
+    lap(team, ph_fluid_forces_);
+  }
+  return true;
+}
+
+// The serial part of a step after its first pass: the last step's books,
+// the guards, the clock, escaped particles, insertions, and whether the
+// list is due (list_due_, read by every thread after this stage).
+void Simulation::step_books(StepFlags& flags, bool moved, bool couples_now) {
+  settle_books();
+  tail_deferred_ = false;  // the first pass ran it
+  step_flags_[(step + 1) % 2].clear();
   if (!flags.tail_finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // the last step's; throws
   ++step;
   time += dt;
   if (!flags.finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
   // An escape is looked for where it matters: before a list build (a
   // particle that leaves moves far) and before the gas sees the particles.
-  const bool couples_now = has_fluid_phase_ && step % static_cast<std::uint64_t>(coupling_interval) == 0;
-  const bool removed = (flags.moved.load(std::memory_order_relaxed) || couples_now) && remove_escaped();
+  const bool removed = (moved || couples_now) && remove_escaped();
   const std::size_t before = particles.size();
   insert_due();
+  const bool changed = removed || particles.size() != before;
   if (particles.size() != before) particles.clear_forces();
-  if (contact) {
-    timed(ph_neighbour_, [&] {
-      if (neighbours.update(particles, box, ranges_, removed || particles.size() != before,
-                            flags.moved.load(std::memory_order_relaxed)))
-        after_list_build();
-    });
-    timed(ph_contact_, [&] { contact_phase_.run(particles, neighbours, box, ranges_, dt, contact_stats); });
-  } else if (removed || particles.size() != before) {
-    balance_ranges();
-  }
-  if (has_fluid_phase_) {
-    if (couples_now) couple_and_solve();
-    timed(ph_fluid_forces_, [&] {
-      for_each_range(ranges_, [&](int, std::size_t begin, std::size_t end) {
-        coupling_.apply_fluid_forces(particles, begin, end);
-      });
-    });
-  }
-  // This step's tail waits for the next step's first pass, or for
-  // complete_step().
+  list_due_ = contact && neighbours.due(particles, executor_.ranges(), changed, moved);
+  if (!contact && changed) balance_ranges();
+  if (contact && !list_due_) prepare_contacts();
+  books_pending_ = true;
+}
+
+// The contact phase's tables for this step's store, list and cut, and the
+// model's begin_step.
+void Simulation::prepare_contacts() {
+  contact_phase_.begin_step(particles, dt);
+  contact_phase_.prepare_steps(particles, neighbours, box, executor_.ranges());
+}
+
+// The end of the last step, kept for the next step's books (no stage of its
+// own) or the end of the region: its contact figures, the overlap guard,
+// and its tail now deferred.
+void Simulation::settle_books() {
+  if (!books_pending_) return;
+  books_pending_ = false;
+  if (contact) contact_phase_.end_step(contact_stats);
+  overlapped_.store(false, std::memory_order_relaxed);
   tail_deferred_ = true;
   check_overlap(*this);
 }
 
-// Steps with contacts and the thread ranges current: between their phases
-// there is nothing serial unless the list must be rebuilt (the first pass
-// tells), an insertion is due or the gas is coupled (plain_steps_ahead).
-bool Simulation::plain_steps_allowed() const {
-  return contact && ranges_.fits(particles.size(), omp_get_max_threads());
-}
-
-// How many of the next `steps` steps come before the first that couples the
-// gas or inserts particles: those need serial work between their phases
-// (step_once). The clock advances here as the steps will advance it, so the
-// step an insertion falls on is the same.
-std::uint64_t Simulation::plain_steps_ahead(std::uint64_t steps) const {
-  const auto interval = static_cast<std::uint64_t>(coupling_interval);
-  double t = time;
-  for (std::uint64_t k = 0; k < steps; ++k) {
-    t += dt;
-    if (has_fluid_phase_ && (step + k + 1) % interval == 0) return k;
-    for (const auto& ins : insertions)
-      if (!ins.done && !(t + 0.5 * dt < ins.time)) return k;
+// The couple phase (porosity, drag sums), the fluid step and the gas back
+// at the particles, in stages of the team.
+void Simulation::couple_on(Team& team) {
+  try {
+    coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats, team);
+    team.once([&] {
+      if (porosity_history_stale_) fluid->reset_porosity_history(*cells);
+      porosity_history_stale_ = false;
+    });
+  } catch (const TeamAbandoned&) {
+    team.relabel_failure([&](const std::string& message) { return fluid_failure_message(*this, "couple", message); });
   }
-  return steps;
-}
-
-// Up to `steps` plain steps in one parallel region: each a first pass, a
-// barrier, the model's begin_step (one thread), a barrier, the contact sweep
-// (after the ellipsoids' shape matrices and a barrier), a barrier. On two
-// cores the start and end of a region cost more than a barrier, and the
-// thread between two regions waits for the serial work between them. The
-// arithmetic is step_once's, operation for operation. A step whose first
-// pass finds a particle beyond half the skin, or a value not finite, ends
-// the region and goes on serially (rest_of_step). Returns the steps done.
-std::uint64_t Simulation::run_plain_steps(std::uint64_t steps) {
-  if (steps == 0) return 0;
-  contact_phase_.prepare_steps(particles, neighbours, box, ranges_);
-  StepFlags flags;
-  std::atomic<bool> model_failed{false}, overlapped{false};
-  std::exception_ptr error;
-  const bool deferred_at_start = tail_deferred_;
-  tail_deferred_ = false;
-  const bool prepare = contact_phase_.needs_prepare();
-  const int count = ranges_.count();
-  std::uint64_t done = 0;         // by the thread that keeps the books (0)
-  bool first_pass_only = false;   // the last step stopped after its first pass
-  double first_pass_seconds = 0, contact_seconds = 0;
-  double worst = 0;               // largest overlap ratio of the steps
-  bool measured = false;          // each thread timed its own range (thread_balance = measured)
-  const auto stopped = [&flags] {
-    return !flags.finite.load(std::memory_order_relaxed) || !flags.tail_finite.load(std::memory_order_relaxed) ||
-           flags.moved.load(std::memory_order_relaxed);
-  };
-  SpinBarrier barrier(count);
-  #pragma omp parallel num_threads(count) reduction(max : worst)
-  {
-    const SubnormalsFlushed flushed;
-    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-    const bool books = t == 0;
-    // The thread's time in its work, not at the barriers, of the whole steps.
-    const bool measure = balance_by_time && nt == count && busy_seconds_.size() == static_cast<std::size_t>(count);
-    double busy = 0, step_busy = 0;
-    const auto work = [&](auto&& run) {
-      if (!measure) return run();
-      const auto a = Clock::now();
-      run();
-      step_busy += seconds_between(a, Clock::now());
-    };
-    for (std::uint64_t s = 0; s < steps; ++s) {
-      const auto t0 = Clock::now();
-      step_busy = 0;
-      work([&] {
-        for (int r = t; r < count; r += nt) first_pass(ranges_.begin(r), ranges_.end(r), s > 0 || deferred_at_start, flags);
-      });
-      team_barrier(barrier, nt, t);
-      // Every thread reads the same flags: none is written again before the
-      // next step's first pass, which no thread starts before all are here.
-      if (stopped()) {
-        if (books) first_pass_only = true;
-        break;
-      }
-      const auto t1 = Clock::now();
-      if (books) {
-        ++step;
-        time += dt;
-        try {
-          contact_phase_.begin_step(particles, dt);
-        } catch (...) {
-          error = std::current_exception();
-          model_failed.store(true, std::memory_order_relaxed);
-        }
-      }
-      team_barrier(barrier, nt, t);
-      if (model_failed.load(std::memory_order_relaxed)) break;
-      if (prepare) {
-        work([&] {
-          for (int r = t; r < count; r += nt) contact_phase_.prepare_range(particles, ranges_.begin(r), ranges_.end(r), dt);
-        });
-        team_barrier(barrier, nt, t);
-      }
-      work([&] {
-        for (int r = t; r < count; r += nt) {
-          contact_phase_.sweep_range(particles, neighbours, box, r, ranges_.begin(r), ranges_.end(r), dt);
-          if (has_fluid_phase_) coupling_.apply_fluid_forces(particles, ranges_.begin(r), ranges_.end(r));
-          const double ratio = contact_phase_.overlap_ratio(r);
-          worst = std::max(worst, ratio);
-          if (ratio > overlap_stop_ratio) overlapped.store(true, std::memory_order_relaxed);
-        }
-      });
-      busy += step_busy;
-      team_barrier(barrier, nt, t);
-      if (books) {
-        ++done;
-        const auto t2 = Clock::now();
-        first_pass_seconds += seconds_between(t0, t1);
-        contact_seconds += seconds_between(t1, t2);
-      }
-      if (overlapped.load(std::memory_order_relaxed)) break;
+  lap(team, ph_couple_);
+  team.once([&] {
+    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
+    try {
+      fluid->advance(fctx, *cells, dt * coupling_interval);
+    } catch (const RunError& e) {
+      ++guards.fluid_failures;
+      throw RunError(fluid_failure_message(*this, "fluid", e.what()));
     }
-    if (measure) busy_seconds_[static_cast<std::size_t>(t)] += busy;
-    if (books) measured = measure;
-  }
-  if (measured) {
-    busy_steps_ += done;
-    for (int r = 0; r < count; ++r)
-      busy_work_[static_cast<std::size_t>(r)] += static_cast<double>(ranges_.work()[static_cast<std::size_t>(r)] * done);
-  }
-  phases[ph_integrate_].seconds += first_pass_seconds;
-  phases[ph_contact_].seconds += contact_seconds;
-  guards.worst_overlap_ratio = std::max(guards.worst_overlap_ratio, worst);
-  if (error) std::rethrow_exception(error);  // as from step_once: the step's sweep has not run
-  plain_steps += done;
-  if (done > 0) contact_phase_.end_step(contact_stats);
-  if (first_pass_only) {  // its first pass ran the last step's tail
-    rest_of_step(flags);
-    return done + 1;
-  }
-  tail_deferred_ = true;
-  check_overlap(*this);  // throws when the last step overlapped too far
-  return done;
-}
-
-// thread_balance = measured: after a window of plain steps, the ranges are
-// recut so that each thread's share of the work is in proportion to the
-// speed it showed, when that promises a step at least 1 % shorter. This
-// evens out cores of unequal speed (a shared or throttled host, big and
-// little cores) and the cost model's errors; the cut then depends on
-// timings, so runs do not repeat bit for bit.
-void Simulation::rebalance_by_time() {
-  if (busy_steps_ < kBalanceWindow) return;
-  auto speeds = speeds_for_even_time(ranges_.work(), busy_work_, busy_seconds_, 0.01);
-  std::fill(busy_seconds_.begin(), busy_seconds_.end(), 0.0);
-  std::fill(busy_work_.begin(), busy_work_.end(), 0.0);
-  busy_steps_ = 0;
-  if (!speeds) return;
-  set_thread_speeds(std::move(*speeds));
-  ++measured_recuts;
-}
-
-void Simulation::set_thread_speeds(std::vector<double> speeds) {
-  complete_step();  // the deferred tail's spills are keyed by the old cut
-  ranges_.set_speeds(std::move(speeds));
-  balance_ranges();
+  });
+  coupling_.cells_to_particles(particles, *cells, team);
+  team.once([&] { after_fluid_step(*this); });
+  lap(team, ph_fluid_);
 }
 
 }  // namespace ovoid

@@ -1,5 +1,5 @@
 // Subnormal numbers (magnitude below 2.2e-308) flushed to zero, for the
-// kernel's parallel stages (for_each_range).
+// kernel's parallel stages (Executor::run).
 //
 // Why: in a settled bed some spins decay geometrically towards zero under
 // the contact damping, until they are subnormal. On x86 every operation on a

@@ -4,22 +4,17 @@
 // are then still in its own cache when the same thread kicks them, and the
 // positions its drift writes are the ones its sweep reads first. Without
 // this, a particle's data moves between the cores several times a step.
-// The loop over them, for_each_range, is in sim/range_loop.hpp (for the
-// files built with OpenMP).
+// The executor (parallel/executor.hpp) runs the stages over them.
 #pragma once
 #include <algorithm>
 #include <cstdint>
-#include <optional>
-#include <utility>
 #include <vector>
 
 namespace ovoid {
 
 class ThreadRanges {
  public:
-  // Cuts [0, n) into `threads` ranges of about equal time: range t gets a
-  // share of the work in proportion to thread t's speed (equal shares
-  // without set_speeds). pair_prefix: the neighbour list's first[] (n + 1
+  // Cuts [0, n) into `threads` ranges of about equal work. pair_prefix: the neighbour list's first[] (n + 1
   // entries), the candidate pairs listed under each particle; touching: per
   // pair, whether it touched at the last step (the list carries that over).
   // Null: particles only. The weights are the measured costs on the seed beds, in
@@ -39,21 +34,13 @@ class ThreadRanges {
     threads = std::max(threads, 1);
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < n; ++i) total += work(i);
-    const bool by_speed = speed_.size() == static_cast<std::size_t>(threads);
-    std::vector<double> ends(static_cast<std::size_t>(threads));  // cumulative speed at each range's end
-    double speed_sum = 0;
-    for (int t = 0; t < threads; ++t)
-      ends[static_cast<std::size_t>(t)] = speed_sum += by_speed ? speed_[static_cast<std::size_t>(t)] : 1.0;
     cut_.assign(static_cast<std::size_t>(threads) + 1, n);
     cut_[0] = 0;
     work_.assign(static_cast<std::size_t>(threads), 0);
     std::size_t i = 0;
     std::uint64_t done = 0;  // work of [0, i)
     for (int t = 0; t < threads; ++t) {
-      const auto share = !by_speed || t + 1 == threads
-                             ? total * static_cast<std::uint64_t>(t + 1) / static_cast<std::uint64_t>(threads)
-                             : static_cast<std::uint64_t>(static_cast<double>(total) *
-                                                          ends[static_cast<std::size_t>(t)] / speed_sum);
+      const auto share = total * static_cast<std::uint64_t>(t + 1) / static_cast<std::uint64_t>(threads);
       const std::uint64_t before = done;
       while (i < n && done < share) done += work(i++);
       if (t + 1 < threads) cut_[static_cast<std::size_t>(t) + 1] = i;
@@ -61,10 +48,6 @@ class ThreadRanges {
     }
     n_ = n;
   }
-  // Relative speeds of the threads (thread_balance = measured), > 0, one per
-  // thread; equal shares when empty or for another thread count. Takes
-  // effect at the next balance().
-  void set_speeds(std::vector<double> speeds) { speed_ = std::move(speeds); }
   // The work units of each range at the last balance(), and as fractions.
   const std::vector<std::uint64_t>& work() const { return work_; }
   std::vector<double> work_shares() const {
@@ -83,33 +66,7 @@ class ThreadRanges {
  private:
   std::vector<std::size_t> cut_;
   std::vector<std::uint64_t> work_;
-  std::vector<double> speed_;
   std::size_t n_ = 0;
 };
-
-// thread_balance = measured: from the work units each thread has done (on
-// any cuts) and its busy seconds doing them, the speeds (work units per
-// second) that ThreadRanges::set_speeds cuts by. None when, on the current
-// cut (`cut_work`, per range), the slowest thread would be within
-// `tolerance` (a fraction) of the time all would take with shares by speed,
-// or when a thread has no work or no time to learn from.
-inline std::optional<std::vector<double>> speeds_for_even_time(const std::vector<std::uint64_t>& cut_work,
-                                                                const std::vector<double>& done_work,
-                                                                const std::vector<double>& busy, double tolerance) {
-  const std::size_t n = cut_work.size();
-  if (n == 0 || done_work.size() != n || busy.size() != n) return std::nullopt;
-  std::vector<double> speed(n);
-  double slowest = 0, capacity = 0, total = 0;
-  for (std::size_t r = 0; r < n; ++r) {
-    if (!(done_work[r] > 0 && busy[r] > 0)) return std::nullopt;
-    speed[r] = done_work[r] / busy[r];
-    const auto w = static_cast<double>(cut_work[r]);
-    slowest = std::max(slowest, w / speed[r]);
-    capacity += speed[r];
-    total += w;
-  }
-  if (slowest <= (1 + tolerance) * total / capacity) return std::nullopt;
-  return speed;
-}
 
 }  // namespace ovoid

@@ -1,6 +1,5 @@
-// The kernel's barrier between the stages of a parallel region: the plain
-// steps' loop (Simulation::run_plain_steps, three or four a step) and
-// for_each_range (sim/range_loop.hpp, through team_barrier).
+// The kernel's barrier between the stages of a parallel region (Team,
+// parallel/executor.hpp): four or five a step.
 //
 // Why not `#pragma omp barrier`: libgomp's barrier wakes the waiting threads
 // through a futex system call every time, even when none sleeps, which on a
@@ -28,7 +27,7 @@
 #include <mutex>
 #include <vector>
 
-#include "sim/thread_binding.hpp"
+#include "parallel/thread_binding.hpp"
 
 namespace ovoid {
 

@@ -1,4 +1,4 @@
-#include "sim/thread_binding.hpp"
+#include "parallel/thread_binding.hpp"
 
 #include <pthread.h>
 #include <sched.h>
