@@ -135,7 +135,7 @@ void print_footer(const Simulation& sim, std::uint64_t builds_before, long timed
   for (const auto& p : sim.phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
   std::printf("  neighbour-list builds %llu in %ld steps; work shares",
               static_cast<unsigned long long>(sim.neighbours.builds - builds_before), timed_steps);
-  for (const double share : sim.thread_ranges().work_shares()) std::printf(" %.3f", share);
+  for (const double share : sim.particle_ranges().work_shares()) std::printf(" %.3f", share);
   std::printf("\n");
 }
 

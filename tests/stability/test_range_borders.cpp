@@ -24,7 +24,7 @@
 using namespace ovoid;
 
 namespace {
-std::vector<int> range_of(const ThreadRanges& ranges, std::size_t n) {
+std::vector<int> range_of(const ParticleRanges& ranges, std::size_t n) {
   std::vector<int> r(n);
   for (int k = 0; k < ranges.count(); ++k)
     for (std::size_t i = ranges.begin(k); i < ranges.end(k); ++i) r[i] = k;
@@ -33,7 +33,7 @@ std::vector<int> range_of(const ThreadRanges& ranges, std::size_t n) {
 
 // Per particle: reached by the pairs of a lower range (1), of a higher one
 // only (2), or by none of another range (0).
-std::vector<int> reached_from(const NeighbourList& nl, const ThreadRanges& ranges, std::size_t n) {
+std::vector<int> reached_from(const NeighbourList& nl, const ParticleRanges& ranges, std::size_t n) {
   const std::vector<int> r = range_of(ranges, n);
   std::vector<int> from(n, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -83,7 +83,7 @@ TEST(RangeBorders, EachRangesHaloIsABlockAtTheEndsOfItsOwnersRange) {
   const std::size_t n = sim->particles.size();
   ASSERT_EQ(nl.first.size(), n + 1);
   for (const int threads : {2, 3}) {
-    ThreadRanges ranges;
+    ParticleRanges ranges;
     ranges.balance(n, nl.first.data(), nl.active.data(), threads);
     const std::vector<std::uint32_t> order = border_order(PairLists{nl.first, nl.partner}, ranges, n);
     ASSERT_EQ(order.size(), n) << "the Morton order alone did not group the borders: nothing tested";

@@ -31,7 +31,7 @@
 
 #include "parallel/float_mode.hpp"
 #include "parallel/spin_barrier.hpp"
-#include "parallel/thread_ranges.hpp"
+#include "parallel/particle_ranges.hpp"
 
 namespace ovoid {
 
@@ -63,7 +63,7 @@ class Team {
   }
   // Stages run on `ranges` (they are the executor's unless a caller gave
   // its own; a once stage may recut them, with as many ranges).
-  const ThreadRanges& ranges() const { return *ranges_; }
+  const ParticleRanges& ranges() const { return *ranges_; }
   // The threads of the team (shares of each_share), and this one's place.
   int size() const { return size_; }
   bool leader() const { return thread_ == 0; }
@@ -73,7 +73,7 @@ class Team {
   [[noreturn]] void relabel_failure(const std::function<std::string(const std::string&)>& relabel);
 
   // One thread alone over `ranges`, outside any region.
-  explicit Team(const ThreadRanges& ranges) : Team(ranges, nullptr, nullptr, 0, 1) {}
+  explicit Team(const ParticleRanges& ranges) : Team(ranges, nullptr, nullptr, 0, 1) {}
   Team(const Team&) = delete;
   Team& operator=(const Team&) = delete;
 
@@ -89,7 +89,7 @@ class Team {
     std::mutex mutex;
     std::exception_ptr error;
   };
-  Team(const ThreadRanges& ranges, SpinBarrier* barrier, Failure* failure, int thread, int size)
+  Team(const ParticleRanges& ranges, SpinBarrier* barrier, Failure* failure, int thread, int size)
       : ranges_(&ranges), barrier_(barrier), failure_(failure ? failure : &own_failure_), thread_(thread), size_(size) {}
   template <class Work>
   void guarded(Work&& work) {
@@ -104,7 +104,7 @@ class Team {
   }
   void sync();
   [[noreturn]] void abandon();
-  const ThreadRanges* ranges_;
+  const ParticleRanges* ranges_;
   SpinBarrier* barrier_;  // null: one thread
   Failure own_failure_;
   Failure* failure_;
@@ -116,8 +116,8 @@ class Executor {
  public:
   // The threads a region gets (OpenMP's count; set_threads sets it).
   static int threads() { return omp_get_max_threads(); }
-  ThreadRanges& ranges() { return ranges_; }
-  const ThreadRanges& ranges() const { return ranges_; }
+  ParticleRanges& ranges() { return ranges_; }
+  const ParticleRanges& ranges() const { return ranges_; }
   // body(team) on every thread of one region (one thread: no region), with
   // subnormal numbers flushed (parallel/float_mode.hpp). Call it from
   // outside any region; rethrows what a stage threw.
@@ -129,7 +129,7 @@ class Executor {
   }
 
  private:
-  ThreadRanges ranges_;
+  ParticleRanges ranges_;
 };
 
 }  // namespace ovoid

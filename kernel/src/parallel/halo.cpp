@@ -6,7 +6,7 @@ namespace ovoid {
 
 // Called every step, so the check allocates nothing; the halos change only
 // with a list build or a new cut.
-void RangeHalos::update(const PairLists& pairs, std::uint64_t build, const ThreadRanges& ranges, std::size_t n) {
+void RangeHalos::update(const PairLists& pairs, std::uint64_t build, const ParticleRanges& ranges, std::size_t n) {
   const int count = ranges.count();
   ranges_ = count;
   if (count < 2) return;
@@ -60,7 +60,7 @@ std::size_t RangeHalos::bytes() const {
   return b;
 }
 
-std::vector<std::uint32_t> border_order(const PairLists& pairs, const ThreadRanges& ranges, std::size_t n) {
+std::vector<std::uint32_t> border_order(const PairLists& pairs, const ParticleRanges& ranges, std::size_t n) {
   if (ranges.count() < 2 || pairs.first.size() != n + 1) return {};
   std::vector<std::uint32_t> range_of(n);
   for (int r = 0; r < ranges.count(); ++r)

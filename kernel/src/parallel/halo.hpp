@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "ovoid/vec3.hpp"
-#include "parallel/thread_ranges.hpp"
+#include "parallel/particle_ranges.hpp"
 
 namespace ovoid {
 
@@ -47,7 +47,7 @@ class RangeHalos {
   // Lists each range's halo, unless the list build (`build`, a count that
   // grows with each) and the cut are those of the last call. With one range
   // there are none.
-  void update(const PairLists& pairs, std::uint64_t build, const ThreadRanges& ranges, std::size_t n);
+  void update(const PairLists& pairs, std::uint64_t build, const ParticleRanges& ranges, std::size_t n);
   // After a renumbering the halos are in the old indices: the next update
   // lists them anew.
   void invalidate() { build_ = UINT64_MAX; }
@@ -71,6 +71,6 @@ class RangeHalos {
 // The renumbering (new index k takes old index order[k]) that groups each
 // range's border particles; empty when they are grouped already, or with one
 // range.
-std::vector<std::uint32_t> border_order(const PairLists& pairs, const ThreadRanges& ranges, std::size_t n);
+std::vector<std::uint32_t> border_order(const PairLists& pairs, const ParticleRanges& ranges, std::size_t n);
 
 }  // namespace ovoid

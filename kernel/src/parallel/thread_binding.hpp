@@ -1,5 +1,5 @@
 // The kernel's OpenMP threads, each kept on one CPU. A thread sweeps the same
-// range of particles every step (ThreadRanges), so its particles stay in its
+// range of particles every step (ParticleRanges), so its particles stay in its
 // core's cache, unless the scheduler moves it to another core, which then
 // reloads the range from memory (docs/performance.md).
 #pragma once

@@ -1,4 +1,4 @@
-// The contact phase's pair sweeps: each thread's range of particles, block by
+// The contact phase's pair sweeps: one range of particles, block by
 // block of candidate pairs. A first pass over a block runs in vector lanes and
 // picks the candidates worth the geometry (spheres: those that touch;
 // ellipsoids: those within reach of their bounding spheres and not proven
@@ -68,7 +68,7 @@ inline void forget_if_parted(NeighbourList& nl, std::size_t k, bool touches, int
 }  // namespace
 
 // Travel and shape matrices of the particles [begin, end): once per particle
-// and step, not once per pair; every thread's pairs read them. A sphere needs
+// and step, not once per pair; every range's pairs read them. A sphere needs
 // its matrices too, for its pairs with ellipsoids.
 void ContactPhase::prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt) {
   for (std::size_t i = begin; i < end; ++i) {

@@ -94,7 +94,7 @@ void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipso
 }
 
 void ContactPhase::prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box,
-                                 const ThreadRanges& ranges) {
+                                 const ParticleRanges& ranges) {
   const std::size_t n = p.size();
   ellipsoids_ = tabulate_types(p);
   prepared_.resize(ellipsoids_ ? n : 0);
@@ -120,7 +120,7 @@ void ContactPhase::sweep_range(ParticleStore& p, NeighbourList& nl, const Box& b
   const auto k = static_cast<std::size_t>(range);
   const bool spilled = halos_.spilled();
   if (spilled) prefetch_halo(p, range, ellipsoids_);
-  ContactStats local;  // in registers and on this thread's stack until the end
+  ContactStats local;  // in registers and on the stack until the end
   Sink pairs{batch_[k], spilled ? halos_.cleared(range) : nullptr, nl.history.data(), false, !nl.shift.empty(),
              begin, end};
   pairs.batch.clear();
@@ -206,11 +206,11 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
   stats.max_overlap = max_overlap;
 }
 
-// The model computes one thread's chunk; its history goes home and its
-// forces onto the particles. The i sides are in this thread's range (no other
-// thread writes them); the j sides may be anywhere, so with several threads
-// those outside the range go to this thread's spill. Each particle's sum runs
-// in the same order in every run with the same thread count.
+// The model computes one range's chunk; its history goes home and its
+// forces onto the particles. The i sides are in the range (no other range
+// writes them); the j sides may be anywhere, so with several ranges those
+// outside the range go to its spill. Each particle's sum runs in the same
+// order in every run on the same cut.
 void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
   Batch& b = sink.batch;
   if (b.count == 0) return;

@@ -2,8 +2,8 @@
 // particle near a wall, the kernel computes the contact geometry (sphere fast
 // path, ellipsoids by Perram-Wertheim), gathers the touching ones into a
 // chunk with their history, lets the contact model compute the chunk's
-// forces, and adds them onto the particles. Each thread sweeps its own range
-// of particles chunk by chunk, so the working memory is a few chunks however
+// forces, and adds them onto the particles. Each range of particles is swept
+// chunk by chunk, so the working memory is a few chunks however
 // many contacts there are.
 #pragma once
 #include <algorithm>
@@ -50,7 +50,7 @@ class ContactPhase {
   // per step, before any range is swept; prepare_range (ellipsoid scenes,
   // needs_prepare()) for every range, then sweep_range for every range in
   // a later stage; end_step gathers the step's figures into stats.
-  void prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box, const ThreadRanges& ranges);
+  void prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box, const ParticleRanges& ranges);
   void begin_step(const ParticleStore& p, double dt);
   bool needs_prepare() const { return ellipsoids_; }
   void prepare_range(const ParticleStore& p, std::size_t begin, std::size_t end, double dt);
@@ -75,7 +75,7 @@ class ContactPhase {
   void load(std::istream& in);
 
  private:
-  struct alignas(64) Batch {  // one per thread, filled at once: no shared cache lines
+  struct alignas(64) Batch {  // one per range, filled at once: no shared cache lines
     // Arrays only grow (doubling); `count` of their entries are this step's.
     std::size_t count = 0;
     std::size_t capacity = 0;  // entries each array and column holds
@@ -116,7 +116,7 @@ class ContactPhase {
    private:
     void grow(std::size_t entries, int width);
   };
-  // Where one thread's chunk goes when it is full.
+  // Where one range's chunk goes when it is full.
   struct Sink {
     Batch& batch;
     RangeHalos::Spill* spill;  // null: add j sides to the particles directly
@@ -147,7 +147,7 @@ class ContactPhase {
   void flush(ParticleStore& p, Sink& sink, double dt);
   void prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const;
   // One range's figures of the last sweep (detection_failures: summed over
-  // the sweeps since the last end_step). A line each: every thread writes its own.
+  // the sweeps since the last end_step). A line each: each range's sweep writes its own.
   struct alignas(64) RangeStats {
     ContactStats step;
     std::uint64_t wall_contacts = 0;
@@ -157,7 +157,7 @@ class ContactPhase {
   ContactModel* model_ = nullptr;
   int width_ = 0;
   std::size_t nwalls_ = 0;
-  std::vector<Batch> batch_;  // one per range of particles (thread)
+  std::vector<Batch> batch_;  // one per range of particles
   RangeHalos halos_;           // each range's halo and spill (parallel/halo.hpp)
   WallCandidates wall_list_;  // walls each particle may touch, with their history
   std::vector<double> inverse_smallest_;  // per type: 1 / smallest semi-axis, 1/m

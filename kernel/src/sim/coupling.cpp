@@ -43,7 +43,7 @@ int cell_along(double x, double lo, double h, int n) {
 }  // namespace
 
 // The cut the loops run on without a team: one range over all particles.
-const ThreadRanges& Coupling::one_range(std::size_t n) {
+const ParticleRanges& Coupling::one_range(std::size_t n) {
   if (!one_range_.fits(n, 1)) one_range_.balance(n, nullptr, nullptr, 1);
   return one_range_;
 }

@@ -59,7 +59,7 @@ class Coupling {
     std::vector<double> solid, beta;
     std::vector<Vec3> momentum;
   };
-  const ThreadRanges& one_range(std::size_t n);
+  const ParticleRanges& one_range(std::size_t n);
   void cell_porosity(CellStore& cells, CouplingStats& stats);
   void build_weights(const ParticleStore& p, const CellStore& cells, RangePart& part, std::size_t end) const;
   void smooth(CellStore& cells, std::vector<double>& field) const;
@@ -70,7 +70,7 @@ class Coupling {
   double smoothing_width_ = 0;
   std::vector<std::vector<Vec3>> type_samples_;  // body-frame sample offsets per type
   std::vector<RangePart> parts_;                 // per range: particle -> (cell, weight)
-  ThreadRanges one_range_;
+  ParticleRanges one_range_;
   std::vector<Vec3> pressure_force_;             // -V grad p per particle, N
   std::vector<Vec3> slip_;
   std::vector<Vec3> smoothed_;

@@ -11,9 +11,9 @@
 
 namespace ovoid {
 
-// Both run serially over the owned particles [begin, end): the caller gives
-// each thread its range (ThreadRanges), so that one parallel region can kick,
-// drift and clear a thread's particles in one pass.
+// Both run over the owned particles [begin, end) of one range
+// (ParticleRanges), so that one stage can kick, drift and clear a range's
+// particles in one pass.
 struct Integrator {
   // Half kick (h = dt/2) of velocities and angular velocities from force/torque.
   static void kick(ParticleStore& p, std::size_t begin, std::size_t end, double h, Vec3 gravity);

@@ -31,7 +31,7 @@ bool NeighbourList::moved_beyond_half_skin(const ParticleStore& p, std::size_t b
 }
 
 // (Ranges that do not cover the store cannot have been checked: rebuilding is always safe.)
-bool NeighbourList::due(const ParticleStore& p, const ThreadRanges& ranges, bool force, bool moved) const {
+bool NeighbourList::due(const ParticleStore& p, const ParticleRanges& ranges, bool force, bool moved) const {
   return force || moved || reference_.size() != p.size() || !ranges.fits(p.size(), ranges.count());
 }
 
@@ -224,7 +224,7 @@ void NeighbourList::build(ParticleStore& p, const Box& box, Team& team) {
     b.old = OldList{std::move(first), std::move(partner), std::move(history), std::move(lambda), std::move(active)};
     b.grid = grid_for(p, box);
     // Particles near in space near in memory: the pair loops then read
-    // neighbours from cache, and each thread's range is a compact block of
+    // neighbours from cache, and each range is a compact block of
     // the bed, whose pairs mostly stay within it.
     b.order = spatial_order(p, b.grid);
     if (!b.order.empty()) p.reorder(b.order);

@@ -24,7 +24,7 @@ class NeighbourList {
   // A build is due when forced, when `moved` (some particle of the ranges
   // moved beyond skin / 2: the caller's own pass over the ranges ran
   // moved_beyond_half_skin), or when the ranges or the store changed.
-  bool due(const ParticleStore& p, const ThreadRanges& ranges, bool force, bool moved) const;
+  bool due(const ParticleStore& p, const ParticleRanges& ranges, bool force, bool moved) const;
   // A build, in stages of the team (the pair search over equal shares of
   // the particles, joined in order: the list is the same on any team).
   // Wraps periodic positions; `renumbered` then holds its renumbering.
@@ -84,7 +84,7 @@ class NeighbourList {
     std::vector<double> history, lambda;
     std::vector<std::uint8_t> active;
   };
-  // One thread's share of a build's pair search.
+  // One share of a build's pair search.
   struct Part {
     std::vector<std::uint32_t> partner, mine;
     std::vector<Vec3> shift;

@@ -173,7 +173,7 @@ class Simulation : public StateSource {
   void advance(std::uint64_t steps);
   // One step with its tail deferred (public for tests).
   void step_once();
-  const ThreadRanges& thread_ranges() const { return executor_.ranges(); }
+  const ParticleRanges& particle_ranges() const { return executor_.ranges(); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;

@@ -22,7 +22,7 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["threads"] = options.threads;
   j["threads_asked"] = options.threads_asked;
   if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
-  j["thread_work_shares"] = sim.thread_ranges().work_shares();  // per thread, at the last cut
+  j["thread_work_shares"] = sim.particle_ranges().work_shares();  // per thread, at the last cut
   const double ps = sim.wall_seconds > 0 ? static_cast<double>(sim.particles.size()) * sim.step / sim.wall_seconds : 0;
   j["particle_steps_per_second"] = ps;
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();

@@ -12,7 +12,7 @@
 
 namespace ovoid {
 
-class ThreadRanges {
+class ParticleRanges {
  public:
   // Cuts [0, n) into `threads` ranges of about equal work. pair_prefix: the neighbour list's first[] (n + 1
   // entries), the candidate pairs listed under each particle; touching: per
