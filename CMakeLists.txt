@@ -27,6 +27,7 @@ find_package(OpenMP REQUIRED)
 # nlohmann-json (Debian nlohmann-json3-dev) writes and reads summary.json, the plugin
 # listings and the test checks: a small, well-kept header library beats a hand-made JSON writer.
 find_package(nlohmann_json 3 REQUIRED)
+include(cmake/ovoidPetsc.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # ovoid never reads errno after a math call; without this, every std::sqrt is

@@ -36,9 +36,29 @@ void FvmSolver::declare(ParamSpecs& specs) {
                       .range(1, 1000));
   specs.push_back(choice("convection", "hybrid", {"hybrid", "upwind"},
                          "convection scheme: Spalding's hybrid (central below cell Peclet 2) or upwind"));
+#ifdef OVOID_HAVE_PETSC
+  specs.push_back(choice("pressure_solver", "ksp", {"ksp", "auto", "direct", "cg"},
+                         "pressure-correction solver: ksp (PETSc Krylov solver, pressure_ksp with "
+                         "pressure_pc; PETSC_OPTIONS -pressure_... reach it), or Eigen's: direct "
+                         "(sparse Cholesky), cg (conjugate gradients with incomplete Cholesky), auto "
+                         "(direct up to 20000 cells, cg above)"));
+  specs.push_back(choice("pressure_ksp", ksp_types().front(), ksp_types(),
+                         "PETSc Krylov method of pressure_solver = ksp (cg for this symmetric "
+                         "positive definite matrix; the others for experiments)"));
+  specs.push_back(choice("pressure_pc", pc_types().front(), pc_types(),
+                         "PETSc preconditioner of pressure_solver = ksp: hypre (BoomerAMG algebraic "
+                         "multigrid), gamg (PETSc's algebraic multigrid), jacobi, sor, bjacobi "
+                         "(block Jacobi, ILU per rank), icc (incomplete Cholesky, one rank), none"));
+  specs.push_back(integer("pressure_pc_reuse", "1",
+                          "fluid steps one preconditioner set-up of pressure_solver = ksp serves (1: "
+                          "set up anew every step; a reused one that fails is set up anew)")
+                      .range(1, 1000));
+#else
   specs.push_back(choice("pressure_solver", "auto", {"auto", "direct", "cg"},
                          "pressure-correction solver: sparse Cholesky, conjugate gradients with "
-                         "incomplete Cholesky, or auto (direct up to 20000 cells)"));
+                         "incomplete Cholesky, or auto (direct up to 20000 cells); this build has "
+                         "no PETSc (OVOID_MPI off)"));
+#endif
   KEpsilon::declare(specs);
 }
 
@@ -49,6 +69,7 @@ Convection parse_convection(const std::string& s) {
 PressureSolver parse_pressure_solver(const std::string& s) {
   if (s == "direct") return PressureSolver::direct;
   if (s == "cg") return PressureSolver::iterative;
+  if (s == "ksp") return PressureSolver::ksp;
   return PressureSolver::automatic;
 }
 }  // namespace
@@ -65,6 +86,11 @@ FvmSolver::FvmSolver(const ParamSet& params, const PluginContext& ctx) : inlet_(
   settings_.momentum_sweeps = static_cast<int>(params.integer("momentum_sweeps"));
   settings_.convection = parse_convection(params.text("convection"));
   settings_.pressure_solver = parse_pressure_solver(params.text("pressure_solver"));
+#ifdef OVOID_HAVE_PETSC
+  settings_.ksp.ksp = params.text("pressure_ksp");
+  settings_.ksp.pc = params.text("pressure_pc");
+  settings_.ksp.pc_reuse_steps = static_cast<int>(params.integer("pressure_pc_reuse"));
+#endif
   if (settings_.max_iterations < 1 || settings_.momentum_sweeps < 1)
     throw std::invalid_argument(where + "iterations and momentum_sweeps must be >= 1");
   if (!(settings_.tolerance > 0 && settings_.tolerance <= 0.1))
@@ -101,7 +127,11 @@ void FvmSolver::initialise(const FluidContext& ctx, CellStore& cells) {
   grid_ = MacGrid(cells);
   for (int d = 0; d < 3; ++d) faces_[d].connect(grid_, d);
   momentum_.build(grid_);
+#ifdef OVOID_HAVE_PETSC
+  pressure_correction_.build(grid_, settings_.pressure_solver, settings_.ksp);
+#else
   pressure_correction_.build(grid_, settings_.pressure_solver);
+#endif
   const std::size_t n = grid_.cells();
   correction_.assign(n, 0.0);
   imbalance_.assign(n, 0.0);

@@ -38,6 +38,7 @@ class FvmSolver : public FluidSolver {
   const MacGrid& mac() const { return grid_; }
   const FaceField& faces(int d) const { return faces_[d]; }
   const KEpsilon* turbulence() const { return turbulence_.get(); }
+  const PressureCorrection& pressure_correction() const { return pressure_correction_; }
 
  private:
   struct Settings {  // from the parameters (defaults in declare())
@@ -47,6 +48,9 @@ class FvmSolver : public FluidSolver {
     int momentum_sweeps = 0;
     Convection convection = Convection::hybrid;
     PressureSolver pressure_solver = PressureSolver::automatic;
+#ifdef OVOID_HAVE_PETSC
+    KspChoice ksp;
+#endif
   };
   void check_cells(const CellStore& cells) const;
   void start_from_plug_flow(const FluidContext& ctx, const CellStore& cells);

@@ -48,7 +48,17 @@ PressureCorrection::~PressureCorrection() = default;
 PressureCorrection::PressureCorrection(PressureCorrection&&) noexcept = default;
 PressureCorrection& PressureCorrection::operator=(PressureCorrection&&) noexcept = default;
 
+#ifdef OVOID_HAVE_PETSC
+void PressureCorrection::build(const MacGrid& g, PressureSolver choice, const KspChoice& ksp) {
+  if (choice == PressureSolver::ksp) {
+    ksp_ = std::make_unique<KspPressure>(g, ksp);
+    direct_ = false;
+    return;
+  }
+  ksp_.reset();
+#else
 void PressureCorrection::build(const MacGrid& g, PressureSolver choice) {
+#endif
   Impl& m = *impl_;
   m.grid = g;
   const std::size_t n = g.cells();
@@ -93,6 +103,9 @@ void PressureCorrection::build(const MacGrid& g, PressureSolver choice) {
 }
 
 void PressureCorrection::factorize(const std::array<FaceField, 3>& faces) {
+#ifdef OVOID_HAVE_PETSC
+  if (ksp_) return ksp_->set_matrix(faces);
+#endif
   Impl& m = *impl_;
   double* v = m.A.valuePtr();
   std::fill(v, v + m.A.nonZeros(), 0.0);
@@ -120,6 +133,9 @@ void PressureCorrection::factorize(const std::array<FaceField, 3>& faces) {
 
 int PressureCorrection::solve(const std::vector<double>& imbalance, double relative_tolerance,
                               std::vector<double>& correction) {
+#ifdef OVOID_HAVE_PETSC
+  if (ksp_) return ksp_->solve(imbalance, relative_tolerance, correction);
+#endif
   Impl& m = *impl_;
   for (std::size_t i = 0; i < imbalance.size(); ++i) m.rhs[static_cast<Eigen::Index>(i)] = -imbalance[i];
   int iterations = 1;
