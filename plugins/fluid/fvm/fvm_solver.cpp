@@ -1,6 +1,7 @@
 #include "fvm_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -234,16 +235,37 @@ void FvmSolver::correct(const std::vector<double>& pc) {
   for (std::size_t P = 0; P < pressure_.size(); ++P) pressure_[P] += settings_.relax_pressure * pc[P];
 }
 
+namespace {
+// Adds the wall time since the last call (or construction) to a total, s;
+// skip() starts the next lap without counting.
+class Lap {
+ public:
+  void to(double& total) {
+    const auto now = std::chrono::steady_clock::now();
+    total += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+  void skip() { last_ = std::chrono::steady_clock::now(); }
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+}  // namespace
+
 int FvmSolver::iterate(const FluidContext& ctx, double U, double dt) {
   const double ref = reference_flow(U, dt);
   for (int it = 1; it <= settings_.max_iterations; ++it) {
+    Lap lap;
     predict_momentum(ctx, dt, it == 1);
+    lap.to(cost_.momentum);
     if (it == 1) pressure_correction_.factorize(faces_);
+    lap.to(cost_.pressure_matrix);
     outer_residual_ = continuity_imbalance(grid_, faces_, eps_now_, eps_old_, dt, imbalance_) / ref;
     if (!std::isfinite(outer_residual_))
       throw RunError("fvm: the gas velocity became non-finite at t = " + figure(ctx.time) +
                      " s; reduce the coupling interval (fluid dt = " + figure(dt) + " s)");
+    lap.skip();
     linear_iterations_ += pressure_correction_.solve(imbalance_, 0.01 * settings_.tolerance, correction_);
+    lap.to(cost_.pressure_solve);
     correct(correction_);
     if (outer_residual_ < settings_.tolerance) return it;
   }
@@ -256,6 +278,7 @@ int FvmSolver::iterate(const FluidContext& ctx, double U, double dt) {
 
 void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw RunError("fvm: fluid time step must be > 0 s");
+  Lap lap;
   check_cells(cells);
   if (history_unset_) start_from_plug_flow(ctx, cells);
   history_unset_ = false;
@@ -283,6 +306,7 @@ void FvmSolver::advance(const FluidContext& ctx, CellStore& cells, double dt) {
   ++steps_;
   total_iterations_ += iterations_;
   worst_mass_balance_error_ = std::max(worst_mass_balance_error_, mass_balance_error_);
+  lap.to(cost_.step);
 }
 
 void FvmSolver::monitors(const CellStore&, Figures& out) const {

@@ -39,6 +39,14 @@ class FvmSolver : public FluidSolver {
   const FaceField& faces(int d) const { return faces_[d]; }
   const KEpsilon* turbulence() const { return turbulence_.get(); }
   const PressureCorrection& pressure_correction() const { return pressure_correction_; }
+  // Wall time spent since construction, s (for benchmarks: where a step's time goes).
+  struct Cost {
+    double momentum = 0;         // assembling and sweeping the momentum predictors
+    double pressure_matrix = 0;  // setting the pressure-correction matrix (and factorising it)
+    double pressure_solve = 0;   // solving for p' (with KSP: also the preconditioner set-up)
+    double step = 0;             // whole advance() calls
+  };
+  const Cost& cost() const { return cost_; }
 
  private:
   struct Settings {  // from the parameters (defaults in declare())
@@ -82,6 +90,7 @@ class FvmSolver : public FluidSolver {
   int iterations_ = 0, linear_iterations_ = 0;
   long long steps_ = 0, total_iterations_ = 0;
   double worst_mass_balance_error_ = 0;
+  Cost cost_;
 };
 
 }  // namespace ovoid::fluid

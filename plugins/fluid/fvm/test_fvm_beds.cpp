@@ -1,6 +1,9 @@
 // fvm on hand-made fixed beds (no particles: porosity and drag set here, S = 0).
 #include <gtest/gtest.h>
 
+#include <map>
+#include <string>
+
 #include "../common/fluid_test_support.hpp"
 #include "fvm_solver.hpp"
 #include "ovoid_testing.hpp"
@@ -28,10 +31,12 @@ void run(FluidSolver& s, CellStore& c, int steps, double dt) {
 // eps^2 (-dp/dz)/U (see fluid_test_support.hpp). Tolerance 0.5 %: a missing
 // porosity on grad p (factor 1/eps = 2.5) or on u (factor eps) fails it.
 void expect_ergun_bed(const std::string& cells, double U, const std::string& model,
-                      const std::string& pressure_solver = "auto") {
+                      const std::string& pressure_solver = "") {  // "": the plugin's default
   const double eps = 0.4;
-  auto s = make_solver<FvmSolver>({{"cells", cells}, {"superficial_velocity", std::to_string(U)},
-                                   {"viscosity_model", model}, {"pressure_solver", pressure_solver}});
+  std::map<std::string, std::string> values{{"cells", cells}, {"superficial_velocity", std::to_string(U)},
+                                            {"viscosity_model", model}};
+  if (!pressure_solver.empty()) values["pressure_solver"] = pressure_solver;
+  auto s = make_solver<FvmSolver>(values);
   CellStore c = make_cells(s->grid(), box_lo, box_hi);
   for (std::size_t P = 0; P < c.size(); ++P) {
     c.porosity[P] = eps;
@@ -54,9 +59,12 @@ TEST(FluidFvm, FixedBedPressureDropMatchesErgunInTheSlot) {
 TEST(FluidFvm, FixedBedPressureDropMatchesErgunIn3D) {
   for (double U : {0.2, 1.2}) expect_ergun_bed("6,4,20", U, "laminar");
 }
-// The iterative pressure solver (used above 20000 cells) gives the same bed.
+// Eigen's solvers (auto: direct up to 20000 cells, CG above) give the same bed.
 TEST(FluidFvm, FixedBedPressureDropMatchesErgunWithConjugateGradients) {
   expect_ergun_bed("6,4,20", 0.6, "laminar", "cg");
+}
+TEST(FluidFvm, FixedBedPressureDropMatchesErgunWithTheDirectSolver) {
+  expect_ergun_bed("6,4,20", 0.6, "laminar", "direct");
 }
 TEST(FluidFvm, FixedBedPressureDropMatchesErgunWithKEpsilon) {
   expect_ergun_bed("10,1,30", 0.6, "k-epsilon");

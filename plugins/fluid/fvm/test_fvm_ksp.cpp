@@ -1,1 +1,208 @@
-// placeholder
+// The pressure-correction equation solved by PETSc's KSP against Eigen's
+// sparse Cholesky, its iteration counts, and its run-file keys.
+#include <gtest/gtest.h>
+
+#ifdef OVOID_HAVE_PETSC
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../common/fluid_test_support.hpp"
+#include "fvm_solver.hpp"
+#include "ovoid_testing.hpp"
+#include "pressure_correction.hpp"
+
+namespace {
+using namespace ovoid;
+using namespace ovoid::fluid;
+using namespace ovoid::fluid::test;
+
+// Face coefficients of an nx x ny x nz grid of 5 mm cells (walls, inlet at
+// the bottom, outlet at the top) as a bed gives them: cell porosity random
+// in 0.35-0.65 (a DEM bed's spread) below 2/3 of the height, gas (1) above;
+// face porosity the mean of its two cells, Ergun drag, and the SIMPLEC
+// d = eps A / (beta V) of a drag-dominated face, so d spans two decades.
+struct Coefficients {
+  MacGrid grid;
+  std::array<FaceField, 3> faces;
+};
+Coefficients bed_coefficients(int nx, int ny, int nz, unsigned seed) {
+  const double h = 0.005;
+  Coefficients c{MacGrid(CellStore(nx, ny, nz, {0, 0, 0}, {nx * h, ny * h, nz * h})), {}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> porosity(0.35, 0.65);
+  std::vector<double> eps(c.grid.cells());
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) eps[c.grid.cell(i, j, k)] = k < 2 * nz / 3 ? porosity(rng) : 1.0;
+  for (int d = 0; d < 3; ++d) {
+    FaceField& F = c.faces[d];
+    F.connect(c.grid, d);
+    for (std::size_t f = 0; f < F.eps.size(); ++f) {
+      double sum = 0;
+      int n = 0;
+      for (std::ptrdiff_t P : {F.low_cell[f], F.up_cell[f]})
+        if (P >= 0) sum += eps[static_cast<std::size_t>(P)], ++n;
+      F.eps[f] = sum / n;
+      const double beta = F.eps[f] < 0.99 ? ergun_beta(1.2, F.eps[f], 3.7e-3, 0.764) : 10.0;
+      F.d[f] = F.eps[f] * c.grid.area[d] / (beta * c.grid.volume);
+    }
+  }
+  return c;
+}
+
+// The same operator applied face by face (no matrix): flux eps A d (p'_low -
+// p'_up) out of each cell, p' = 0 beyond the outlet, nothing through walls
+// and the inlet. An independent check of the matrix both solvers assemble.
+std::vector<double> apply(const Coefficients& c, const std::vector<double>& p) {
+  std::vector<double> out(p.size(), 0.0);
+  for (int d = 0; d < 3; ++d) {
+    const FaceField& F = c.faces[d];
+    for (std::size_t f = 0; f < F.eps.size(); ++f) {
+      if (F.fixed[f]) continue;
+      const double a = F.eps[f] * c.grid.area[d] * F.d[f];
+      const auto L = static_cast<std::size_t>(F.low_cell[f]);
+      const double up = F.up_cell[f] < 0 ? 0.0 : p[static_cast<std::size_t>(F.up_cell[f])];
+      out[L] += a * (p[L] - up);
+      if (F.up_cell[f] >= 0) out[static_cast<std::size_t>(F.up_cell[f])] -= a * (p[L] - up);
+    }
+  }
+  return out;
+}
+
+double norm(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+std::vector<double> random_imbalance(std::size_t n, unsigned seed) {  // m^3/s
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> flow(0.0, 1e-6);
+  std::vector<double> b(n);
+  for (double& x : b) x = flow(rng);
+  return b;
+}
+
+struct Solved {
+  std::vector<double> p;
+  int iterations = 0;
+};
+Solved solve(const Coefficients& c, PressureSolver solver, const KspChoice& ksp, const std::vector<double>& b,
+             double rtol) {
+  PressureCorrection pc;
+  pc.build(c.grid, solver, ksp);
+  pc.factorize(c.faces);
+  Solved s;
+  s.iterations = pc.solve(b, rtol, s.p);
+  return s;
+}
+
+// Reference: Eigen's sparse Cholesky of the same equation (exact to round-off),
+// and the operator applied face by face. On a 12 x 10 x 16 grid with an
+// outlet, KSP (CG with BoomerAMG, and with GAMG) to relative residual 1e-8
+// meets it: |A p' - b| / |b| <= 1e-8 by the face-by-face operator, and p'
+// within 1e-6 of the Cholesky solution (relative, max norm; the matrix's
+// condition number here is ~1e3). A missing outlet term leaves the matrix
+// singular-like and the solution off by O(1); a factor 2 on any coefficient
+// moves p' by O(1) too.
+TEST(FluidFvmKsp, MatchesTheDirectSolveOnA3DGridWithAnOutlet) {
+  const Coefficients c = bed_coefficients(12, 10, 16, 7);
+  const std::vector<double> b = random_imbalance(c.grid.cells(), 11);
+  const Solved direct = solve(c, PressureSolver::direct, {}, b, 1e-8);
+  std::vector<double> minus_b(b.size());
+  std::transform(b.begin(), b.end(), minus_b.begin(), [](double x) { return -x; });
+  std::vector<double> r = apply(c, direct.p);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] -= minus_b[i];
+  ASSERT_LT(norm(r) / norm(b), 1e-12) << "the direct solve is the reference";
+  double scale = 0;
+  for (double x : direct.p) scale = std::max(scale, std::fabs(x));
+  for (const char* pc : {"hypre", "gamg"}) {
+    const Solved ksp = solve(c, PressureSolver::ksp, {"cg", pc, 1}, b, 1e-8);
+    r = apply(c, ksp.p);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] -= minus_b[i];
+    EXPECT_LT(norm(r) / norm(b), 1e-8) << pc;
+    double worst = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) worst = std::max(worst, std::fabs(ksp.p[i] - direct.p[i]));
+    EXPECT_LT(worst / scale, 1e-6) << pc;
+    EXPECT_GT(ksp.iterations, 0) << pc;
+    RecordProperty(std::string("difference_") + pc, std::to_string(worst / scale));
+  }
+}
+
+// The multigrid preconditioners keep CG's iterations small and nearly
+// independent of the grid: at the plugin's default tolerance (0.01 x 1e-4)
+// on 16 x 16 x 64 cells of a bed-like field, at most 30 (measured: 5 with
+// BoomerAMG, 10 with GAMG; plain Jacobi 206).
+TEST(FluidFvmKsp, IterationsStaySmallOn16x16x64) {
+  const Coefficients c = bed_coefficients(16, 16, 64, 3);
+  const std::vector<double> b = random_imbalance(c.grid.cells(), 5);
+  for (const char* pc : {"hypre", "gamg"}) {
+    const Solved ksp = solve(c, PressureSolver::ksp, {"cg", pc, 1}, b, 1e-6);
+    std::printf("16x16x64, CG + %s: %d iterations\n", pc, ksp.iterations);
+    EXPECT_LE(ksp.iterations, 30) << pc;
+  }
+  const Solved jacobi = solve(c, PressureSolver::ksp, {"cg", "jacobi", 1}, b, 1e-6);
+  std::printf("16x16x64, CG + jacobi: %d iterations\n", jacobi.iterations);
+  EXPECT_GT(jacobi.iterations, 60) << "the bound above is no bound if plain Jacobi meets it";
+}
+
+// A whole 3-D fixed bed (8 x 6 x 24 cells, Ergun drag, 10 fluid steps) gives
+// the same pressure with KSP as with the direct solver: both end each step at
+// the outer tolerance 1e-4 of the continuity residual, so the fields agree
+// to about that (1e-4 of the pressure drop, measured 1e-9: the bed converges
+// in the same outer iterations).
+TEST(FluidFvmKsp, FixedBedPressureMatchesTheDirectSolver) {
+  auto bed = [](const std::string& solver) {
+    auto s = make_solver<FvmSolver>({{"cells", "8,6,24"}, {"superficial_velocity", "0.6"},
+                                     {"viscosity_model", "laminar"}, {"pressure_solver", solver}});
+    CellStore c = make_cells(s->grid(), {0, 0, 0}, {0.04, 0.03, 0.12});
+    for (std::size_t P = 0; P < c.size(); ++P) {
+      c.porosity[P] = 0.4 + 0.05 * std::sin(0.9 * static_cast<double>(P));
+      c.drag_beta[P] = ergun_beta(0.6, c.porosity[P], 3.7e-3, 0.764);
+    }
+    s->initialise(fluid_context(), c);
+    for (int n = 0; n < 10; ++n) s->advance(fluid_context(n * 1e-3), c, 1e-3);
+    return c.pressure;
+  };
+  const std::vector<double> direct = bed("direct"), ksp = bed("ksp");
+  const double drop = *std::max_element(direct.begin(), direct.end());
+  ASSERT_GT(drop, 100.0);  // Pa: a real bed (Ergun: ~1.4 kPa)
+  double worst = 0;
+  for (std::size_t P = 0; P < direct.size(); ++P) worst = std::max(worst, std::fabs(ksp[P] - direct[P]));
+  EXPECT_LT(worst, 1e-4 * drop);
+  RecordProperty("pressure_difference_over_drop", std::to_string(worst / drop));
+}
+
+// Run-file keys: a preconditioner or Krylov method PETSc is not offered is
+// refused before the run (exit 2, naming the key and what is accepted); the
+// options prefix reaches the solver through PETSC_OPTIONS, in a run started
+// without mpirun (an MPI singleton).
+TEST(FluidFvmKsp, BadPreconditionerNameIsRefusedWithExitStatus2) {
+  const std::string scene = ovoid::testing::source_dir() + "/tests/hostile/cases/fvm.ini";
+  for (const char* set : {"fluid.pressure_pc=boomeramg", "fluid.pressure_ksp=lsqr"}) {
+    const auto r = ovoid::testing::run_ovoid({"check", scene, "--set", set});
+    EXPECT_EQ(r.status, 2) << set << ": " << r.err;
+    const std::string key = std::string(set).substr(6, std::string(set).find('=') - 6);
+    EXPECT_NE(r.err.find("[fluid] " + key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("expected one of"), std::string::npos) << r.err;
+  }
+  const auto bad = ovoid::testing::run_ovoid({"check", scene, "--set", "fluid.pressure_pc=boomeramg"});
+  EXPECT_NE(bad.err.find("hypre, gamg"), std::string::npos) << bad.err;
+}
+
+TEST(FluidFvmKsp, PetscOptionsReachThePressureSolverWithoutMpirun) {
+  const std::string scene = ovoid::testing::source_dir() + "/tests/hostile/cases/fvm.ini";
+  const std::string out = ovoid::testing::temp_dir("ovoid-ksp");
+  const auto r = ovoid::testing::run_ovoid({"run", scene, "--out", out},
+                                           {{"PETSC_OPTIONS", "-pressure_ksp_monitor"}});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("KSP Residual norm"), std::string::npos) << r.out.substr(0, 2000);
+}
+
+}  // namespace
+#else
+TEST(FluidFvmKsp, BuiltWithoutPetsc) { GTEST_SKIP() << "OVOID_MPI off: the pressure is solved by Eigen"; }
+#endif
