@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/fluid_common.hpp"
 #include "../common/fluid_test_support.hpp"
 #include "fvm_solver.hpp"
 #include "ovoid_testing.hpp"
@@ -104,8 +105,8 @@ Solved solve(const Coefficients& c, PressureSolver solver, const KspChoice& ksp,
 // and the operator applied face by face. On a 12 x 10 x 16 grid with an
 // outlet, KSP (CG with BoomerAMG, and with GAMG) to relative residual 1e-8
 // meets it: |A p' - b| / |b| <= 1e-8 by the face-by-face operator, and p'
-// within 1e-6 of the Cholesky solution (relative, max norm; the matrix's
-// condition number here is ~1e3). A missing outlet term leaves the matrix
+// within 1e-6 of the Cholesky solution (relative, max norm; measured 5e-10
+// and 1.3e-9). A missing outlet term leaves the matrix
 // singular-like and the solution off by O(1); a factor 2 on any coefficient
 // moves p' by O(1) too.
 TEST(FluidFvmKsp, MatchesTheDirectSolveOnA3DGridWithAnOutlet) {
@@ -128,7 +129,7 @@ TEST(FluidFvmKsp, MatchesTheDirectSolveOnA3DGridWithAnOutlet) {
     for (std::size_t i = 0; i < b.size(); ++i) worst = std::max(worst, std::fabs(ksp.p[i] - direct.p[i]));
     EXPECT_LT(worst / scale, 1e-6) << pc;
     EXPECT_GT(ksp.iterations, 0) << pc;
-    RecordProperty(std::string("difference_") + pc, std::to_string(worst / scale));
+    RecordProperty(std::string("difference_") + pc, figure(worst / scale));
   }
 }
 
@@ -152,8 +153,8 @@ TEST(FluidFvmKsp, IterationsStaySmallOn16x16x64) {
 // A whole 3-D fixed bed (8 x 6 x 24 cells, Ergun drag, 10 fluid steps) gives
 // the same pressure with KSP as with the direct solver: both end each step at
 // the outer tolerance 1e-4 of the continuity residual, so the fields agree
-// to about that (1e-4 of the pressure drop, measured 1e-9: the bed converges
-// in the same outer iterations).
+// to about that (bound 1e-4 of the pressure drop; measured 3e-15: the steady
+// bed converges in the same outer iterations, its last corrections ~0).
 TEST(FluidFvmKsp, FixedBedPressureMatchesTheDirectSolver) {
   auto bed = [](const std::string& solver) {
     auto s = make_solver<FvmSolver>({{"cells", "8,6,24"}, {"superficial_velocity", "0.6"},
@@ -173,7 +174,7 @@ TEST(FluidFvmKsp, FixedBedPressureMatchesTheDirectSolver) {
   double worst = 0;
   for (std::size_t P = 0; P < direct.size(); ++P) worst = std::max(worst, std::fabs(ksp[P] - direct[P]));
   EXPECT_LT(worst, 1e-4 * drop);
-  RecordProperty("pressure_difference_over_drop", std::to_string(worst / drop));
+  RecordProperty("pressure_difference_over_drop", figure(worst / drop));
 }
 
 // Run-file keys: a preconditioner or Krylov method PETSc is not offered is
