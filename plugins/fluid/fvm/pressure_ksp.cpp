@@ -3,6 +3,8 @@
 #include <petscdmda.h>
 #include <petscksp.h>
 
+#include <algorithm>
+
 #include "../common/fluid_common.hpp"
 #include "ovoid/errors.hpp"
 #include "petsc_runtime.hpp"
@@ -35,7 +37,9 @@ struct KspPressure::Impl {
   double rtol = -1;              // the relative tolerance the KSP has now
   int steps_on_setup = 0;        // matrices since the last preconditioner set-up
   int setups = 0;
-  bool reusing = false;
+  bool reusing = false;          // the matrix now has a preconditioner set up for an earlier one
+  int fresh_iterations = 0;      // most iterations of a solve with a fresh set-up
+  bool stale = false;            // a kept set-up let the iterations grow: set up at the next matrix
 
   ~Impl() {
     if (!petsc_running()) return;  // PETSc already ended at exit: nothing left to free
@@ -148,10 +152,14 @@ void KspPressure::set_matrix(const std::array<FaceField, 3>& faces) {
   petsc_check(MatAssemblyEnd(m.A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   // Within a fluid step the matrix is fixed, so its one set-up serves every
   // outer iteration; across steps it changes with porosity and drag, and is
-  // set up anew every `pc_reuse_steps` steps.
-  m.reusing = m.setups > 0 && ++m.steps_on_setup < m.choice.pc_reuse_steps;
+  // set up anew every `pc_reuse_steps` steps, or sooner when the kept one
+  // lets the iterations grow (solve()). A preconditioner of a nearby SPD
+  // matrix is still SPD: CG converges with it, only perhaps more slowly.
+  m.reusing = m.setups > 0 && !m.stale && ++m.steps_on_setup < m.choice.pc_reuse_steps;
   if (!m.reusing) {
     m.steps_on_setup = 0;
+    m.fresh_iterations = 0;
+    m.stale = false;
     ++m.setups;
   }
   petsc_check(KSPSetReusePreconditioner(m.ksp, m.reusing ? PETSC_TRUE : PETSC_FALSE),
@@ -180,6 +188,7 @@ int KspPressure::solve(const std::vector<double>& imbalance, double relative_tol
   petsc_check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve (pressure correction)");
   petsc_check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
   petsc_check(KSPGetIterationNumber(m.ksp, &iterations), "KSPGetIterationNumber");
+  PetscInt last_solve = iterations;
   if (reason < 0 && m.reusing) {  // a preconditioner kept from earlier steps no longer serves: set it up anew
     m.reusing = false;
     m.steps_on_setup = 0;
@@ -191,7 +200,16 @@ int KspPressure::solve(const std::vector<double>& imbalance, double relative_tol
     petsc_check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
     petsc_check(KSPGetIterationNumber(m.ksp, &more), "KSPGetIterationNumber");
     iterations += more;
+    last_solve = more;
+    m.fresh_iterations = 0;
   }
+  // A kept set-up is worth it while it saves more than it costs in
+  // iterations: once a solve needs twice those of a fresh one (and 2 more),
+  // the next matrix gets a new set-up.
+  if (!m.reusing)
+    m.fresh_iterations = std::max(m.fresh_iterations, static_cast<int>(last_solve));
+  else if (last_solve > 2 * m.fresh_iterations + 2)
+    m.stale = true;
   if (reason < 0) {
     PetscReal residual = 0;
     KSPGetResidualNorm(m.ksp, &residual);

@@ -5,6 +5,7 @@
 #ifdef OVOID_HAVE_PETSC
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ namespace {
 using namespace ovoid;
 using namespace ovoid::fluid;
 using namespace ovoid::fluid::test;
+using Values = std::map<std::string, std::string>;
 
 // Face coefficients of an nx x ny x nz grid of 5 mm cells (walls, inlet at
 // the bottom, outlet at the top) as a bed gives them: cell porosity random
@@ -57,7 +59,7 @@ Coefficients bed_coefficients(int nx, int ny, int nz, unsigned seed) {
 // The same operator applied face by face (no matrix): flux eps A d (p'_low -
 // p'_up) out of each cell, p' = 0 beyond the outlet, nothing through walls
 // and the inlet. An independent check of the matrix both solvers assemble.
-std::vector<double> apply(const Coefficients& c, const std::vector<double>& p) {
+std::vector<double> apply_faces(const Coefficients& c, const std::vector<double>& p) {
   std::vector<double> out(p.size(), 0.0);
   for (int d = 0; d < 3; ++d) {
     const FaceField& F = c.faces[d];
@@ -115,14 +117,14 @@ TEST(FluidFvmKsp, MatchesTheDirectSolveOnA3DGridWithAnOutlet) {
   const Solved direct = solve(c, PressureSolver::direct, {}, b, 1e-8);
   std::vector<double> minus_b(b.size());
   std::transform(b.begin(), b.end(), minus_b.begin(), [](double x) { return -x; });
-  std::vector<double> r = apply(c, direct.p);
+  std::vector<double> r = apply_faces(c, direct.p);
   for (std::size_t i = 0; i < r.size(); ++i) r[i] -= minus_b[i];
   ASSERT_LT(norm(r) / norm(b), 1e-12) << "the direct solve is the reference";
   double scale = 0;
   for (double x : direct.p) scale = std::max(scale, std::fabs(x));
   for (const char* pc : {"hypre", "gamg"}) {
     const Solved ksp = solve(c, PressureSolver::ksp, {"cg", pc, 1}, b, 1e-8);
-    r = apply(c, ksp.p);
+    r = apply_faces(c, ksp.p);
     for (std::size_t i = 0; i < r.size(); ++i) r[i] -= minus_b[i];
     EXPECT_LT(norm(r) / norm(b), 1e-8) << pc;
     double worst = 0;
@@ -150,15 +152,51 @@ TEST(FluidFvmKsp, IterationsStaySmallOn16x16x64) {
   EXPECT_GT(jacobi.iterations, 60) << "the bound above is no bound if plain Jacobi meets it";
 }
 
+// pressure_pc_reuse: one set-up serves matrices of a bed that changes a
+// little (porosity +-2 % per step), each solve still meeting its tolerance
+// by the face-by-face operator; a matrix far from the one set up (drag 100
+// times higher in the lower half) gets a new set-up, at once if KSP fails
+// with the kept one, else at the next matrix once the iterations doubled.
+TEST(FluidFvmKsp, KeptPreconditionerServesNearbyMatricesAndIsRenewedForFarOnes) {
+  Coefficients c = bed_coefficients(16, 16, 32, 3);
+  const std::vector<double> b = random_imbalance(c.grid.cells(), 5);
+  KspPressure ksp(c.grid, {"cg", "hypre", 10});
+  auto solve_and_check = [&](const char* what) {
+    ksp.set_matrix(c.faces);
+    std::vector<double> p;
+    const int iterations = ksp.solve(b, 1e-6, p);
+    std::vector<double> r = apply_faces(c, p);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] += b[i];
+    EXPECT_LT(norm(r) / norm(b), 1e-6) << what;
+    return iterations;
+  };
+  const int fresh = solve_and_check("fresh");
+  for (int step = 1; step <= 4; ++step) {
+    for (auto& F : c.faces)
+      for (std::size_t f = 0; f < F.eps.size(); ++f) F.d[f] *= 1.0 + 0.02 * std::sin(3.0 * f + step);
+    EXPECT_LE(solve_and_check("nearby"), fresh + 2);
+  }
+  EXPECT_EQ(ksp.setups(), 1);
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t f = 0; f < c.faces[d].d.size(); ++f)
+      if (c.faces[d].low_cell[f] >= 0 && static_cast<std::size_t>(c.faces[d].low_cell[f]) < c.grid.cells() / 2)
+        c.faces[d].d[f] /= 100;
+  const int far = solve_and_check("far");
+  solve_and_check("after far");
+  std::printf("reuse: fresh %d iterations, far matrix with the kept set-up %d, set-ups %d\n", fresh, far,
+              ksp.setups());
+  EXPECT_EQ(ksp.setups(), 2);
+}
+
 // A whole 3-D fixed bed (8 x 6 x 24 cells, Ergun drag, 10 fluid steps) gives
 // the same pressure with KSP as with the direct solver: both end each step at
 // the outer tolerance 1e-4 of the continuity residual, so the fields agree
 // to about that (bound 1e-4 of the pressure drop; measured 3e-15: the steady
 // bed converges in the same outer iterations, its last corrections ~0).
 TEST(FluidFvmKsp, FixedBedPressureMatchesTheDirectSolver) {
-  auto bed = [](const std::string& solver) {
-    auto s = make_solver<FvmSolver>({{"cells", "8,6,24"}, {"superficial_velocity", "0.6"},
-                                     {"viscosity_model", "laminar"}, {"pressure_solver", solver}});
+  auto bed = [](Values values) {
+    values.insert({{"cells", "8,6,24"}, {"superficial_velocity", "0.6"}, {"viscosity_model", "laminar"}});
+    auto s = make_solver<FvmSolver>(values);
     CellStore c = make_cells(s->grid(), {0, 0, 0}, {0.04, 0.03, 0.12});
     for (std::size_t P = 0; P < c.size(); ++P) {
       c.porosity[P] = 0.4 + 0.05 * std::sin(0.9 * static_cast<double>(P));
@@ -168,13 +206,17 @@ TEST(FluidFvmKsp, FixedBedPressureMatchesTheDirectSolver) {
     for (int n = 0; n < 10; ++n) s->advance(fluid_context(n * 1e-3), c, 1e-3);
     return c.pressure;
   };
-  const std::vector<double> direct = bed("direct"), ksp = bed("ksp");
+  const std::vector<double> direct = bed({{"pressure_solver", "direct"}});
   const double drop = *std::max_element(direct.begin(), direct.end());
   ASSERT_GT(drop, 100.0);  // Pa: a real bed (Ergun: ~1.4 kPa)
-  double worst = 0;
-  for (std::size_t P = 0; P < direct.size(); ++P) worst = std::max(worst, std::fabs(ksp[P] - direct[P]));
-  EXPECT_LT(worst, 1e-4 * drop);
-  RecordProperty("pressure_difference_over_drop", figure(worst / drop));
+  for (const Values& ksp : {Values{{"pressure_pc", "hypre"}}, Values{{"pressure_pc", "gamg"}},
+                            Values{{"pressure_pc_reuse", "10"}}}) {
+    const std::vector<double> p = bed(ksp);
+    double worst = 0;
+    for (std::size_t P = 0; P < direct.size(); ++P) worst = std::max(worst, std::fabs(p[P] - direct[P]));
+    EXPECT_LT(worst, 1e-4 * drop) << ksp.begin()->second;
+    RecordProperty("pressure_difference_over_drop_" + ksp.begin()->second, figure(worst / drop));
+  }
 }
 
 // Run-file keys: a preconditioner or Krylov method PETSc is not offered is
