@@ -11,8 +11,9 @@ endif()
 set_target_properties(ovoid_fluid_fvm_core PROPERTIES CXX_VISIBILITY_PRESET hidden)
 ovoid_add_plugin(fvm SOURCES fvm.cpp LIBRARIES ovoid_fluid_fvm_core)
 if(OVOID_TESTS)
+  # The plugins besides fvm: test_fvm_ksp runs the scene of tests/hostile/cases/fvm.ini.
   ovoid_add_test(test_fluid_fvm SOURCES test_fvm_beds.cpp test_fvm_flow.cpp test_fvm_restart.cpp
-    test_fvm_ksp.cpp LABELS unit PLUGINS fvm LIBRARIES ovoid_fluid_fvm_core)
+    test_fvm_ksp.cpp LABELS unit PLUGINS fvm hertz-mindlin di-felice series LIBRARIES ovoid_fluid_fvm_core)
   # Cost of one fluid step on the seed's grid and on 3-D grids (prints; not a test).
   add_executable(bench_fluid_fvm bench_fvm.cpp)
   target_link_libraries(bench_fluid_fvm PRIVATE ovoid_fluid_fvm_core)

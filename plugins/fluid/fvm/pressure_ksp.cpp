@@ -40,6 +40,7 @@ struct KspPressure::Impl {
   bool reusing = false;          // the matrix now has a preconditioner set up for an earlier one
   int fresh_iterations = 0;      // most iterations of a solve with a fresh set-up
   bool stale = false;            // a kept set-up let the iterations grow: set up at the next matrix
+  int last_iterations = 0;       // of the last KSPSolve
 
   ~Impl() {
     if (!petsc_running()) return;  // PETSc already ended at exit: nothing left to free
@@ -54,6 +55,13 @@ struct KspPressure::Impl {
   // Row of cell (i, j, k): its faces' eps A d, each on the diagonal and, with
   // minus sign, in the column of the cell across (none at the outlet).
   void set_row(const std::array<FaceField, 3>& faces, int i, int j, int k);
+  void renew();  // the next solve sets the preconditioner up anew
+  KSPConvergedReason solve_once();
+  void set_rhs(const std::vector<double>& imbalance);  // b = -imbalance on this rank's cells
+  void get_solution(std::vector<double>& correction) const;
+  std::size_t cell(PetscInt i, PetscInt j, PetscInt k) const {
+    return grid.cell(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k));
+  }
 };
 
 void KspPressure::Impl::create_grid() {
@@ -155,13 +163,9 @@ void KspPressure::set_matrix(const std::array<FaceField, 3>& faces) {
   // set up anew every `pc_reuse_steps` steps, or sooner when the kept one
   // lets the iterations grow (solve()). A preconditioner of a nearby SPD
   // matrix is still SPD: CG converges with it, only perhaps more slowly.
-  m.reusing = m.setups > 0 && !m.stale && ++m.steps_on_setup < m.choice.pc_reuse_steps;
-  if (!m.reusing) {
-    m.steps_on_setup = 0;
-    m.fresh_iterations = 0;
-    m.stale = false;
-    ++m.setups;
-  }
+  const bool keep = m.setups > 0 && !m.stale && ++m.steps_on_setup < m.choice.pc_reuse_steps;
+  if (!keep) m.renew();
+  m.reusing = keep;
   petsc_check(KSPSetReusePreconditioner(m.ksp, m.reusing ? PETSC_TRUE : PETSC_FALSE),
               "KSPSetReusePreconditioner");
   petsc_check(KSPSetOperators(m.ksp, m.A, m.A), "KSPSetOperators");
@@ -175,40 +179,22 @@ int KspPressure::solve(const std::vector<double>& imbalance, double relative_tol
                 "KSPSetTolerances");
     m.rtol = relative_tolerance;
   }
-  PetscScalar*** rhs = nullptr;
-  petsc_check(DMDAVecGetArray(m.da, m.b, &rhs), "DMDAVecGetArray");
-  for (PetscInt k = m.zs; k < m.zs + m.zm; ++k)
-    for (PetscInt j = m.ys; j < m.ys + m.ym; ++j)
-      for (PetscInt i = m.xs; i < m.xs + m.xm; ++i)
-        rhs[k][j][i] = -imbalance[m.grid.cell(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k))];
-  petsc_check(DMDAVecRestoreArray(m.da, m.b, &rhs), "DMDAVecRestoreArray");
-
-  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
-  PetscInt iterations = 0;
-  petsc_check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve (pressure correction)");
-  petsc_check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
-  petsc_check(KSPGetIterationNumber(m.ksp, &iterations), "KSPGetIterationNumber");
-  PetscInt last_solve = iterations;
+  m.set_rhs(imbalance);
+  KSPConvergedReason reason = m.solve_once();
+  int iterations = m.last_iterations;
   if (reason < 0 && m.reusing) {  // a preconditioner kept from earlier steps no longer serves: set it up anew
-    m.reusing = false;
-    m.steps_on_setup = 0;
-    ++m.setups;
-    PetscInt more = 0;
+    m.renew();
     petsc_check(KSPSetReusePreconditioner(m.ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
     petsc_check(KSPSetOperators(m.ksp, m.A, m.A), "KSPSetOperators");
-    petsc_check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve (pressure correction)");
-    petsc_check(KSPGetConvergedReason(m.ksp, &reason), "KSPGetConvergedReason");
-    petsc_check(KSPGetIterationNumber(m.ksp, &more), "KSPGetIterationNumber");
-    iterations += more;
-    last_solve = more;
-    m.fresh_iterations = 0;
+    reason = m.solve_once();
+    iterations += m.last_iterations;
   }
   // A kept set-up is worth it while it saves more than it costs in
   // iterations: once a solve needs twice those of a fresh one (and 2 more),
   // the next matrix gets a new set-up.
   if (!m.reusing)
-    m.fresh_iterations = std::max(m.fresh_iterations, static_cast<int>(last_solve));
-  else if (last_solve > 2 * m.fresh_iterations + 2)
+    m.fresh_iterations = std::max(m.fresh_iterations, m.last_iterations);
+  else if (m.last_iterations > 2 * m.fresh_iterations + 2)
     m.stale = true;
   if (reason < 0) {
     PetscReal residual = 0;
@@ -217,15 +203,45 @@ int KspPressure::solve(const std::vector<double>& imbalance, double relative_tol
                    " after " + std::to_string(iterations) + " iterations, residual " + figure(residual) +
                    "); try another [fluid] pressure_pc, pressure_solver = direct, or a smaller coupling interval");
   }
+  m.get_solution(correction);
+  return iterations;
+}
+
+void KspPressure::Impl::renew() {
+  reusing = false;
+  stale = false;
+  steps_on_setup = 0;
+  fresh_iterations = 0;
+  ++setups;
+}
+
+KSPConvergedReason KspPressure::Impl::solve_once() {
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  PetscInt n = 0;
+  petsc_check(KSPSolve(ksp, b, x), "KSPSolve (pressure correction)");
+  petsc_check(KSPGetConvergedReason(ksp, &reason), "KSPGetConvergedReason");
+  petsc_check(KSPGetIterationNumber(ksp, &n), "KSPGetIterationNumber");
+  last_iterations = static_cast<int>(n);
+  return reason;
+}
+
+void KspPressure::Impl::set_rhs(const std::vector<double>& imbalance) {
+  PetscScalar*** rhs = nullptr;
+  petsc_check(DMDAVecGetArray(da, b, &rhs), "DMDAVecGetArray");
+  for (PetscInt k = zs; k < zs + zm; ++k)
+    for (PetscInt j = ys; j < ys + ym; ++j)
+      for (PetscInt i = xs; i < xs + xm; ++i) rhs[k][j][i] = -imbalance[cell(i, j, k)];
+  petsc_check(DMDAVecRestoreArray(da, b, &rhs), "DMDAVecRestoreArray");
+}
+
+void KspPressure::Impl::get_solution(std::vector<double>& correction) const {
   const PetscScalar*** p = nullptr;
-  petsc_check(DMDAVecGetArrayRead(m.da, m.x, &p), "DMDAVecGetArrayRead");
-  correction.assign(m.grid.cells(), 0.0);
-  for (PetscInt k = m.zs; k < m.zs + m.zm; ++k)
-    for (PetscInt j = m.ys; j < m.ys + m.ym; ++j)
-      for (PetscInt i = m.xs; i < m.xs + m.xm; ++i)
-        correction[m.grid.cell(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k))] = p[k][j][i];
-  petsc_check(DMDAVecRestoreArrayRead(m.da, m.x, &p), "DMDAVecRestoreArrayRead");
-  return static_cast<int>(iterations);
+  petsc_check(DMDAVecGetArrayRead(da, x, &p), "DMDAVecGetArrayRead");
+  correction.assign(grid.cells(), 0.0);
+  for (PetscInt k = zs; k < zs + zm; ++k)
+    for (PetscInt j = ys; j < ys + ym; ++j)
+      for (PetscInt i = xs; i < xs + xm; ++i) correction[cell(i, j, k)] = p[k][j][i];
+  petsc_check(DMDAVecRestoreArrayRead(da, x, &p), "DMDAVecRestoreArrayRead");
 }
 
 int KspPressure::setups() const { return impl_->setups; }
