@@ -247,5 +247,18 @@ TEST(FluidFvmKsp, PetscOptionsReachThePressureSolverWithoutMpirun) {
 
 }  // namespace
 #else
-TEST(FluidFvmKsp, BuiltWithoutPetsc) { GTEST_SKIP() << "OVOID_MPI off: the pressure is solved by Eigen"; }
+#include <stdexcept>
+
+#include "../common/fluid_test_support.hpp"
+#include "fvm_solver.hpp"
+
+// Without PETSc (OVOID_MPI off) the KSP choices are not offered: a run file
+// asking for them is refused, not run with another solver.
+TEST(FluidFvmKsp, WithoutPetscTheKspKeysAreRefused) {
+  using ovoid::fluid::FvmSolver;
+  using ovoid::fluid::test::make_solver;
+  EXPECT_THROW(make_solver<FvmSolver>({{"pressure_solver", "ksp"}}), std::invalid_argument);
+  EXPECT_THROW(make_solver<FvmSolver>({{"pressure_pc", "hypre"}}), std::invalid_argument);
+  EXPECT_NO_THROW(make_solver<FvmSolver>({{"pressure_solver", "auto"}}));
+}
 #endif
