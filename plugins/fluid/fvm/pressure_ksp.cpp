@@ -87,7 +87,9 @@ void KspPressure::Impl::create_solver() {
   PC pc = nullptr;
   petsc_check(KSPGetPC(ksp, &pc), "KSPGetPC");
   petsc_check(PCSetType(pc, choice.pc.c_str()), "PCSetType " + choice.pc);
+#ifdef PETSC_HAVE_HYPRE  // (a PETSc without hypre has no PCHYPRESetType; pc_types() then offers no hypre)
   if (choice.pc == "hypre") petsc_check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType boomeramg");
+#endif
   // Converge on the true residual |b - A x| / |b|, as Eigen's CG does, so the
   // plugin's tolerance means the same with every preconditioner; CG measures
   // it with the preconditioner on the left, the others need it on the right.
