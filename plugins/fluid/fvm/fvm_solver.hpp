@@ -38,6 +38,15 @@ class FvmSolver : public FluidSolver {
   const MacGrid& mac() const { return grid_; }
   const FaceField& faces(int d) const { return faces_[d]; }
   const KEpsilon* turbulence() const { return turbulence_.get(); }
+  const PressureCorrection& pressure_correction() const { return pressure_correction_; }
+  // Wall time spent since construction, s (for benchmarks: where a step's time goes).
+  struct Cost {
+    double momentum = 0;         // assembling and sweeping the momentum predictors
+    double pressure_matrix = 0;  // setting the pressure-correction matrix (and factorising it)
+    double pressure_solve = 0;   // solving for p' (with KSP: also the preconditioner set-up)
+    double step = 0;             // whole advance() calls
+  };
+  const Cost& cost() const { return cost_; }
 
  private:
   struct Settings {  // from the parameters (defaults in declare())
@@ -47,6 +56,9 @@ class FvmSolver : public FluidSolver {
     int momentum_sweeps = 0;
     Convection convection = Convection::hybrid;
     PressureSolver pressure_solver = PressureSolver::automatic;
+#ifdef OVOID_HAVE_PETSC
+    KspChoice ksp;
+#endif
   };
   void check_cells(const CellStore& cells) const;
   void start_from_plug_flow(const FluidContext& ctx, const CellStore& cells);
@@ -78,6 +90,7 @@ class FvmSolver : public FluidSolver {
   int iterations_ = 0, linear_iterations_ = 0;
   long long steps_ = 0, total_iterations_ = 0;
   double worst_mass_balance_error_ = 0;
+  Cost cost_;
 };
 
 }  // namespace ovoid::fluid
