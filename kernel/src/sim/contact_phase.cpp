@@ -79,20 +79,6 @@ bool ContactPhase::tabulate_types(const ParticleStore& p) {
   return ellipsoids;
 }
 
-// A hint only: the results do not depend on it.
-void ContactPhase::prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const {
-  const std::size_t n = p.size();
-  for (const std::uint32_t j : halos_.members(range)) {
-    if (j >= n) continue;
-    __builtin_prefetch(&p.position[j]);
-    __builtin_prefetch(&p.velocity[j]);
-    __builtin_prefetch(&p.angular_velocity[j]);
-    if (!ellipsoids) continue;
-    const char* shape = reinterpret_cast<const char*>(&prepared_[j]);
-    for (std::size_t at = 0; at < sizeof(geometry::PreparedEllipsoid); at += 64) __builtin_prefetch(shape + at);
-  }
-}
-
 void ContactPhase::prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box,
                                  const ParticleRanges& ranges) {
   const std::size_t n = p.size();
@@ -119,7 +105,6 @@ void ContactPhase::sweep_range(ParticleStore& p, NeighbourList& nl, const Box& b
                                std::size_t end, double dt) {
   const auto k = static_cast<std::size_t>(range);
   const bool spilled = halos_.spilled();
-  if (spilled) prefetch_halo(p, range, ellipsoids_);
   ContactStats local;  // in registers and on the stack until the end
   Sink pairs{batch_[k], spilled ? halos_.cleared(range) : nullptr, nl.history.data(), false, !nl.shift.empty(),
              begin, end};

@@ -145,7 +145,6 @@ class ContactPhase {
   void wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
                   ContactStats& stats, double dt);
   void flush(ParticleStore& p, Sink& sink, double dt);
-  void prefetch_halo(const ParticleStore& p, int range, bool ellipsoids) const;
   // One range's figures of the last sweep (detection_failures: summed over
   // the sweeps since the last end_step). A line each: each range's sweep writes its own.
   struct alignas(64) RangeStats {
