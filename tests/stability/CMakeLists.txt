@@ -12,7 +12,7 @@ foreach(t stiffness aspect_ratio impact_speed auto_time_step fine_particles gas_
   ovoid_add_test(test_stability_${t} SOURCES test_${t}.cpp LABELS stability TIMEOUT 120
                  PLUGINS ${OVOID_STABILITY_PLUGINS} LIBRARIES ovoid_stability_support)
 endforeach()
-ovoid_add_test(test_deferred_kick SOURCES test_deferred_kick.cpp LABELS integration TIMEOUT 120
+ovoid_add_test(test_step_batches SOURCES test_step_batches.cpp LABELS integration TIMEOUT 120
                PLUGINS ${OVOID_STABILITY_PLUGINS} LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_step_regions SOURCES test_step_regions.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin fvm holzer-sommerfeld LIBRARIES ovoid_stability_support)

@@ -95,34 +95,26 @@ TEST(Guards, InfiniteVelocityStopsTheNextStepInTheDrift) {
   }
 }
 
-// Between steps the last step's tail (its contact forces into the total
-// force, its last half kick) is deferred into the next step's first pass,
-// which then clears the forces: a non-finite contact force must still be
-// named as the contact phase's, at the step that made it.
-TEST(Guards, NonFiniteContactForceInTheDeferredTailNamesTheContactPhase) {
-  auto sim = stability::build_scene(kScene);
+// A non-finite force made by the contact phase (here from a NaN planted in
+// a touching pair's tangential history, which the law adds to its force)
+// stops the step that made it, in the step's last pass, and is named as the
+// contact phase's, at that step.
+TEST(Guards, NonFiniteContactForceStopsItsStepNamingTheContactPhase) {
+  std::string touching = kScene;
+  const std::string above = "position = 0.005,0.005,0.02";
+  touching.replace(touching.find(above), above.size(), "position = 0.005,0.005,0.01099");
+  auto sim = stability::build_scene(touching.c_str());
   sim->advance(3);
-  sim->step_once();  // step 4, its tail deferred
-  sim->particles.contact_force[1].x = kNaN;
+  ASSERT_EQ(sim->neighbours.pairs(), 1u);
+  ASSERT_EQ(sim->neighbours.active[0], 1u) << "the two spheres overlap by 10 um";
+  ASSERT_GT(sim->neighbours.width, 0);
+  sim->neighbours.history[0] = kNaN;
   try {
-    sim->step_once();
+    sim->advance();
     FAIL() << "no RunError";
   } catch (const RunError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("from the contact (plugin hertz-mindlin) phase"), std::string::npos) << m;
     EXPECT_NE(m.find("at step 4"), std::string::npos) << m;
-    EXPECT_NE(m.find("particle " + std::to_string(sim->particles.id[1])), std::string::npos) << m;
-  }
-  // The same when a reader completes the step.
-  auto read = stability::build_scene(kScene);
-  read->advance(3);
-  read->step_once();
-  read->particles.contact_force[1].x = kNaN;
-  try {
-    read->compute_monitors();
-    FAIL() << "no RunError";
-  } catch (const RunError& e) {
-    EXPECT_NE(std::string(e.what()).find("from the contact (plugin hertz-mindlin) phase"), std::string::npos)
-        << e.what();
   }
 }

@@ -147,9 +147,6 @@ std::uint64_t Simulation::planned_particles() const {
 }
 
 void Simulation::save(std::ostream& sealed) const {
-  // Frames come after compute_monitors(), which completes the step: a
-  // checkpoint half a kick behind would restart wrong without a sign.
-  if (tail_deferred_) throw std::logic_error("Simulation::save with the last step's tail deferred");
   sealed.write(kMagic, sizeof kMagic);
   io::put(sealed, kFormat);
   std::ostringstream out;

@@ -9,7 +9,6 @@
 namespace ovoid {
 
 void Simulation::compute_monitors() {
-  complete_step();  // whole-step forces and velocities, for the monitors and every frame
   double ke = 0, v2 = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const ParticleType& t = particles.types[particles.type[i]];

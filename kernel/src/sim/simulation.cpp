@@ -266,10 +266,8 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
       return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
     };
     const auto total = static_cast<std::uint64_t>(planned_steps(*this));
-    // Every reader of the state between steps (frames, means, the settle
-    // check) goes through compute_monitors(), which completes the step.
     while (!done()) {
-      advance_deferred(steps_to_next_event());
+      advance(steps_to_next_event());
       const bool stopping = stop_requested && stop_requested();
       if (stopping) status = "interrupted";  // the final frame below is this step's
       if (!writers.empty() && !stopping) {
@@ -292,11 +290,6 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     }
   } catch (const std::exception& e) {
     wall_seconds = seconds_since(t0);
-    try {
-      complete_step();  // as a step that failed after its last kick left it
-    } catch (const std::exception&) {
-      // non-finite already: the run's own error is the one to report
-    }
     finish_writers(e.what(), true);
     throw;
   }

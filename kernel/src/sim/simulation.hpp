@@ -164,14 +164,10 @@ class Simulation : public StateSource {
   void insert_due();
   std::size_t memory_bytes() const;
   // One step, or `steps` steps in one parallel region (public for tests,
-  // the study and the bench commands); the state is whole after the last.
-  // Between steps, a step's tail (adding its contact forces to the total
-  // force, its last half kick) runs in the next step's first pass: one pass
-  // over the particles and one stage fewer per step, with the same
-  // arithmetic bit for bit.
+  // the study and the bench commands).
   void advance();
   void advance(std::uint64_t steps);
-  // One step with its tail deferred (public for tests).
+  // One step in a region of its own (public for tests).
   void step_once();
   const ParticleRanges& particle_ranges() const { return executor_.ranges(); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
@@ -187,8 +183,6 @@ class Simulation : public StateSource {
   void group_borders();
   bool list_outlasts(double steps) const;
   void renumber_others(const std::vector<std::uint32_t>& order);
-  void complete_step();  // runs a deferred step tail
-  bool finish_tail(std::size_t first, std::size_t last);
   // What a step's first pass found, for the rest of the step (sim/step.cpp).
   struct StepFlags {
     std::atomic<bool> finite{true}, tail_finite{true}, moved{false};
@@ -198,9 +192,9 @@ class Simulation : public StateSource {
       moved.store(false, std::memory_order_relaxed);
     }
   };
-  void first_pass(std::size_t begin, std::size_t end, bool deferred, StepFlags& flags);
-  // `steps` steps, the last one's tail deferred.
-  void advance_deferred(std::uint64_t steps);
+  void first_pass(std::size_t begin, std::size_t end, StepFlags& flags);
+  bool last_pass(std::size_t begin, std::size_t end);
+  void finish_step(Team& team, StepFlags& flags);
   bool step_on(Team& team);
   void step_books(StepFlags& flags, bool moved, bool couples_now);
   void prepare_contacts();
@@ -231,11 +225,6 @@ class Simulation : public StateSource {
               ph_fluid_forces_ = 0, ph_output_ = 0;
   bool has_fluid_phase_ = false;
   bool restored_ = false;
-  // The last step's tail is still to run (step_once): its contact forces are
-  // not yet in the total force, and its last half kick has not run (the
-  // velocities are half a step behind). complete_step() before anything
-  // reads them.
-  bool tail_deferred_ = false;
   // Particles were inserted since the last couple phase: their porosity
   // appeared without displacing gas (FluidSolver::reset_porosity_history).
   bool porosity_history_stale_ = false;

@@ -1,9 +1,10 @@
 // The step, defined once (Simulation::step_on), as the stages every thread
 // of a team runs (parallel/executor.hpp): the first pass over the particles
-// (the last step's tail, this step's first half kick, the drift), the
-// step's books (clock, guards, outflow, insertions), the neighbour list when
-// due, the contacts, and the gas when it couples. advance(n) runs n steps in
-// one region; one thread runs the same stages without one.
+// (the first half kick, the drift), the step's books (clock, guards,
+// outflow, insertions), the neighbour list when due, the contacts, the gas
+// when it couples, and the last pass (the forces into the second half
+// kick). advance(n) runs n steps in one region; one thread runs the same
+// stages without one.
 #include <algorithm>
 #include <cmath>
 
@@ -40,22 +41,13 @@ bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) 
 
 void Simulation::advance() { advance(1); }
 
+void Simulation::step_once() { advance(1); }
+
+// `steps` steps in one region. A step whose contacts overlapped beyond the
+// limit ends the region (settle_books then throws for it).
 void Simulation::advance(std::uint64_t steps) {
-  advance_deferred(steps);
-  complete_step();
-}
-
-void Simulation::step_once() { advance_deferred(1); }
-
-// `steps` steps in one region, the last one's tail deferred. A step whose
-// contacts overlapped beyond the limit ends the region (settle_books then
-// throws for it).
-void Simulation::advance_deferred(std::uint64_t steps) {
   if (steps == 0) return;
-  if (!executor_.ranges().fits(particles.size(), Executor::threads())) {
-    complete_step();  // its spills are the old cut's
-    balance_ranges();
-  }
+  if (!executor_.ranges().fits(particles.size(), Executor::threads())) balance_ranges();
   try {
     executor_.run([&](Team& team) {
       for (std::uint64_t s = 0; s < steps; ++s)
@@ -68,39 +60,12 @@ void Simulation::advance_deferred(std::uint64_t steps) {
   settle_books();
 }
 
-// The last step's tail for the particles [first, last) of a range whose
-// spills are added (ContactPhase::add_spills): its contact forces into the
-// total force, its last half kick. False when the kicked state is not finite.
-bool Simulation::finish_tail(std::size_t first, std::size_t last) {
-  if (contact) ContactPhase::add_contact_forces(particles, first, last);
-  const std::size_t owned = particles.owned();
-  const std::size_t b = std::min(first, owned), e = std::min(last, owned);
-  Integrator::kick(particles, b, e, 0.5 * dt, gravity);
-  return kicked_finite(particles, b, e);
-}
-
-// The tail of the last step, when a reader needs the state whole.
-void Simulation::complete_step() {
-  if (!tail_deferred_) return;
-  tail_deferred_ = false;
-  std::atomic<bool> finite{true};
-  timed(ph_integrate_, [&] {
-    executor_.each_range([&](int, std::size_t begin, std::size_t end) {
-      if (contact) contact_phase_.add_spills(particles, begin, end);
-      if (!finish_tail(begin, end)) finite.store(false, std::memory_order_relaxed);
-    });
-  });
-  if (!finite.load(std::memory_order_relaxed)) check_finite_state(*this);
-}
-
-// The last step's tail (its contact forces into the total force, its last
-// half kick), this step's first half kick, the drift and clearing the forces
-// for this step's contacts, for the particles [begin, end) of one range, in
-// one pass. The neighbour list's moved check runs in it too.
-void Simulation::first_pass(std::size_t begin, std::size_t end, bool deferred, StepFlags& flags) {
+// This step's first half kick, the drift and clearing the forces for its
+// contacts, for the particles [begin, end) of one range, in one pass. The
+// neighbour list's moved check runs in it too.
+void Simulation::first_pass(std::size_t begin, std::size_t end, StepFlags& flags) {
   const double h = 0.5 * dt;
   const std::size_t owned = particles.owned();
-  if (deferred && contact) contact_phase_.add_spills(particles, begin, end);
   // In blocks that stay in the core's first-level cache from the kicks to
   // the screen.
   constexpr std::size_t block = 128;
@@ -108,12 +73,6 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, bool deferred, S
   for (std::size_t first = begin; first < end; first += block) {
     const std::size_t last = std::min(first + block, end);
     const std::size_t b = std::min(first, owned), e = std::min(last, owned);
-    // A non-finite tail stops the range before the clearing below wipes the
-    // forces that check_finite_state names it by.
-    if (deferred && !finish_tail(first, last)) {
-      flags.tail_finite.store(false, std::memory_order_relaxed);
-      break;
-    }
     Integrator::kick(particles, b, e, h, gravity);
     Integrator::drift(particles, b, e, dt);
     particles.clear_forces(first, last);
@@ -122,6 +81,30 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, bool deferred, S
   }
   if (!range_finite) flags.finite.store(false, std::memory_order_relaxed);
   if (range_moved) flags.moved.store(true, std::memory_order_relaxed);
+}
+
+// The step's tail for the particles [begin, end) of one range: the spills'
+// j sides and the contact forces into the total force, then the second half
+// kick (the drag implicit in it). False when the kicked state is not finite.
+bool Simulation::last_pass(std::size_t begin, std::size_t end) {
+  if (contact) {
+    contact_phase_.add_spills(particles, begin, end);
+    ContactPhase::add_contact_forces(particles, begin, end);
+  }
+  const std::size_t owned = particles.owned();
+  const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
+  Integrator::kick(particles, b, e, 0.5 * dt, gravity);
+  return kicked_finite(particles, b, e);
+}
+
+// The tail as a stage of the team; a non-finite kick is named (and throws)
+// before the step ends.
+void Simulation::finish_step(Team& team, StepFlags& flags) {
+  team.each_range([&](int, std::size_t begin, std::size_t end) {
+    if (!last_pass(begin, end)) flags.tail_finite.store(false, std::memory_order_relaxed);
+  });
+  lap(team, ph_integrate_);
+  if (!flags.tail_finite.load(std::memory_order_relaxed)) team.once([&] { check_finite_state(*this); });
 }
 
 // The phase clock of a region: the leader adds the time since its last lap
@@ -142,9 +125,8 @@ bool Simulation::step_on(Team& team) {
   // Every decision between stages is read from values no stage writes
   // until every thread has read them: the clock moves in the books.
   StepFlags& flags = step_flags_[step % 2];
-  const bool deferred = tail_deferred_ || books_pending_;
   const bool couples_now = has_fluid_phase_ && (step + 1) % static_cast<std::uint64_t>(coupling_interval) == 0;
-  team.each_range([&](int, std::size_t begin, std::size_t end) { first_pass(begin, end, deferred, flags); });
+  team.each_range([&](int, std::size_t begin, std::size_t end) { first_pass(begin, end, flags); });
   lap(team, ph_integrate_);
   const bool moved = flags.moved.load(std::memory_order_relaxed);
   team.once([&] { step_books(flags, moved, couples_now); });
@@ -167,7 +149,10 @@ bool Simulation::step_on(Team& team) {
       if (contact_phase_.overlap_ratio(r) > overlap_stop_ratio) overlapped_.store(true, std::memory_order_relaxed);
     });
     lap(team, ph_contact_);
-    if (overlapped_.load(std::memory_order_relaxed)) return false;
+    if (overlapped_.load(std::memory_order_relaxed)) {
+      finish_step(team, flags);
+      return false;
+    }
   }
   if (has_fluid_phase_ && (couples_now || !contact)) {
     if (couples_now) couple_on(team);
@@ -176,6 +161,7 @@ bool Simulation::step_on(Team& team) {
     });
     lap(team, ph_fluid_forces_);
   }
+  finish_step(team, flags);
   return true;
 }
 
@@ -184,9 +170,7 @@ bool Simulation::step_on(Team& team) {
 // list is due (list_due_, read by every thread after this stage).
 void Simulation::step_books(StepFlags& flags, bool moved, bool couples_now) {
   settle_books();
-  tail_deferred_ = false;  // the first pass ran it
   step_flags_[(step + 1) % 2].clear();
-  if (!flags.tail_finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // the last step's; throws
   ++step;
   time += dt;
   if (!flags.finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
@@ -211,14 +195,12 @@ void Simulation::prepare_contacts() {
 }
 
 // The end of the last step, kept for the next step's books (no stage of its
-// own) or the end of the region: its contact figures, the overlap guard,
-// and its tail now deferred.
+// own) or the end of the region: its contact figures and the overlap guard.
 void Simulation::settle_books() {
   if (!books_pending_) return;
   books_pending_ = false;
   if (contact) contact_phase_.end_step(contact_stats);
   overlapped_.store(false, std::memory_order_relaxed);
-  tail_deferred_ = true;
   check_overlap(*this);
 }
 

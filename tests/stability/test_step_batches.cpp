@@ -1,8 +1,7 @@
-// Between steps a step's last half kick is deferred into the next step's
-// first pass (Simulation::step_once). Reference: the same scene stepped by
-// advance(), which completes every step. advance(n) and run() must end in
-// the same state bit for bit (tolerance 0): the deferred kick is the same
-// arithmetic, so a kick dropped, doubled or run with stale forces shows.
+// advance(n) and run() step in batches, each batch one parallel region.
+// Reference: the same scene stepped by advance(), one step at a time. They
+// must end in the same state bit for bit (tolerance 0): a kick dropped,
+// doubled or run with stale forces at a batch's end shows.
 // Scenes: a poured bed of ellipsoids and spheres (contacts, walls, a
 // periodic axis, insertion during the steps) and spheres in an upward gas
 // flow (the kick's implicit drag; coupling every 5 steps).
@@ -53,7 +52,7 @@ std::unique_ptr<Simulation> stepwise(const char* scene) {
 }
 }  // namespace
 
-TEST(DeferredKick, AdvanceManyStepsEqualsOneStepAtATime) {
+TEST(StepBatches, AdvanceManyStepsEqualsOneStepAtATime) {
   for (const char* scene : {stability::kPouredMixedBed, kGas}) {
     const auto reference = stepwise(scene);
     auto batched = stability::build_scene(scene);
@@ -67,7 +66,7 @@ TEST(DeferredKick, AdvanceManyStepsEqualsOneStepAtATime) {
   }
 }
 
-TEST(DeferredKick, RunEqualsOneStepAtATime) {
+TEST(StepBatches, RunEqualsOneStepAtATime) {
   // run() completes the step only where the state is read: here the means
   // of the monitors every 7 steps, the settle check every 200 and the end.
   // The mean kinetic energy must be the stepwise one's: a reader that saw
