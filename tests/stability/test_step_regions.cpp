@@ -1,6 +1,6 @@
 // advance(n) runs n steps in one parallel region (Simulation::step_on on
 // every thread of the team). Reference: the same scene stepped by
-// step_once(), one region per step. The step is the same, so the states
+// advance(), one region per step. The step is the same, so the states
 // must match bit for bit (tolerance 0) on one thread and on two, and the
 // guards must stop at the same step with the same message: an overlap
 // beyond run.overlap_stop_ratio and a non-finite position.
@@ -94,11 +94,10 @@ std::unique_ptr<Simulation> scene(const char* text, int threads) {
   return sim;
 }
 
-// step_once() until `steps` steps are done or a guard throws; the message.
+// advance() until `steps` steps are done or a guard throws; the message.
 std::string step_by_step(Simulation& sim, std::uint64_t steps) {
   try {
-    for (std::uint64_t s = 0; s < steps; ++s) sim.step_once();
-    sim.advance(0);  // completes the last step
+    for (std::uint64_t s = 0; s < steps; ++s) sim.advance();
   } catch (const RunError& e) {
     return e.what();
   }

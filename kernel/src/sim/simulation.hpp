@@ -167,8 +167,6 @@ class Simulation : public StateSource {
   // the study and the bench commands).
   void advance();
   void advance(std::uint64_t steps);
-  // One step in a region of its own (public for tests).
-  void step_once();
   const ParticleRanges& particle_ranges() const { return executor_.ranges(); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();

@@ -41,8 +41,6 @@ bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) 
 
 void Simulation::advance() { advance(1); }
 
-void Simulation::step_once() { advance(1); }
-
 // `steps` steps in one region. A step whose contacts overlapped beyond the
 // limit ends the region (settle_books then throws for it).
 void Simulation::advance(std::uint64_t steps) {
