@@ -133,7 +133,7 @@ TEST(StepRegions, ManyStepsPerRegionSameStateAsOne) {
   }
 }
 
-// With gas and insertions to come; the reference is step_once throughout.
+// With gas and insertions to come; the reference steps one at a time throughout.
 TEST(StepRegions, GasSceneWithInsertionsSameStateAsOneStepPerRegion) {
   constexpr std::uint64_t kSteps = 1500;  // past the second insertion (step 541)
   for (int threads : {1, 2}) {
