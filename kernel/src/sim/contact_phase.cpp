@@ -62,7 +62,7 @@ std::size_t ContactPhase::bytes() const {
          batches;
 }
 
-// Per-type tables of this step; true when some type is not a sphere.
+// Per-type tables; true when some type is not a sphere.
 bool ContactPhase::tabulate_types(const ParticleStore& p) {
   bool ellipsoids = false;
   inverse_smallest_.clear();
@@ -82,7 +82,9 @@ bool ContactPhase::tabulate_types(const ParticleStore& p) {
 void ContactPhase::prepare_steps(const ParticleStore& p, const NeighbourList& nl, const Box& box,
                                  const ParticleRanges& ranges) {
   const std::size_t n = p.size();
-  ellipsoids_ = tabulate_types(p);
+  // The types are fixed once the scene is built: the tables are made once,
+  // not rewritten by one thread every step while the others read them.
+  if (bounding_radius_.size() != p.types.size()) ellipsoids_ = tabulate_types(p);
   prepared_.resize(ellipsoids_ ? n : 0);
   if (ellipsoids_) travel_.resize(n, 0.0);  // a size change comes with a list rebuild, which resets the gaps
   wall_list_.update(p, box, nl.skin, nl.builds, width_);
