@@ -33,3 +33,4 @@ ovoid_add_test(test_kernel_float_mode SOURCES test_float_mode.cpp LABELS unit LI
 ovoid_add_test(test_kernel_thread_binding SOURCES test_thread_binding.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX)
 ovoid_add_test(test_kernel_spin_barrier SOURCES test_spin_barrier.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX)
 ovoid_add_test(test_kernel_executor SOURCES test_executor.cpp LABELS unit LIBRARIES OpenMP::OpenMP_CXX TIMEOUT 60)
+ovoid_add_test(test_kernel_team_governor SOURCES test_team_governor.cpp LABELS unit)

@@ -16,6 +16,8 @@ ovoid_add_test(test_step_batches SOURCES test_step_batches.cpp LABELS integratio
                PLUGINS ${OVOID_STABILITY_PLUGINS} LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_step_regions SOURCES test_step_regions.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin fvm holzer-sommerfeld LIBRARIES ovoid_stability_support)
+ovoid_add_test(test_team_sizes SOURCES test_team_sizes.cpp LABELS integration TIMEOUT 120
+               PLUGINS none hertz-mindlin fvm holzer-sommerfeld LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_threads SOURCES test_threads.cpp LABELS integration TIMEOUT 120
                PLUGINS none hertz-mindlin LIBRARIES ovoid_stability_support)
 ovoid_add_test(test_range_borders SOURCES test_range_borders.cpp LABELS integration TIMEOUT 120

@@ -1,5 +1,6 @@
-// advance(n) runs n steps in one parallel region (Simulation::step_on on
-// every thread of the team). Reference: the same scene stepped by
+// advance(n) runs n steps in parallel regions of many steps each
+// (Simulation::step_on on every thread of the team; the executor's
+// governor chooses how many steps a region runs). Reference: the same scene stepped by
 // advance(), one region per step. The step is the same, so the states
 // must match bit for bit (tolerance 0) on one thread and on two, and the
 // guards must stop at the same step with the same message: an overlap

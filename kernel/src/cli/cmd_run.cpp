@@ -252,7 +252,9 @@ int cmd_run(const Args& args) {
               << " particle-steps/s\n  time by phase:";
     for (const auto& p : sim->phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";
-    std::cout << "\n  summary: " << (dir / "summary.json").string() << "\n";
+    std::cout << "\n";
+    if (const std::string note = sim->team_governor().note(); !note.empty()) std::cout << "  threads: " << note << "\n";
+    std::cout << "  summary: " << (dir / "summary.json").string() << "\n";
   }
   return 0;
 }

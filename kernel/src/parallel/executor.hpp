@@ -32,6 +32,7 @@
 #include "parallel/float_mode.hpp"
 #include "parallel/spin_barrier.hpp"
 #include "parallel/particle_ranges.hpp"
+#include "parallel/team_governor.hpp"
 
 namespace ovoid {
 
@@ -114,14 +115,27 @@ class Team {
 
 class Executor {
  public:
-  // The threads a region gets (OpenMP's count; set_threads sets it).
-  static int threads() { return omp_get_max_threads(); }
+  // The threads asked for, one range each (OpenMP's count; set_threads
+  // sets it). Inside a region of fewer threads (TeamGovernor) still the
+  // count asked: the ranges are cut for it.
+  static int threads() { return narrowed_ > 0 ? narrowed_ : omp_get_max_threads(); }
   ParticleRanges& ranges() { return ranges_; }
   const ParticleRanges& ranges() const { return ranges_; }
   // body(team) on every thread of one region (one thread: no region), with
   // subnormal numbers flushed (parallel/float_mode.hpp). Call it from
-  // outside any region; rethrows what a stage threw.
+  // outside any region; rethrows what a stage threw. The team has one
+  // thread per range, or one thread for all (the governor's choice).
   void run(const std::function<void(Team&)>& body) const;
+  // body(team) `count` times, in regions whose team size the governor
+  // chooses chunk by chunk (parallel/team_governor.hpp); false from body
+  // (the same on every thread) ends it early, and repeat returns false.
+  bool repeat(std::uint64_t count, const std::function<bool(Team&)>& body);
+  // 0: the governor chooses; n > 0: every region has n threads (tests).
+  void fix_team_size(int threads) {
+    fixed_team_ = threads;
+    governor_.reset(ranges_.count(), fixed_team_);
+  }
+  const TeamGovernor& governor() const { return governor_; }
   // One region of range stages, each over every range.
   template <class... Stages>
   void each_range(Stages&&... stages) const {
@@ -129,7 +143,13 @@ class Executor {
   }
 
  private:
+  void run_team(int size, const std::function<void(Team&)>& body) const;
   ParticleRanges ranges_;
+  TeamGovernor governor_;
+  int fixed_team_ = 0;
+  // The count asked while a region of one thread runs all ranges (its
+  // OpenMP count is then one, so that a plugin's own loops stay on it).
+  static thread_local int narrowed_;
 };
 
 }  // namespace ovoid

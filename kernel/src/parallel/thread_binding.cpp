@@ -13,6 +13,7 @@
 namespace ovoid {
 
 namespace {
+int leader_cpu = -1;  // the CPU set_threads bound its calling thread to; -1: none
 const char* user_placement() {
   for (const char* name : {"OMP_PROC_BIND", "OMP_PLACES", "GOMP_CPU_AFFINITY"})
     if (std::getenv(name)) return name;
@@ -64,8 +65,21 @@ ThreadChoice threads_for_scene(int asked, std::size_t particles) {
   return c;
 }
 
+LeaderUnbound::LeaderUnbound() : cpu_(leader_cpu) {
+  if (cpu_ < 0) return;
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  for (const int c : process_cpus()) CPU_SET(c, &all);
+  pthread_setaffinity_np(pthread_self(), sizeof all, &all);
+}
+
+LeaderUnbound::~LeaderUnbound() {
+  if (cpu_ >= 0) pin_this_thread(cpu_);
+}
+
 ThreadBinding set_threads(int threads) {
   ThreadBinding b;
+  leader_cpu = -1;
   b.threads = threads;
   omp_set_num_threads(threads);
   if (threads < 2) {
@@ -87,6 +101,7 @@ ThreadBinding set_threads(int threads) {
   #pragma omp parallel num_threads(threads) reduction(+ : failed)
   failed += !pin_this_thread(cpus[static_cast<std::size_t>(omp_get_thread_num())]);
   b.bound = failed == 0;
+  if (b.bound) leader_cpu = cpus[0];  // the calling thread is thread 0 of the team
   std::string list;
   for (int t = 0; t < threads; ++t) list += (t ? "," : "") + std::to_string(cpus[static_cast<std::size_t>(t)]);
   b.summary = std::to_string(threads) + " threads" +

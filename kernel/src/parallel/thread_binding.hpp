@@ -52,4 +52,19 @@ const std::vector<int>& process_cpus();
 // Binds the calling thread to one CPU; false when the system refuses.
 bool pin_this_thread(int cpu);
 
+// While it lives, the thread that made it (the one that calls set_threads)
+// may run on any CPU of the process, and on its own CPU again afterwards:
+// for a region on one thread alone, which is there because another process
+// busies a CPU — perhaps its own. Nothing when set_threads did not bind.
+class LeaderUnbound {
+ public:
+  LeaderUnbound();
+  ~LeaderUnbound();
+  LeaderUnbound(const LeaderUnbound&) = delete;
+  LeaderUnbound& operator=(const LeaderUnbound&) = delete;
+
+ private:
+  int cpu_;  // -1: not bound
+};
+
 }  // namespace ovoid

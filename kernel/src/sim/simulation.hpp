@@ -168,6 +168,9 @@ class Simulation : public StateSource {
   void advance();
   void advance(std::uint64_t steps);
   const ParticleRanges& particle_ranges() const { return executor_.ranges(); }
+  const TeamGovernor& team_governor() const { return executor_.governor(); }
+  // 0: the executor chooses each region's team size; n: always n threads (tests).
+  void fix_team_size(int threads) { executor_.fix_team_size(threads); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;

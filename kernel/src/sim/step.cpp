@@ -3,8 +3,8 @@
 // (the first half kick, the drift), the step's books (clock, guards,
 // outflow, insertions), the neighbour list when due, the contacts, the gas
 // when it couples, and the last pass (the forces into the second half
-// kick). advance(n) runs n steps in one region; one thread runs the same
-// stages without one.
+// kick). advance(n) runs n steps in regions of the executor; one thread
+// runs the same stages without one.
 #include <algorithm>
 #include <cmath>
 
@@ -41,16 +41,14 @@ bool drifted_finite(const ParticleStore& p, std::size_t begin, std::size_t end) 
 
 void Simulation::advance() { advance(1); }
 
-// `steps` steps in one region. A step whose contacts overlapped beyond the
-// limit ends the region (settle_books then throws for it).
+// `steps` steps, in regions of as many steps as the executor's governor
+// measures at a time (parallel/team_governor.hpp). A step whose contacts
+// overlapped beyond the limit ends them (settle_books then throws for it).
 void Simulation::advance(std::uint64_t steps) {
   if (steps == 0) return;
   if (!executor_.ranges().fits(particles.size(), Executor::threads())) balance_ranges();
   try {
-    executor_.run([&](Team& team) {
-      for (std::uint64_t s = 0; s < steps; ++s)
-        if (!step_on(team)) break;
-    });
+    executor_.repeat(steps, [&](Team& team) { return step_on(team); });
   } catch (...) {
     books_pending_ = false;  // the step that failed did not finish
     throw;

@@ -23,6 +23,9 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
   j["threads_asked"] = options.threads_asked;
   if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
   j["thread_work_shares"] = sim.particle_ranges().work_shares();  // per thread, at the last cut
+  // Steps one thread ran for all ranges: trials, and where the machine was busier (TeamGovernor).
+  if (options.threads > 1) j["steps_on_one_thread"] = sim.team_governor().steps_alone();
+  if (const std::string note = sim.team_governor().note(); !note.empty()) j["threads_note"] = note;
   const double ps = sim.wall_seconds > 0 ? static_cast<double>(sim.particles.size()) * sim.step / sim.wall_seconds : 0;
   j["particle_steps_per_second"] = ps;
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
