@@ -38,6 +38,12 @@ class FluidSolver : public Plugin {
   // one as the previous level too, keeping the gas volume flux (superficial
   // velocity) as it was. Called after the couple phase, before advance().
   virtual void reset_porosity_history(const CellStore& cells) { (void)cells; }
+  // The lowest cell porosity (-) the solver's equations take (they divide
+  // by it): the couple phase clamps each cell's porosity up to it and counts
+  // the cells it clamped (summary.json porosity_clamps). The solver owns
+  // this bound; a drag law's min_porosity is the range its correlation was
+  // fitted in, applied to the law's input only.
+  virtual double porosity_floor() const = 0;
   // Monitors for the time series: pressure_drop (Pa), superficial_velocity (m/s), ...
   virtual void monitors(const CellStore& cells, Figures& out) const = 0;
 };

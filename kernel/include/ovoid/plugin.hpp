@@ -21,7 +21,7 @@ namespace spdlog { class logger; }
 
 // Bumped whenever a header of kernel/include/ovoid changes a layout or a
 // virtual interface. A plugin built against another value is refused.
-#define OVOID_API_VERSION 7
+#define OVOID_API_VERSION 8
 
 namespace ovoid {
 

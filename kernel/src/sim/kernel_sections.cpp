@@ -109,7 +109,6 @@ ParamSpecs fluid() {
   return {
       text("model", "none", "fluid solver plugin; none: no gas"),
       integer("coupling_interval", "10", "DEM steps per fluid step").range(1, 1e6),
-      real("porosity_floor", "0.1", "-", "porosity is clamped up to this (counted)").range(0.01, 0.9),
       integer("porosity_samples", "3", "sample points per axis over each particle's volume").range(1, 100),
       real("smoothing_width", "0", "m", "diffusive smoothing of the solid fraction (for cells "
            "comparable to particles); conserves solid volume").range(0, kMaxLength),

@@ -268,7 +268,7 @@ struct SceneBuilder {
     }
     sim.coupling_interval = static_cast<int>(fluid_values.integer("coupling_interval"));
     sim.coupling_.configure(static_cast<int>(fluid_values.integer("porosity_samples")),
-                            fluid_values.real("porosity_floor"), fluid_values.real("smoothing_width"));
+                            sim.fluid->porosity_floor(), fluid_values.real("smoothing_width"));
     sim.cells.emplace(g.nx, g.ny, g.nz, sim.box.lo, sim.box.hi);
     sim.particles.enable_fluid();
     const std::string drag_model = file.get("drag", "model");

@@ -13,6 +13,15 @@ void declare_inlet(ParamSpecs& specs) {
   specs.back().unit = "m/s";
 }
 
+void declare_porosity_floor(ParamSpecs& specs) {
+  // 0.1: far below a packed bed (0.35-0.45), so only a transient overlap
+  // or a cell much smaller than a particle reaches it.
+  specs.push_back(real("porosity_floor", "0.1", "-",
+                       "cell porosity is clamped up to this before the gas equations divide by it "
+                       "(counted in summary.json porosity_clamps)")
+                      .range(0.01, 0.9));
+}
+
 TimeSchedule parse_inlet(const ParamSet& params) {
   try {
     TimeSchedule s = TimeSchedule::parse(params.text("superficial_velocity"));

@@ -16,6 +16,10 @@ void declare_inlet(ParamSpecs& specs);
 // Parses it; throws std::invalid_argument naming the parameter and the fault.
 TimeSchedule parse_inlet(const ParamSet& params);
 
+// Declares `porosity_floor` (FluidSolver::porosity_floor): the lowest cell
+// porosity the solver takes, with its default and accepted range.
+void declare_porosity_floor(ParamSpecs& specs);
+
 // Throws std::invalid_argument if a gas property is negative or not finite
 // (zero is accepted here: the kernel may hand the [gas] values in later).
 void check_gas_properties(double density, double viscosity);

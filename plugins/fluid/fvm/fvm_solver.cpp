@@ -18,6 +18,7 @@ void FvmSolver::declare(ParamSpecs& specs) {
                        "cell counts nx,ny,nz over the domain (ny = 1: 2-D slot, one layer across "
                        "the bed thickness)").at_least(1));
   declare_inlet(specs);
+  declare_porosity_floor(specs);
   specs.push_back(choice("viscosity_model", "k-epsilon", {"laminar", "k-epsilon"},
                          "effective viscosity mu_e: gas viscosity, or plus the standard k-epsilon "
                          "turbulent viscosity (Launder-Spalding, wall functions)"));
@@ -75,7 +76,8 @@ PressureSolver parse_pressure_solver(const std::string& s) {
 }
 }  // namespace
 
-FvmSolver::FvmSolver(const ParamSet& params, const PluginContext& ctx) : inlet_(parse_inlet(params)) {
+FvmSolver::FvmSolver(const ParamSet& params, const PluginContext& ctx)
+    : inlet_(parse_inlet(params)), porosity_floor_(params.real("porosity_floor")) {
   const std::string where = "[" + params.section() + "] ";
   const Vec3 n = params.vec3("cells");
   request_ = {positive_count(n.x, where + "cells nx"), positive_count(n.y, where + "cells ny"),

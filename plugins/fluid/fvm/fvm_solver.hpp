@@ -30,6 +30,7 @@ class FvmSolver : public FluidSolver {
   void advance(const FluidContext& ctx, CellStore& cells, double dt) override;
   void reset_porosity_history(const CellStore& cells) override;
   void monitors(const CellStore& cells, Figures& out) const override;
+  double porosity_floor() const override { return porosity_floor_; }
   void report(Figures& out) const override;
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
@@ -72,6 +73,7 @@ class FvmSolver : public FluidSolver {
   GridRequest request_;
   Settings settings_;
   TimeSchedule inlet_;
+  double porosity_floor_;  // -
   std::unique_ptr<KEpsilon> turbulence_;  // null: laminar
 
   MacGrid grid_;

@@ -15,6 +15,7 @@ class NoFluid : public FluidSolver {
   void initialise(const FluidContext&, CellStore&) override {}
   void advance(const FluidContext&, CellStore&, double) override {}
   void monitors(const CellStore&, Figures&) const override {}
+  double porosity_floor() const override { return 0; }  // no cells to clamp
 };
 
 }  // namespace ovoid::fluid

@@ -14,12 +14,14 @@ void PlugFlow::declare(ParamSpecs& specs) {
   specs.push_back(integer("cells_z", "30", "number of gas layers along z (the flow direction)")
                       .range(1, 100000));
   declare_inlet(specs);
+  declare_porosity_floor(specs);
 }
 
 PlugFlow::PlugFlow(const ParamSet& params, const PluginContext& ctx)
     : cells_z_(positive_count(static_cast<double>(params.integer("cells_z")),
                               "[" + params.section() + "] cells_z")),
-      inlet_(parse_inlet(params)) {
+      inlet_(parse_inlet(params)),
+      porosity_floor_(params.real("porosity_floor")) {
   check_gas_properties(ctx.gas_density, ctx.gas_viscosity);
 }
 

@@ -28,6 +28,7 @@ class PlugFlow : public FluidSolver {
   // porosity becomes the old one.
   void reset_porosity_history(const CellStore& cells) override { porosity_old_ = cells.porosity; }
   void monitors(const CellStore& cells, Figures& out) const override;
+  double porosity_floor() const override { return porosity_floor_; }
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
 
@@ -40,6 +41,7 @@ class PlugFlow : public FluidSolver {
 
   int cells_z_ = 30;
   TimeSchedule inlet_;
+  double porosity_floor_;  // -
   std::vector<double> face_flux_;      // q at the nz+1 layer faces, m/s (superficial)
   std::vector<double> layer_flux_old_; // q at layer centres at the previous step, m/s
   std::vector<double> porosity_old_;   // eps at the previous step, -
