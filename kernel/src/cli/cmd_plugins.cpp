@@ -40,7 +40,7 @@ void print_specs(const std::string& title, const ParamSpecs& specs) {
 
 // A contact model's material keys: where each is accepted and how pairs mix it.
 void print_material(const MaterialKeys& keys) {
-  std::cout << "material keys (in [type.NAME]; for walls in [walls] and [wall.FACE], where a key not "
+  std::cout << "material keys (in [type.NAME]; for walls in [walls] and [wall.NAME], where a key not "
                "given takes the touching particle's value):\n";
   for (const auto& k : keys) {
     const std::string where = k.for_types && k.for_walls ? "types, walls" : k.for_types ? "types" : "walls";
@@ -59,6 +59,7 @@ std::vector<std::pair<std::string, ParamSpecs>> kernel_sections() {
           {"[insert.NAME]", sections::insert()}, {"[particle.NAME]", sections::particle()},
           {"[contact]", sections::contact()},   {"[fluid]", sections::fluid()},
           {"[drag]", sections::drag()},         {"[output.LABEL]", sections::output()},
+          {"[plane.NAME]", sections::plane()}, {"[cylinder.NAME]", sections::cylinder()},
           {"[study]", sections::study()}};
 }
 }  // namespace
@@ -119,7 +120,7 @@ int cmd_describe(const Args& args) {
     } else {
       for (const auto& [title, specs] : kernel_sections()) print_specs(title, specs);
       std::cout << "[type.NAME] also takes the contact model's material keys, and [walls] (every wall) and "
-                   "[wall.FACE] (one box face) its wall keys: ovoid describe MODEL lists them\n";
+                   "[wall.NAME] (one box face, plane or cylinder) its wall keys: ovoid describe MODEL lists them\n";
     }
     return 0;
   }

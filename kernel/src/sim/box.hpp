@@ -1,17 +1,26 @@
 // The simulation box: its extent, which faces are walls, which axes periodic.
 #pragma once
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/cylinder_contact.hpp"
 #include "ovoid/vec3.hpp"
 
 namespace ovoid {
 
+// A box face, a plane anywhere ([plane.NAME]) or a cylinder ([cylinder.NAME]).
 struct Wall {
-  std::string name;  // "x-", "x+", ... or a named plane
+  std::string name;  // "x-", "x+", ... or the section's NAME
   Vec3 point;        // a point of the plane, m
   Vec3 normal;       // unit, pointing into the domain
+  // A cylinder (point and normal unused): its axis and radius, and the side
+  // the particles are on.
+  std::optional<geometry::CylinderWall> cylinder;
+
+  // Signed distance of x from the wall, positive on the particles' side, m.
+  double gap(Vec3 x) const { return cylinder ? geometry::cylinder_gap(*cylinder, x) : dot(x - point, normal); }
 };
 
 struct Box {

@@ -158,6 +158,11 @@ geometry::ContactGeometry sphere_wall(Vec3 x, double r, double gap, Vec3 wall_no
   g.r_star = r;
   return g;
 }
+// Particle i against a cylinder wall (geometry/cylinder_contact.hpp).
+geometry::ContactGeometry curved_wall(const ParticleStore& p, std::size_t i, const ParticleType& t,
+                                      const geometry::CylinderWall& w) {
+  return t.is_sphere ? geometry::sphere_cylinder(p.position[i], t.a, w) : geometry::ellipsoid_cylinder(body(p, i, {}), w);
+}
 }  // namespace
 
 void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begin, std::size_t end, Sink& sink,
@@ -170,11 +175,12 @@ void ContactPhase::wall_range(ParticleStore& p, const Box& box, std::size_t begi
     for (std::uint32_t k = wall_list_.first[i]; k < wall_list_.first[i + 1]; ++k) {
       const std::size_t w = wall_list_.wall[k];
       const Wall& wall = box.walls[w];
-      const double gap = dot(p.position[i] - wall.point, wall.normal);
+      const double gap = wall.gap(p.position[i]);
       // Built in place (one expression): a copy of a returned struct reads
       // back the call's stores and stalls.
       const geometry::ContactGeometry g =
           !(gap < t.bounding_radius) ? geometry::ContactGeometry{}
+          : wall.cylinder            ? curved_wall(p, i, t, *wall.cylinder)
           : t.is_sphere              ? sphere_wall(p.position[i], t.a, gap, wall.normal)
                                      : geometry::ellipsoid_plane(body(p, i, {}), wall.point, wall.normal);
       double* hist = wall_list_.history.data() + static_cast<std::size_t>(k) * width_;

@@ -101,6 +101,25 @@ ParamSpecs particle() {
   };
 }
 
+ParamSpecs plane() {
+  return {
+      vec3("point", "", "m", "a point of the plane").range(-kMaxLength, kMaxLength).required(),
+      vec3("normal", "", "-", "the plane's normal, towards the particles' side (any length but zero)")
+          .range(-kMaxLength, kMaxLength)
+          .required(),
+  };
+}
+
+ParamSpecs cylinder() {
+  return {
+      vec3("axis_point", "", "m", "a point of the cylinder's axis").range(-kMaxLength, kMaxLength).required(),
+      vec3("axis", "", "-", "the axis direction (any length but zero)").range(-kMaxLength, kMaxLength).required(),
+      real("radius", "", "m", "radius of the cylinder's surface").positive().range(0, kMaxLength).required(),
+      choice("side", "inside", {"inside", "outside"},
+             "where the particles are: inside (a column, a drum) or outside (an immersed tube)"),
+  };
+}
+
 ParamSpecs contact() {
   return {text("model", "", "contact model plugin (ovoid plugins lists them)").required()};
 }
@@ -140,7 +159,7 @@ ParamSpecs study() {
 
 std::vector<std::string> known() {
   return {"run", "domain", "gas", "contact", "fluid", "drag", "type.NAME", "insert.NAME",
-          "particle.NAME", "output.LABEL", "study", "walls", "wall.FACE"};
+          "particle.NAME", "output.LABEL", "study", "walls", "wall.NAME", "plane.NAME", "cylinder.NAME"};
 }
 
 ParamSpecs merged(const ParamSpecs& kernel, const ParamSpecs& plugin, const std::string& plugin_name) {

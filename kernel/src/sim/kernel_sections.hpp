@@ -19,6 +19,8 @@ ParamSpecs gas();        // [gas]
 ParamSpecs type();       // [type.NAME]
 ParamSpecs insert();     // [insert.NAME]
 ParamSpecs particle();   // [particle.NAME]
+ParamSpecs plane();      // [plane.NAME]     a wall anywhere
+ParamSpecs cylinder();   // [cylinder.NAME]  a cylindrical wall
 ParamSpecs contact();    // [contact]   kernel keys (model) + the model's
 ParamSpecs fluid();      // [fluid]     kernel keys + the solver's
 ParamSpecs drag();       // [drag]      kernel keys + the law's

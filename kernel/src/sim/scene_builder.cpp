@@ -16,6 +16,7 @@
 #include "sim/kernel_sections.hpp"
 #include "sim/materials.hpp"
 #include "sim/scene_checks.hpp"
+#include "sim/shaped_walls.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -36,7 +37,7 @@ struct SceneBuilder {
 
   void check_section_names() {
     static const std::set<std::string> plain = {"run", "domain", "gas", "contact", "fluid", "drag", "study", "walls"};
-    static const std::set<std::string> named = {"type", "insert", "particle", "output", "wall"};
+    static const std::set<std::string> named = {"type", "insert", "particle", "output", "wall", "plane", "cylinder"};
     for (const auto& s : file.order) {
       const auto dot = s.find('.');
       const std::string base = s.substr(0, dot);
@@ -68,6 +69,12 @@ struct SceneBuilder {
         throw InputError(file.where("domain", "periodic") + ": '" + echo(a) + "' is not an axis; accepted: x, y, z");
       sim.box.periodic[at - axes] = true;
     }
+    box_faces(d);
+    shaped_walls(file, sim.box, schema);  // [plane.NAME], [cylinder.NAME] (sim/shaped_walls.cpp)
+  }
+
+  void box_faces(const ParamSet& d) {
+    const char axes[3] = {'x', 'y', 'z'};
     const std::string walls = trim(d.text("walls"));
     if (walls == "none") return;
     const bool walls_given = file.find("domain")->values.count("walls") > 0;

@@ -32,7 +32,7 @@ void check_inside(const RawRunFile& file, const Simulation& sim, const std::vect
                          "); place the centre inside it");
     const double r = inscribed_radius(p.type_of(i));
     for (const Wall& w : sim.box.walls) {
-      const double gap = dot(x - w.point, w.normal) - r;  // < 0: the sphere crosses the wall
+      const double gap = w.gap(x) - r;  // < 0: the sphere crosses the wall
       if (gap < -ratio * r)
         throw InputError(file.where(names[i], "position") + " = " + vec_text(x) + ": the particle reaches " +
                          num(-gap, 4) + " m through the wall " + w.name + " (more than run.overlap_stop_ratio = " +

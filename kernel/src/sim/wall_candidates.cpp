@@ -20,7 +20,7 @@ void WallCandidates::update(const ParticleStore& p, const Box& box, double skin,
     first[i] = static_cast<std::uint32_t>(wall.size());
     const double reach = p.types[p.type[i]].bounding_radius + skin;
     for (std::size_t w = 0; w < walls; ++w)
-      if (dot(p.position[i] - box.walls[w].point, box.walls[w].normal) < reach)
+      if (box.walls[w].gap(p.position[i]) < reach)
         wall.push_back(static_cast<std::uint32_t>(w));
   }
   first[n] = static_cast<std::uint32_t>(wall.size());
