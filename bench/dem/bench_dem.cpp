@@ -111,30 +111,30 @@ double timed_block(Simulation& sim, int steps) {
   const auto s0 = std::chrono::steady_clock::now();
   sim.advance(static_cast<std::uint64_t>(steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-  return static_cast<double>(sim.particles.size()) * steps / wall;
+  return static_cast<double>(sim.state().particles.size()) * steps / wall;
 }
 
 void settle(Simulation& sim, const char* runfile) {
   sim.initial_forces();
   const auto t0 = std::chrono::steady_clock::now();
-  while (sim.time < sim.end_time) {  // the run's own criterion
+  while (sim.state().time < sim.scene().end_time) {  // the run's own criterion
     sim.advance(200);
     sim.compute_monitors();
-    if (sim.monitors.find("rms_speed")->value < sim.settle_speed) break;
+    if (sim.monitors.find("rms_speed")->value < sim.scene().settle_speed) break;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sim.compute_monitors();
   std::printf("scene %s: %zu particles settled at t = %.3f s after %llu steps (%.1f s wall); "
               "%.2f contacts per particle, %zu neighbour pairs\n",
-              runfile, sim.particles.size(), sim.time, static_cast<unsigned long long>(sim.step), wall,
-              sim.monitors.find("coordination_number")->value, sim.neighbours.pairs());
+              runfile, sim.state().particles.size(), sim.state().time, static_cast<unsigned long long>(sim.state().step), wall,
+              sim.monitors.find("coordination_number")->value, sim.state().neighbours.pairs());
   for (auto& ph : sim.phases) ph.seconds = 0;  // phase times printed cover the timed steps only
 }
 
 void print_footer(const Simulation& sim, std::uint64_t builds_before, long timed_steps) {
   for (const auto& p : sim.phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
   std::printf("  neighbour-list builds %llu in %ld steps; work shares",
-              static_cast<unsigned long long>(sim.neighbours.builds - builds_before), timed_steps);
+              static_cast<unsigned long long>(sim.state().neighbours.builds - builds_before), timed_steps);
   for (const double share : sim.particle_ranges().work_shares()) std::printf(" %.3f", share);
   std::printf("\n");
 }
@@ -146,7 +146,7 @@ void fixed_threads(Simulation& sim, int steps, int repeats, int threads) {
   std::printf("threads %d: particle-steps/s median %.3g (min %.3g, max %.3g) over %d x %d steps; "
               "memory %.0f bytes/particle\n",
               threads, median(rates), *slowest, *fastest, repeats, steps,
-              static_cast<double>(sim.memory_bytes()) / sim.particles.size());
+              static_cast<double>(sim.memory_bytes()) / sim.state().particles.size());
 }
 
 // One thread on each CPU, each stepping its own bed at once: what the host
@@ -216,7 +216,7 @@ void scaling_rounds(Simulation& sim, const std::vector<Simulation*>& beds, int s
               "memory %.0f bytes/particle\n",
               all, median(many), all, median(vs_fastest), median(vs_mean), all, median(host_share), all,
               median(vs_beds), cpus[0], cpus[1], median(trip), all, median(omp_barrier), median(spin_barrier),
-              static_cast<double>(sim.memory_bytes()) / sim.particles.size());
+              static_cast<double>(sim.memory_bytes()) / sim.state().particles.size());
 }
 
 }  // namespace
@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
       settle(*other, argv[1]);
       beds.push_back(other.get());
     }
-    const std::uint64_t builds_before = sim->neighbours.builds;
+    const std::uint64_t builds_before = sim->state().neighbours.builds;
     if (scaling)
       scaling_rounds(*sim, beds, steps, repeats, cpus);
     else

@@ -19,13 +19,13 @@ std::unique_ptr<Simulation> build_scene(const std::string& text) {
 }
 
 void run_until(Simulation& sim, double t) {
-  while (sim.time < t - 0.5 * sim.dt) sim.advance();
+  while (sim.state().time < t - 0.5 * sim.state().dt) sim.advance();
 }
 
 double terminal_speed(const Simulation& sim, DragLaw& law, double porosity) {
-  const double g = norm(sim.gravity);
-  return ovoid::terminal_speed(law, sim.particles, sim.particles.type[0], sim.particles.orientation[0],
-                               sim.gravity * (1 / g), g, porosity, sim.gas);
+  const double g = norm(sim.scene().gravity);
+  return ovoid::terminal_speed(law, sim.state().particles, sim.state().particles.type[0], sim.state().particles.orientation[0],
+                               sim.scene().gravity * (1 / g), g, porosity, sim.scene().gas);
 }
 
 }  // namespace ovoid::testing

@@ -79,7 +79,7 @@ TEST(BedPorosity, LatticeOfFlatOblateEllipsoidsIsOneMinusPiOverSix) {
   auto sim = ovoid::testing::build_scene(
       lattice(4, 12, {a, b, b}, {2 * b, 2 * b, 2 * a}, "0.70710678118654752,0,0.70710678118654752,0"));
   const double eps = monitor_porosity(*sim);
-  const BedRegion region = bed_porosity_region(sim->particles, sim->box, bed_height(sim->particles, 0));
+  const BedRegion region = bed_porosity_region(sim->state().particles, sim->state().box, bed_height(sim->state().particles, 0));
   std::printf("ellipsoid lattice: porosity %.6f over z %.4f..%.4f mm, 1 - pi/6 = %.6f\n", eps, 1e3 * region.lo.z,
               1e3 * region.hi.z, kLattice);
   // The region's faces cut through the layers (d_v = 3.7 mm is 2.2 layers).
@@ -100,7 +100,7 @@ TEST(BedPorosity, LatticeReadsOneMinusPiOverSixWhereverTheFacesCutItsLayers) {
     const BedRegion region{
         {0, 0, start * 2 * a}, {4 * 2 * b, 4 * 2 * b, (start + 5.37) * 2 * a}, {false, false, true}, {0, 0, a}};
     SCOPED_TRACE("region from layer " + std::to_string(start));
-    EXPECT_NEAR(porosity_in_region(sim->particles, region) / kLattice, 1.0, 1e-9);
+    EXPECT_NEAR(porosity_in_region(sim->state().particles, region) / kLattice, 1.0, 1e-9);
   }
 }
 
@@ -143,9 +143,9 @@ model = di-felice
 )");
   ovoid::testing::run_until(*sim, 0.5);
   sim->advance();  // the cells' porosity of the settled bed
-  const CellStore& cells = *sim->cells;
-  const double layer = (sim->box.hi.z - sim->box.lo.z) / cells.nz;
-  const double top = bed_height(sim->particles, 0);
+  const CellStore& cells = *sim->state().cells;
+  const double layer = (sim->state().box.hi.z - sim->state().box.lo.z) / cells.nz;
+  const double top = bed_height(sim->state().particles, 0);
   // Whole layers from the second to the last one below the bed top minus a layer.
   const int first = 1, last = static_cast<int>(std::floor(top / layer)) - 2;
   ASSERT_GE(last - first, 2) << "bed height " << top;
@@ -153,12 +153,12 @@ model = di-felice
   for (int k = first; k <= last; ++k) sum += cells.porosity[static_cast<std::size_t>(k)];
   const double cells_mean = sum / (last - first + 1);
   // Hard faces (ramp 0), the whole period sideways: the region is exactly those cells.
-  const BedRegion region{sim->box.lo + Vec3{0, 0, first * layer},
-                         Vec3{sim->box.hi.x, sim->box.hi.y, (last + 1) * layer}, {false, false, true}, {}};
-  const double eps = porosity_in_region(sim->particles, region);
+  const BedRegion region{sim->state().box.lo + Vec3{0, 0, first * layer},
+                         Vec3{sim->state().box.hi.x, sim->state().box.hi.y, (last + 1) * layer}, {false, false, true}, {}};
+  const double eps = porosity_in_region(sim->state().particles, region);
   // The monitor's window (soft faces) against the layers weighted by the
   // window's part of each: sum_k eps_k w_k / sum_k w_k.
-  const BedRegion bed = bed_porosity_region(sim->particles, sim->box, top);
+  const BedRegion bed = bed_porosity_region(sim->state().particles, sim->state().box, top);
   double weighted = 0, weights = 0;
   for (int k = 0; k < cells.nz; ++k) {
     double w = 0;  // integral of the window over layer k, by 200 midpoints

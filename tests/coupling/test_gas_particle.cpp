@@ -43,8 +43,8 @@ double settle_and_compare(const std::string& text, const std::string& drag) {
   auto sim = ovoid::testing::build_scene(text);
   ovoid::testing::run_until(*sim, 5.0);  // about 8 response times v_t / g
   auto law = ovoid::testing::make_plugin<DragLaw>("drag", drag);
-  const double expected = ovoid::testing::terminal_speed(*sim, *law, sim->particles.porosity[0]);
-  const double measured = -sim->particles.velocity[0].z;
+  const double expected = ovoid::testing::terminal_speed(*sim, *law, sim->state().particles.porosity[0]);
+  const double measured = -sim->state().particles.velocity[0].z;
   return measured / expected - 1;
 }
 }  // namespace
@@ -123,7 +123,7 @@ TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
     for (const auto& [t, U] : {std::pair{0.75, 0.3}, std::pair{1.1, 0.7}}) {
       ovoid::testing::run_until(*sim, t);
       sim->compute_monitors();
-      const CellStore& c = *sim->cells;
+      const CellStore& c = *sim->state().cells;
       int top = 0;  // first cell above the bed
       while (top < c.nz && c.porosity[top] < 0.9) ++top;
       ASSERT_GE(top, 5) << "the bed is too shallow for the test";
@@ -131,7 +131,7 @@ TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
       double expected = 0;
       for (int k = k1; k < k2; ++k)
         expected += 0.5 * c.spacing.z *
-                    (ergun_gradient(c.porosity[k], U, 0.003, sim->gas) + ergun_gradient(c.porosity[k + 1], U, 0.003, sim->gas));
+                    (ergun_gradient(c.porosity[k], U, 0.003, sim->scene().gas) + ergun_gradient(c.porosity[k + 1], U, 0.003, sim->scene().gas));
       const double measured = c.pressure[k1] - c.pressure[k2];
       EXPECT_NEAR(measured / expected, 1, 0.02) << fluid << " U = " << U;
       EXPECT_LT(sim->monitors.find("rms_speed")->value, 0.01) << "the bed must stay fixed";
@@ -153,26 +153,26 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
   sim->compute_monitors();
   const double packed_height = sim->monitors.find("bed_height")->value;
   ovoid::testing::run_until(*sim, 0.8);
-  const ParticleType& t = sim->particles.types[0];
+  const ParticleType& t = sim->state().particles.types[0];
   auto momentum_z = [&] {
     double pz = 0;
-    for (std::size_t i = 0; i < sim->particles.size(); ++i) pz += t.mass * sim->particles.velocity[i].z;
+    for (std::size_t i = 0; i < sim->state().particles.size(); ++i) pz += t.mass * sim->state().particles.velocity[i].z;
     return pz;
   };
-  const double t0 = sim->time, pz0 = momentum_z();
+  const double t0 = sim->state().time, pz0 = momentum_z();
   double sum = 0;
   int n = 0;
-  while (sim->time < 1.4) {
+  while (sim->state().time < 1.4) {
     sim->advance();
-    if (sim->step % 25 == 0) {
+    if (sim->state().step % 25 == 0) {
       sim->compute_monitors();
       sum += pressure_drop(*sim);
       ++n;
     }
   }
   const double area = 0.015 * 0.015;
-  const double weight = 300 * t.mass * 9.81 * (1 - sim->gas.density / t.density) / area;
-  const double momentum_rate = (momentum_z() - pz0) / (sim->time - t0) / area;  // Pa
+  const double weight = 300 * t.mass * 9.81 * (1 - sim->scene().gas.density / t.density) / area;
+  const double momentum_rate = (momentum_z() - pz0) / (sim->state().time - t0) / area;  // Pa
   EXPECT_NEAR((sum / n - momentum_rate) / weight, 1, 0.03);
   sim->compute_monitors();
   EXPECT_GT(sim->monitors.find("bed_height")->value, packed_height) << "the bed must have expanded";
@@ -241,9 +241,9 @@ TEST(Insertion, NewParticlesDisplaceNoGas) {
                           "model = fvm\ncells = 1,1,24\nviscosity_model = k-epsilon\n"};
   for (const char* fluid : fluids) {
     auto sim = ovoid::testing::build_scene(batched_pour(fluid));
-    ovoid::testing::run_until(*sim, 0.3 + 12 * sim->dt);  // two fluid steps after the second batch
-    ASSERT_EQ(sim->particles.size(), 300u) << fluid;
-    const CellStore& c = *sim->cells;
+    ovoid::testing::run_until(*sim, 0.3 + 12 * sim->state().dt);  // two fluid steps after the second batch
+    ASSERT_EQ(sim->state().particles.size(), 300u) << fluid;
+    const CellStore& c = *sim->state().cells;
     for (int k = c.nz - 2; k < c.nz; ++k) EXPECT_NEAR(layer_flux(c, k), 0.2, 0.02) << fluid << " layer " << k;
     ovoid::testing::run_until(*sim, 0.6);  // the second batch lands and settles, gas on throughout
     sim->compute_monitors();

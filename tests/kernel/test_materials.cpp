@@ -109,7 +109,7 @@ TEST(Materials, RigidWallShortensTheContactAndTheTimeStep) {
   const std::string dir = ovoid::testing::temp_dir("materials");
   auto dt_of = [&](const std::string& text) {
     const std::string file = ovoid::testing::write_file(dir + "/dt.ini", text);
-    return Simulation::build(read_run_file(file, {}), r, RunOptions{})->dt;
+    return Simulation::build(read_run_file(file, {}), r, RunOptions{})->state().dt;
   };
   const std::string lossy_walls = std::string(kScene) + "[walls]\nrestitution = 0.2\n";
   const double soft = dt_of(lossy_walls), rigid = dt_of(lossy_walls + "rigid = true\n");

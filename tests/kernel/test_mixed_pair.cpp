@@ -25,9 +25,9 @@ TEST(MixedPair, SphereTouchesTheEllipsoidTipAtTheSumOfRadii) {
   auto sim = Simulation::build(read_run_file(file, {}), *registry, RunOptions{});
   sim->initial_forces();
   double first_touch = -1;  // centre distance at the first step with a contact, m
-  while (sim->step < 5000) {
+  while (sim->state().step < 5000) {
     sim->advance();
-    const ParticleStore& p = sim->particles;
+    const ParticleStore& p = sim->state().particles;
     const double distance = p.position[p.index_of(1)].x - p.position[p.index_of(0)].x;
     if (first_touch < 0 && sim->contact_stats.pair_contacts > 0) first_touch = distance;
   }
@@ -36,7 +36,7 @@ TEST(MixedPair, SphereTouchesTheEllipsoidTipAtTheSumOfRadii) {
   EXPECT_GE(first_touch, a + r - 2 * v * dt);
   // Then they part at e v (restitution e = 0.5, the type's default; the
   // damping is set from e, here to within 10 %) with their momentum kept.
-  const ParticleStore& p = sim->particles;
+  const ParticleStore& p = sim->state().particles;
   const Vec3 grain = p.velocity[p.index_of(0)], ball = p.velocity[p.index_of(1)];
   const double m_grain = p.type_of(p.index_of(0)).mass, m_ball = p.type_of(p.index_of(1)).mass;
   EXPECT_EQ(sim->contact_stats.pair_contacts, 0u);

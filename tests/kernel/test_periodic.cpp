@@ -21,7 +21,7 @@ std::unique_ptr<Simulation> scene(double x1, double x2, double v) {
   const std::string file = ovoid::testing::write_file(ovoid::testing::temp_dir("periodic") + "/p.ini", text);
   auto sim = Simulation::build(read_run_file(file, {}), *registry, RunOptions{});
   sim->initial_forces();
-  while (sim->step < 4000) sim->advance();
+  while (sim->state().step < 4000) sim->advance();
   return sim;
 }
 }  // namespace
@@ -32,13 +32,13 @@ TEST(Periodic, CollisionAcrossTheFaceEqualsTheSameCollisionInside) {
   auto across = scene(0.02775, 0.00225, 0.5);  // the same pair, straddling x = 0.03 == 0
   ASSERT_GT(inside->contact_stats.detection_failures + 1, 0u);
   for (std::uint64_t id = 0; id < 2; ++id) {  // by id: the kernel renumbers particles
-    const std::size_t i = inside->particles.index_of(id), a = across->particles.index_of(id);
-    const Vec3 vi = inside->particles.velocity[i], va = across->particles.velocity[a];
-    const Vec3 wi = inside->particles.angular_velocity[i], wa = across->particles.angular_velocity[a];
+    const std::size_t i = inside->state().particles.index_of(id), a = across->state().particles.index_of(id);
+    const Vec3 vi = inside->state().particles.velocity[i], va = across->state().particles.velocity[a];
+    const Vec3 wi = inside->state().particles.angular_velocity[i], wa = across->state().particles.angular_velocity[a];
     EXPECT_NEAR(va.x, vi.x, 1e-9);
     EXPECT_NEAR(va.z, vi.z, 1e-9);
     EXPECT_NEAR(wa.y, wi.y, 1e-6);
   }
   // and the collision did happen: velocities changed from the initial ones
-  EXPECT_GT(std::fabs(inside->particles.velocity[inside->particles.index_of(0)].x - 0.5), 0.1);
+  EXPECT_GT(std::fabs(inside->state().particles.velocity[inside->state().particles.index_of(0)].x - 0.5), 0.1);
 }

@@ -98,7 +98,7 @@ TEST(RunFile, SetOverridesAndIsValidatedTheSameWay) {
   EXPECT_NE(typo.find("did you mean 'dt'"), std::string::npos) << typo;
   PluginRegistry r({ovoid::testing::plugin_dir()});
   const RawRunFile f = read_run_file(file_with(kGood), {"run.dt=2e-6"});
-  EXPECT_DOUBLE_EQ(Simulation::build(f, r, RunOptions{})->dt, 2e-6);
+  EXPECT_DOUBLE_EQ(Simulation::build(f, r, RunOptions{})->state().dt, 2e-6);
 }
 
 TEST(RunFile, DragWithoutGasIsRefusedNotIgnored) {
@@ -122,8 +122,8 @@ TEST(RunFile, AutoDtComesFromTheContactModel) {
   PluginRegistry r({ovoid::testing::plugin_dir()});
   const RawRunFile f = read_run_file(file_with(replace(kGood, "dt = 1e-5", "dt = auto")), {});
   auto sim = Simulation::build(f, r, RunOptions{});
-  EXPECT_GT(sim->dt, 0);
-  EXPECT_NE(sim->dt_reason.find("auto"), std::string::npos);
+  EXPECT_GT(sim->state().dt, 0);
+  EXPECT_NE(sim->scene().dt_reason.find("auto"), std::string::npos);
 }
 
 // 5000 spheres of r = 2 mm in a 5 cm cube: their bounding spheres would fill

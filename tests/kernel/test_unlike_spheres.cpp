@@ -33,9 +33,9 @@ TEST(UnlikeSpheres, TouchAtTheSumOfRadiiAndPartAfterTheHertzContactTime) {
   sim->initial_forces();
   double first_touch = -1;  // centre distance at the first step with a contact, m
   int contact_steps = 0;
-  while (sim->step < 2000) {
+  while (sim->state().step < 2000) {
     sim->advance();
-    const ParticleStore& p = sim->particles;
+    const ParticleStore& p = sim->state().particles;
     const double distance = p.position[p.index_of(1)].x - p.position[p.index_of(0)].x;
     if (sim->contact_stats.pair_contacts > 0) {
       if (first_touch < 0) first_touch = distance;
@@ -54,7 +54,7 @@ TEST(UnlikeSpheres, TouchAtTheSumOfRadiiAndPartAfterTheHertzContactTime) {
   EXPECT_NEAR(contact_steps * dt, t_c, 0.02 * t_c);
 
   // Undamped: they part at the speed they met, with their momentum kept.
-  const ParticleStore& p = sim->particles;
+  const ParticleStore& p = sim->state().particles;
   const Vec3 a = p.velocity[p.index_of(0)], b = p.velocity[p.index_of(1)];
   EXPECT_NEAR(b.x - a.x, v, 0.01 * v);
   EXPECT_NEAR(m1 * a.x + m2 * b.x, -m2 * v, 1e-9 * m2 * v);

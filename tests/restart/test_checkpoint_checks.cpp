@@ -105,14 +105,14 @@ std::string restore_message(void (*change)(ovoid::Simulation&)) {
 
 TEST(CheckpointChecks, StateThatNoRunReachesIsRefusedNamingTheParticle) {
   const std::string nan = restore_message([](ovoid::Simulation& s) {
-    s.particles.position[3].y = std::numeric_limits<double>::quiet_NaN();
+    s.particles_mut().position[3].y = std::numeric_limits<double>::quiet_NaN();
   });
   EXPECT_NE(nan.find("checkpoint particle "), std::string::npos) << nan;
   EXPECT_NE(nan.find("is not finite"), std::string::npos) << nan;
-  const std::string far = restore_message([](ovoid::Simulation& s) { s.particles.position[7].x = 1e3; });
+  const std::string far = restore_message([](ovoid::Simulation& s) { s.particles_mut().position[7].x = 1e3; });
   EXPECT_NE(far.find("is outside the domain 0,0,0 .. "), std::string::npos) << far;
   const std::string spin = restore_message([](ovoid::Simulation& s) {
-    s.particles.angular_velocity[0].z = std::numeric_limits<double>::infinity();
+    s.particles_mut().angular_velocity[0].z = std::numeric_limits<double>::infinity();
   });
   EXPECT_NE(spin.find("angular velocity"), std::string::npos) << spin;
   EXPECT_EQ(restore_message([](ovoid::Simulation&) {}), "") << "an untouched state restores";

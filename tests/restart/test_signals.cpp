@@ -132,9 +132,9 @@ TEST(StopSignals, CutShortSkipsTheFinalFrameAndCheckpoint) {
     sim->stop_requested = [] { return true; };
     sim->skip_final_output = [cut] { return cut; };
     EXPECT_EQ(sim->run([](double) {}), "interrupted");
-    ASSERT_GT(sim->step, 0u);
+    ASSERT_GT(sim->state().step, 0u);
     // the checkpoint of the last step (the one of step 0 is written either way)
-    EXPECT_EQ(boost::filesystem::exists(checkpoint_at(options.output_dir, static_cast<int>(sim->step))), !cut)
+    EXPECT_EQ(boost::filesystem::exists(checkpoint_at(options.output_dir, static_cast<int>(sim->state().step))), !cut)
         << (cut ? "cut short" : "one signal");
     // series.csv: its header and the row of step 0, and with one signal the final row too
     EXPECT_EQ(lines_in(options.output_dir + "/series.csv"), cut ? 2u : 3u);

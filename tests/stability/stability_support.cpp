@@ -105,12 +105,12 @@ std::pair<std::unique_ptr<Simulation>, std::unique_ptr<Simulation>> settled_mixe
 }
 
 void expect_same_state(const Simulation& a, const Simulation& b) {
-  ASSERT_EQ(a.step, b.step);
-  ASSERT_EQ(a.particles.size(), b.particles.size());
-  EXPECT_TRUE(same_bits(a.particles.position, b.particles.position));
-  EXPECT_TRUE(same_bits(a.particles.velocity, b.particles.velocity));
-  EXPECT_TRUE(same_bits(a.particles.angular_velocity, b.particles.angular_velocity));
-  EXPECT_TRUE(same_bits(a.particles.orientation, b.particles.orientation));
+  ASSERT_EQ(a.state().step, b.state().step);
+  ASSERT_EQ(a.state().particles.size(), b.state().particles.size());
+  EXPECT_TRUE(same_bits(a.state().particles.position, b.state().particles.position));
+  EXPECT_TRUE(same_bits(a.state().particles.velocity, b.state().particles.velocity));
+  EXPECT_TRUE(same_bits(a.state().particles.angular_velocity, b.state().particles.angular_velocity));
+  EXPECT_TRUE(same_bits(a.state().particles.orientation, b.state().particles.orientation));
 }
 
 std::unique_ptr<Simulation> build_scene(const std::string& text) {
@@ -123,7 +123,7 @@ std::unique_ptr<Simulation> build_scene(const std::string& text) {
 }
 
 double kinetic_energy(const Simulation& sim) {
-  const ParticleStore& p = sim.particles;
+  const ParticleStore& p = sim.state().particles;
   double ke = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const ParticleType& t = p.types[p.type[i]];
@@ -135,10 +135,10 @@ double kinetic_energy(const Simulation& sim) {
 }
 
 double mechanical_energy(const Simulation& sim) {
-  const ParticleStore& p = sim.particles;
+  const ParticleStore& p = sim.state().particles;
   double e = kinetic_energy(sim);
   for (std::size_t i = 0; i < p.size(); ++i)
-    e -= p.types[p.type[i]].mass * dot(sim.gravity, p.position[i] - sim.box.lo);
+    e -= p.types[p.type[i]].mass * dot(sim.scene().gravity, p.position[i] - sim.state().box.lo);
   return e;
 }
 

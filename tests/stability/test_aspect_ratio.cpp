@@ -91,10 +91,10 @@ model = hertz-mindlin
 TEST(AspectRatio, PouredPackingsOfDiscsAndNeedlesStayBoundedAndDetectEveryContact) {
   for (double eta : kAspect) {
     auto sim = stability::build_scene(pour(eta));
-    SCOPED_TRACE("aspect ratio " + std::to_string(eta) + ", dt " + std::to_string(sim->dt) + " s");
+    SCOPED_TRACE("aspect ratio " + std::to_string(eta) + ", dt " + std::to_string(sim->state().dt) + " s");
     const double e0 = stability::mechanical_energy(*sim);  // all at rest: m g h
     double e_max = e0, worst_overlap = 0;
-    const auto steps = static_cast<std::uint64_t>(std::ceil(sim->end_time / sim->dt));
+    const auto steps = static_cast<std::uint64_t>(std::ceil(sim->scene().end_time / sim->state().dt));
     for (std::uint64_t s = 1; s <= steps; ++s) {
       sim->advance();
       worst_overlap = std::max(worst_overlap, sim->contact_stats.max_overlap_ratio);
@@ -106,7 +106,7 @@ TEST(AspectRatio, PouredPackingsOfDiscsAndNeedlesStayBoundedAndDetectEveryContac
     sim->compute_monitors();
     const double rms_speed = sim->monitors.find("rms_speed")->value;
     std::printf("eta %g pour: dt %.3g s, %llu steps, worst overlap %.4f, E max/start - 1 = %.2e, rms speed %.3g m/s\n",
-                eta, sim->dt, static_cast<unsigned long long>(steps), worst_overlap, e_max / e0 - 1, rms_speed);
+                eta, sim->state().dt, static_cast<unsigned long long>(steps), worst_overlap, e_max / e0 - 1, rms_speed);
     EXPECT_LT(rms_speed, 0.05);  // at rest on the floor
     EXPECT_GT(sim->contact_stats.wall_contacts, 0u);
     RecordProperty("eta_" + std::to_string(eta) + "_worst_overlap_ratio", std::to_string(worst_overlap));
@@ -127,7 +127,7 @@ TEST(AspectRatio, CollisionsAtRandomOrientationsConserveMomentumAndDoNotGainEner
       SCOPED_TRACE("aspect ratio " + std::to_string(eta) + ", restitution " + std::to_string(e) + ", collision " +
                    std::to_string(k));
       const double e0 = stability::kinetic_energy(*sim);
-      const ParticleType& t = sim->particles.types[0];
+      const ParticleType& t = sim->state().particles.types[0];
       bool touched = false;
       double e_max = e0;
       for (int s = 0; s < 40000; ++s) {
@@ -141,12 +141,12 @@ TEST(AspectRatio, CollisionsAtRandomOrientationsConserveMomentumAndDoNotGainEner
       EXPECT_EQ(sim->contact_stats.detection_failures, 0u);
       if (e_max > e0)
         std::printf("eta %g restitution %g collision %d: dt %.3g s, kinetic energy max/start %.6f\n", eta, e, k,
-                    sim->dt, e_max / e0);
+                    sim->state().dt, e_max / e0);
       // Elastic: up to 1.4 % gained by a disc (eta 0.1) at dt = auto, the same
       // at dt / 14: the ellipsoid Hertz law (R* and contact point moving with
       // the contact) is not exactly conservative. Damped: never a gain.
       EXPECT_LE(e_max, e0 * (e == 1 ? 1.02 : 1 + 1e-9));
-      const Vec3 momentum = t.mass * (sim->particles.velocity[0] + sim->particles.velocity[1]);
+      const Vec3 momentum = t.mass * (sim->state().particles.velocity[0] + sim->state().particles.velocity[1]);
       EXPECT_LT(norm(momentum), 1e-12 * t.mass);
     }
     EXPECT_GE(collided, 3) << "most of the sideways offsets should hit";

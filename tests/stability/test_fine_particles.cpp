@@ -53,10 +53,10 @@ model = di-felice
 // Terminal speed from the drag law alone (no kernel code), m/s.
 double law_terminal_speed(const Simulation& sim) {
   auto law = ovoid::testing::make_plugin<DragLaw>("drag", "di-felice");
-  const ParticleType& t = sim.particles.types[0];
-  const double weight = (t.mass - sim.gas.density * t.volume) * 9.81;
+  const ParticleType& t = sim.state().particles.types[0];
+  const double weight = (t.mass - sim.scene().gas.density * t.volume) * 9.81;
   auto drag = [&](double v) {
-    return single_particle_drag(*law, DragContext{&sim.particles, sim.gas}, 0, Quat{}, Vec3{0, 0, v}, 1.0) * v;
+    return single_particle_drag(*law, DragContext{&sim.state().particles, sim.scene().gas}, 0, Quat{}, Vec3{0, 0, v}, 1.0) * v;
   };
   double lo = 0, hi = 10;
   for (int k = 0; k < 200; ++k) (drag(0.5 * (lo + hi)) < weight ? lo : hi) = 0.5 * (lo + hi);
@@ -66,29 +66,29 @@ double law_terminal_speed(const Simulation& sim) {
 
 TEST(FineParticles, FiftyMicronGlassInAirReachesItsTerminalVelocity) {
   auto sim = stability::build_scene(fine(1.8e-5));
-  const ParticleType& t = sim->particles.types[0];
+  const ParticleType& t = sim->state().particles.types[0];
   const double tau = t.density * t.d_v * t.d_v / (18 * 1.8e-5);
   EXPECT_NEAR(tau, 0.0193, 0.0002);
-  EXPECT_GT(tau / sim->dt, 1e3);  // the drag is soft next to the contact time step
+  EXPECT_GT(tau / sim->state().dt, 1e3);  // the drag is soft next to the contact time step
   const double vt = law_terminal_speed(*sim);
-  while (sim->time < 8 * tau) sim->advance();
-  EXPECT_NEAR(-sim->particles.velocity[0].z / vt, 1.0, 0.005);
+  while (sim->state().time < 8 * tau) sim->advance();
+  EXPECT_NEAR(-sim->state().particles.velocity[0].z / vt, 1.0, 0.005);
   EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);
   std::printf("50 um glass in air: tau %.4g s, dt %.3g s, terminal velocity %.4g m/s, reached %.5f of it at t = %.3g s\n",
-              tau, sim->dt, vt, -sim->particles.velocity[0].z / vt, sim->time);
+              tau, sim->state().dt, vt, -sim->state().particles.velocity[0].z / vt, sim->state().time);
 }
 
 TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
   auto sim = stability::build_scene(fine(60));
-  const ParticleType& t = sim->particles.types[0];
+  const ParticleType& t = sim->state().particles.types[0];
   const double tau = t.density * t.d_v * t.d_v / (18 * 60.0);
-  SCOPED_TRACE("dt / tau = " + std::to_string(sim->dt / tau));
-  EXPECT_GT(sim->dt / tau, 15);
+  SCOPED_TRACE("dt / tau = " + std::to_string(sim->state().dt / tau));
+  EXPECT_GT(sim->state().dt / tau, 15);
   const double vt = law_terminal_speed(*sim);
   double previous = 0;
   for (int s = 1; s <= 2000; ++s) {
     sim->advance();
-    const double v = -sim->particles.velocity[0].z;
+    const double v = -sim->state().particles.velocity[0].z;
     ASSERT_TRUE(std::isfinite(v));
     EXPECT_GE(v, previous - 1e-6 * vt) << "step " << s;  // no oscillation (K is refreshed every 10 steps)
     EXPECT_LE(v, vt * (1 + 1e-6)) << "step " << s;        // no overshoot
@@ -97,8 +97,8 @@ TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
       EXPECT_NEAR(v / vt, 1.0, 0.01);
     }
   }
-  std::printf("mu 60 Pa s: tau %.3g s, dt %.3g s (dt/tau %.1f), v/v_t after 2000 steps %.8f\n", tau, sim->dt,
-              sim->dt / tau, previous / vt);
+  std::printf("mu 60 Pa s: tau %.3g s, dt %.3g s (dt/tau %.1f), v/v_t after 2000 steps %.8f\n", tau, sim->state().dt,
+              sim->state().dt / tau, previous / vt);
   EXPECT_NEAR(previous / vt, 1.0, 1e-4);
   EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);
 }

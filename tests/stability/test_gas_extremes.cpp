@@ -108,12 +108,12 @@ TEST(GasExtremes, DiluteFreeboardBelowTerminalVelocitySettlesQuietly) {
   const double vt = sim->guards.terminal[0].slowest;
   std::printf("1 mm glass: terminal velocity %.4g m/s (di-felice, porosity 1)\n", vt);
   EXPECT_GT(vt, 0.5);
-  while (sim->time < sim->end_time) sim->advance();
+  while (sim->state().time < sim->scene().end_time) sim->advance();
   EXPECT_EQ(sim->warnings.size(), 0u) << sim->warnings.front();
   EXPECT_NEAR(sim->coupling_stats.max_porosity, 1.0, 1e-12);  // the freeboard: empty cells
   sim->compute_monitors();
   EXPECT_TRUE(std::isfinite(sim->monitors.find("pressure_drop")->value));
-  for (const auto& x : sim->particles.position) EXPECT_LT(x.z, 0.002);  // all on the floor
+  for (const auto& x : sim->state().particles.position) EXPECT_LT(x.z, 0.002);  // all on the floor
 }
 
 TEST(GasExtremes, InletAboveTerminalVelocityWarnsOfElutriationAndParticlesRise) {
@@ -127,9 +127,9 @@ TEST(GasExtremes, InletAboveTerminalVelocityWarnsOfElutriationAndParticlesRise) 
   for (const char* part : {"type glass", "particles will be carried out", "lower [fluid] superficial_velocity",
                            "close the top"})
     EXPECT_NE(w.find(part), std::string::npos) << part << " in " << w;
-  while (sim->time < sim->end_time) sim->advance();
+  while (sim->state().time < sim->scene().end_time) sim->advance();
   double vz = 0;
-  for (const auto& v : sim->particles.velocity) vz += v.z / sim->particles.size();
+  for (const auto& v : sim->state().particles.velocity) vz += v.z / sim->state().particles.size();
   EXPECT_GT(vz, 0) << "the warning is right: they go up";
   EXPECT_EQ(sim->warnings.size(), 1u);  // once per type
 }
@@ -141,10 +141,10 @@ TEST(GasExtremes, RampedInletWarnsWhenItCrossesTheTerminalVelocity) {
   std::snprintf(u, sizeof u, "0:0, 0.1:%.4g", 2 * vt);  // crosses v_t at t = 0.05 s
   auto sim = stability::build_scene(column(u, 0.08));
   EXPECT_EQ(stability::warning_with(*sim, "terminal velocity"), "");
-  while (sim->time < sim->end_time) sim->advance();
+  while (sim->state().time < sim->scene().end_time) sim->advance();
   const std::string w = stability::warning_with(*sim, "exceeds the terminal velocity");
   ASSERT_NE(w, "");
   const double t = std::stod(w.substr(w.find("at t = ") + 7));
   // Within two fluid steps, plus half the last digit the warning prints (4 digits).
-  EXPECT_NEAR(t, 0.05, 2 * sim->dt * sim->coupling_interval + 5e-6) << w;
+  EXPECT_NEAR(t, 0.05, 2 * sim->state().dt * sim->scene().coupling_interval + 5e-6) << w;
 }

@@ -72,11 +72,11 @@ TEST(Guards, NonFiniteValueNamesItsPhaseParticleStepAndSetting) {
     auto sim = stability::build_scene(kScene);
     for (int s = 0; s < 3; ++s) sim->advance();
     EXPECT_EQ(message_of(*sim), "");
-    c.plant(sim->particles);
+    c.plant(sim->particles_mut());
     const std::string m = message_of(*sim);
     EXPECT_NE(m.find(c.phase), std::string::npos) << m;
     EXPECT_NE(m.find(c.setting), std::string::npos) << m;
-    EXPECT_NE(m.find("particle " + std::to_string(sim->particles.id[1])), std::string::npos) << m;
+    EXPECT_NE(m.find("particle " + std::to_string(sim->state().particles.id[1])), std::string::npos) << m;
     EXPECT_NE(m.find("at step 3"), std::string::npos) << m;
     EXPECT_EQ(sim->non_finite, 1u);
   }
@@ -85,7 +85,7 @@ TEST(Guards, NonFiniteValueNamesItsPhaseParticleStepAndSetting) {
 TEST(Guards, InfiniteVelocityStopsTheNextStepInTheDrift) {
   auto sim = stability::build_scene(kScene);
   sim->advance();
-  sim->particles.velocity[0].x = std::numeric_limits<double>::infinity();
+  sim->particles_mut().velocity[0].x = std::numeric_limits<double>::infinity();
   try {
     sim->advance();
     FAIL() << "no RunError";
@@ -105,10 +105,10 @@ TEST(Guards, NonFiniteContactForceStopsItsStepNamingTheContactPhase) {
   touching.replace(touching.find(above), above.size(), "position = 0.005,0.005,0.01099");
   auto sim = stability::build_scene(touching.c_str());
   sim->advance(3);
-  ASSERT_EQ(sim->neighbours.pairs(), 1u);
-  ASSERT_EQ(sim->neighbours.active[0], 1u) << "the two spheres overlap by 10 um";
-  ASSERT_GT(sim->neighbours.width, 0);
-  sim->neighbours.history[0] = kNaN;
+  ASSERT_EQ(sim->state().neighbours.pairs(), 1u);
+  ASSERT_EQ(sim->state().neighbours.active[0], 1u) << "the two spheres overlap by 10 um";
+  ASSERT_GT(sim->state().neighbours.width, 0);
+  sim->pair_history_mut()[0] = kNaN;
   try {
     sim->advance();
     FAIL() << "no RunError";

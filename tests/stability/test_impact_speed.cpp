@@ -57,7 +57,7 @@ TEST(ImpactSpeed, TwentyMetresPerSecondKeepOverlapSmallWithAutoTimeStep) {
     for (const char* axes : shapes) {
       auto sim = stability::build_scene(scene(axes, E, "auto", 20, 1.0));
       SCOPED_TRACE(std::string("semi-axes ") + axes + ", E " + std::to_string(E) + " Pa, dt " +
-                   std::to_string(sim->dt) + " s");
+                   std::to_string(sim->state().dt) + " s");
       const double e0 = stability::kinetic_energy(*sim);
       double worst = 0, e_max = e0;
       int contact_steps = 0;
@@ -71,7 +71,7 @@ TEST(ImpactSpeed, TwentyMetresPerSecondKeepOverlapSmallWithAutoTimeStep) {
         if (touched && !touching) break;
       }
       std::printf("semi-axes %s E %.3g: dt %.3g s, worst overlap ratio %.4f, %d steps in contact, energy ratio %.4f\n",
-                  axes, E, sim->dt, worst, contact_steps, e_max / e0);
+                  axes, E, sim->state().dt, worst, contact_steps, e_max / e0);
       EXPECT_TRUE(touched);
       EXPECT_GE(contact_steps, 10);
       EXPECT_LE(e_max, e0 * 1.01);
@@ -84,7 +84,7 @@ TEST(ImpactSpeed, TwentyMetresPerSecondKeepOverlapSmallWithAutoTimeStep) {
         const double hertz = std::pow(15 * m * 400 / (16 * e_star * std::sqrt(1e-3)), 0.4);
         EXPECT_NEAR(worst * 1e-3 / hertz, 1.0, 0.03);
       }
-      EXPECT_GT(sim->particles.velocity[0].z, 0);  // it bounced
+      EXPECT_GT(sim->state().particles.velocity[0].z, 0);  // it bounced
     }
 }
 

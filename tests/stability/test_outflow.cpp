@@ -95,10 +95,10 @@ TEST(Outflow, ParticlesBlownThroughAnOpenTopAreRemovedAndTheGasForgetsThem) {
   EXPECT_NEAR(s.value("pressure_drop", 1e9), empty.summary.value("pressure_drop", 0.0), 0.01 * weight_per_area);
   // Every cell is empty again: no particle outside the box is clamped into one.
   auto sim = stability::build_scene(blown_column("x-,x+,y-,y+,z-"));
-  while (sim->time < sim->end_time) sim->advance(100);
-  ASSERT_EQ(sim->particles.size(), 0u);
+  while (sim->state().time < sim->scene().end_time) sim->advance(100);
+  ASSERT_EQ(sim->state().particles.size(), 0u);
   sim->advance(10);  // a couple phase after the last removal
-  for (double porosity : sim->cells->porosity) EXPECT_EQ(porosity, 1.0);
+  for (double porosity : sim->state().cells->porosity) EXPECT_EQ(porosity, 1.0);
   EXPECT_EQ(s.value("non_finite", 1), 0);
 }
 
@@ -113,29 +113,29 @@ TEST(Outflow, WithTheTopClosedNoParticleIsRemoved) {
 TEST(Outflow, AShotParticleLeavesAndTheRestingPairGoesOnAsWithoutIt) {
   auto with = stability::build_scene(pair_on_floor(true));
   auto without = stability::build_scene(pair_on_floor(false));
-  ASSERT_EQ(with->dt, without->dt);
+  ASSERT_EQ(with->state().dt, without->state().dt);
   with->advance(4000);
   without->advance(4000);
-  ASSERT_EQ(with->particles.size(), 3u) << "the shot particle left through z+";
-  EXPECT_EQ(with->particles.added(), 4u);
+  ASSERT_EQ(with->state().particles.size(), 3u) << "the shot particle left through z+";
+  EXPECT_EQ(with->state().particles.added(), 4u);
   EXPECT_NE(stability::warning_with(*with, "1 through z+"), "");
   for (std::uint64_t id : {0u, 1u, 2u}) {
-    const std::size_t i = with->particles.index_of(id), j = without->particles.index_of(id);
-    ASSERT_LT(i, with->particles.size());
+    const std::size_t i = with->state().particles.index_of(id), j = without->state().particles.index_of(id);
+    ASSERT_LT(i, with->state().particles.size());
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(with->particles.position[i][k], without->particles.position[j][k], 1e-12);
-      EXPECT_NEAR(with->particles.velocity[i][k], without->particles.velocity[j][k], 1e-9);
+      EXPECT_NEAR(with->state().particles.position[i][k], without->state().particles.position[j][k], 1e-12);
+      EXPECT_NEAR(with->state().particles.velocity[i][k], without->state().particles.velocity[j][k], 1e-9);
     }
   }
   // The pile's three contacts lasted through the removal, with their history.
-  ASSERT_EQ(with->neighbours.pairs(), 3u);
-  ASSERT_EQ(without->neighbours.pairs(), 3u);
+  ASSERT_EQ(with->state().neighbours.pairs(), 3u);
+  ASSERT_EQ(without->state().neighbours.pairs(), 3u);
   double largest = 0;
-  for (double h : without->neighbours.history) largest = std::max(largest, std::fabs(h));
+  for (double h : without->state().neighbours.history) largest = std::max(largest, std::fabs(h));
   EXPECT_GT(largest, 0) << "a tangential history to carry";
   auto history_of = [](const Simulation& s, std::uint64_t a, std::uint64_t b) {
-    const auto& nl = s.neighbours;
-    const std::size_t i = s.particles.index_of(std::min(a, b)), j = s.particles.index_of(std::max(a, b));
+    const auto& nl = s.state().neighbours;
+    const std::size_t i = s.state().particles.index_of(std::min(a, b)), j = s.state().particles.index_of(std::max(a, b));
     for (std::uint32_t k = nl.first[i]; k < nl.first[i + 1]; ++k)
       if (nl.partner[k] == j)
         return std::vector<double>(nl.history.begin() + k * nl.width, nl.history.begin() + (k + 1) * nl.width);

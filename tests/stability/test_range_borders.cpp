@@ -79,8 +79,8 @@ std::vector<std::uint64_t> renumbered_ids(const std::vector<std::uint64_t>& id, 
 
 TEST(RangeBorders, EachRangesHaloIsABlockAtTheEndsOfItsOwnersRange) {
   auto [sim, unused] = stability::settled_mixed_bed_pair();
-  const NeighbourList& nl = sim->neighbours;
-  const std::size_t n = sim->particles.size();
+  const NeighbourList& nl = sim->state().neighbours;
+  const std::size_t n = sim->state().particles.size();
   ASSERT_EQ(nl.first.size(), n + 1);
   for (const int threads : {2, 3}) {
     ParticleRanges ranges;
@@ -126,8 +126,8 @@ TEST(RangeBorders, EachRangesHaloIsABlockAtTheEndsOfItsOwnersRange) {
 
 TEST(RangeBorders, ARenumberedListKeepsEveryPairWithItsHistory) {
   auto [sim, unused] = stability::settled_mixed_bed_pair();
-  const NeighbourList& nl = sim->neighbours;
-  const std::vector<std::uint64_t>& id = sim->particles.id;
+  const NeighbourList& nl = sim->state().neighbours;
+  const std::vector<std::uint64_t>& id = sim->state().particles.id;
   const std::size_t n = id.size();
   ASSERT_GT(nl.pairs(), 500u);
   ASSERT_FALSE(nl.shift.empty()) << "the scene is periodic: shifts must be carried too";
@@ -156,11 +156,11 @@ TEST(RangeBorders, ARenumberedListKeepsEveryPairWithItsHistory) {
 // the same list build then changes nothing.
 TEST(RangeBorders, ARenumberedWallListKeepsEveryCandidateWithItsHistory) {
   auto [sim, unused] = stability::settled_mixed_bed_pair();
-  const ParticleStore& p = sim->particles;
+  const ParticleStore& p = sim->state().particles;
   const std::size_t n = p.size();
   constexpr int width = 3;
   WallCandidates walls;
-  walls.update(p, sim->box, sim->neighbours.skin, 1, width);
+  walls.update(p, sim->state().box, sim->state().neighbours.skin, 1, width);
   ASSERT_GT(walls.wall.size(), 50u) << "too few wall candidates: nothing tested";
   for (std::size_t k = 0; k < walls.wall.size(); ++k) {  // distinct values, every other one touching
     walls.active[k] = static_cast<std::uint8_t>(k % 2);
@@ -187,6 +187,6 @@ TEST(RangeBorders, ARenumberedWallListKeepsEveryCandidateWithItsHistory) {
   renumbered.reorder(order);
   ASSERT_EQ(moved.first.size(), n + 1);
   EXPECT_TRUE(by_id(moved, renumbered.id) == expected) << "a candidate lost its particle, history or activity";
-  moved.update(renumbered, sim->box, sim->neighbours.skin, 1, width);  // the same list build: kept as it is
+  moved.update(renumbered, sim->state().box, sim->state().neighbours.skin, 1, width);  // the same list build: kept as it is
   EXPECT_TRUE(by_id(moved, renumbered.id) == expected) << "the update after the renumbering changed the list";
 }

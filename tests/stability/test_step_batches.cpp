@@ -47,7 +47,7 @@ model = di-felice
 // The stepwise reference: every step completed before the next.
 std::unique_ptr<Simulation> stepwise(const char* scene) {
   auto sim = stability::build_scene(scene);
-  while (sim->step < sim->max_steps) sim->advance();
+  while (sim->state().step < sim->scene().max_steps) sim->advance();
   return sim;
 }
 }  // namespace
@@ -56,12 +56,12 @@ TEST(StepBatches, AdvanceManyStepsEqualsOneStepAtATime) {
   for (const char* scene : {stability::kPouredMixedBed, kGas}) {
     const auto reference = stepwise(scene);
     auto batched = stability::build_scene(scene);
-    batched->advance(batched->max_steps / 3);  // two batches: the first ends mid-run
-    batched->advance(batched->max_steps - batched->step);
+    batched->advance(batched->scene().max_steps / 3);  // two batches: the first ends mid-run
+    batched->advance(batched->scene().max_steps - batched->state().step);
     stability::expect_same_state(*reference, *batched);
     // The reference moved: a scene at rest would hide a dropped kick.
     double speed = 0;
-    for (const Vec3& v : reference->particles.velocity) speed = std::max(speed, norm(v));
+    for (const Vec3& v : reference->state().particles.velocity) speed = std::max(speed, norm(v));
     EXPECT_GT(speed, 1e-3);
   }
 }
@@ -76,16 +76,16 @@ TEST(StepBatches, RunEqualsOneStepAtATime) {
     reference->initial_forces();  // as run() does again (its list build renumbers)
     double energy_sum = 0;
     std::uint64_t samples = 0;
-    while (reference->step < reference->max_steps) {
+    while (reference->state().step < reference->scene().max_steps) {
       reference->advance();
-      if (reference->step % 7 != 0) continue;
+      if (reference->state().step % 7 != 0) continue;
       reference->compute_monitors();
       energy_sum += reference->monitors.find("kinetic_energy")->value;
       ++samples;
     }
-    auto ran = stability::build_scene(scene);
-    ran->average_from = 0;
-    ran->average_interval = 7;
+    std::string averaged = scene;  // the same scene, its monitors averaged every 7 steps from the start
+    averaged.replace(averaged.find("[run]\n"), 6, "[run]\naverage_from = 0\naverage_interval = 7\n");
+    auto ran = stability::build_scene(averaged);
     ran->run([](double) {});
     stability::expect_same_state(*reference, *ran);
     const auto mean = std::find_if(ran->means.begin(), ran->means.end(),

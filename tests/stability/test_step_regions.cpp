@@ -124,8 +124,8 @@ TEST(StepRegions, ManyStepsPerRegionSameStateAsOne) {
     EXPECT_EQ(step_in_one_region(*batch, kSteps), "");
     omp_set_num_threads(1);
     stability::expect_same_state(*by_step, *batch);
-    EXPECT_GT(batch->neighbours.builds, 3u);
-    EXPECT_EQ(by_step->neighbours.builds, batch->neighbours.builds);
+    EXPECT_GT(batch->state().neighbours.builds, 3u);
+    EXPECT_EQ(by_step->state().neighbours.builds, batch->state().neighbours.builds);
     EXPECT_EQ(by_step->contact_stats.pair_contacts, batch->contact_stats.pair_contacts);
     EXPECT_EQ(by_step->contact_stats.wall_contacts, batch->contact_stats.wall_contacts);
     EXPECT_GT(batch->contact_stats.pair_contacts, 20u);
@@ -143,9 +143,9 @@ TEST(StepRegions, GasSceneWithInsertionsSameStateAsOneStepPerRegion) {
     EXPECT_EQ(step_in_one_region(*batch, kSteps), "");
     omp_set_num_threads(1);
     stability::expect_same_state(*by_step, *batch);
-    EXPECT_EQ(batch->particles.size(), 80u);
-    EXPECT_TRUE(stability::same_bits(by_step->cells->drag_beta, batch->cells->drag_beta));
-    EXPECT_TRUE(stability::same_bits(by_step->cells->pressure, batch->cells->pressure));
+    EXPECT_EQ(batch->state().particles.size(), 80u);
+    EXPECT_TRUE(stability::same_bits(by_step->state().cells->drag_beta, batch->state().cells->drag_beta));
+    EXPECT_TRUE(stability::same_bits(by_step->state().cells->pressure, batch->state().cells->pressure));
   }
 }
 
@@ -153,12 +153,12 @@ TEST(StepRegions, OverlapStopsAtTheSameStepWithTheSameMessage) {
   for (int threads : {1, 2}) {
     auto by_step = scene(kImpact, threads);
     auto batch = scene(kImpact, threads);
-    const std::string expected = step_by_step(*by_step, by_step->max_steps);
-    const std::string got = step_in_one_region(*batch, batch->max_steps);
+    const std::string expected = step_by_step(*by_step, by_step->scene().max_steps);
+    const std::string got = step_in_one_region(*batch, batch->scene().max_steps);
     omp_set_num_threads(1);
     ASSERT_NE(expected.find("an overlap reached"), std::string::npos) << expected;
     EXPECT_EQ(got, expected);
-    EXPECT_EQ(batch->step, by_step->step);
+    EXPECT_EQ(batch->state().step, by_step->state().step);
   }
 }
 
@@ -169,14 +169,14 @@ TEST(StepRegions, NonFinitePositionStopsAtTheSameStepWithTheSameMessage) {
     EXPECT_EQ(step_by_step(*by_step, 800), "");  // past the insertion
     EXPECT_EQ(step_in_one_region(*batch, 800), "");
     // An infinite velocity: the next drift makes a position infinite.
-    by_step->particles.velocity[7].z = std::numeric_limits<double>::infinity();
-    batch->particles.velocity[7].z = std::numeric_limits<double>::infinity();
+    by_step->particles_mut().velocity[7].z = std::numeric_limits<double>::infinity();
+    batch->particles_mut().velocity[7].z = std::numeric_limits<double>::infinity();
     const std::string expected = step_by_step(*by_step, 10);
     const std::string got = step_in_one_region(*batch, 10);
     omp_set_num_threads(1);
     ASSERT_NE(expected.find("integrate (drift)"), std::string::npos) << expected;
     EXPECT_EQ(got, expected);
-    EXPECT_EQ(batch->step, by_step->step);
+    EXPECT_EQ(batch->state().step, by_step->state().step);
     EXPECT_EQ(batch->non_finite, by_step->non_finite);
   }
 }

@@ -66,8 +66,8 @@ Impact impact(const Ball& b, const std::string& dt) {
   auto sim = stability::build_scene(scene(b, dt));
   const double e0 = stability::kinetic_energy(*sim);
   Impact out;
-  out.dt = sim->dt;
-  out.dt_reason = sim->dt_reason;
+  out.dt = sim->state().dt;
+  out.dt_reason = sim->scene().dt_reason;
   bool touched = false;
   for (int s = 0; s < 100000; ++s) {
     sim->advance();
@@ -77,7 +77,7 @@ Impact impact(const Ball& b, const std::string& dt) {
     if (touching) { touched = true; ++out.contact_steps; }
     if (touched && !touching) break;
   }
-  out.rebound = sim->particles.velocity[0].z / b.v0;
+  out.rebound = sim->state().particles.velocity[0].z / b.v0;
   return out;
 }
 }  // namespace

@@ -26,8 +26,8 @@ TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
   omp_set_num_threads(1);
   one->compute_monitors();  // counts each particle's contacts
   two->compute_monitors();
-  const ParticleStore& a = one->particles;
-  const ParticleStore& b = two->particles;
+  const ParticleStore& a = one->state().particles;
+  const ParticleStore& b = two->state().particles;
   ASSERT_EQ(a.size(), b.size());
   double largest_force = 0, largest_torque = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {

@@ -48,27 +48,27 @@ double elliptic_k(double k_prime2) {
 TEST(FreeRotation, SymmetricTopPrecessesAboutL) {
   auto sim = build_scene(scene("free-rotation-top.ini"));
   sim->initial_forces();
-  const ParticleType& t = sim->particles.types[0];
+  const ParticleType& t = sim->state().particles.types[0];
   const double m = 1000 * 4.0 / 3.0 * pi * 1e-3 * 2e-3 * 2e-3;
   ASSERT_NEAR(t.inertia.x / (m * 8e-6 / 5), 1, 1e-12);
   ASSERT_NEAR(t.inertia.y / (m * 5e-6 / 5), 1, 1e-12);
   ASSERT_NEAR(t.inertia.z / (m * 5e-6 / 5), 1, 1e-12);
 
-  const Quat q0 = sim->particles.orientation[0];
-  const Vec3 lb = times(t.inertia, rotate_inverse(q0, sim->particles.angular_velocity[0]));
+  const Quat q0 = sim->state().particles.orientation[0];
+  const Vec3 lb = times(t.inertia, rotate_inverse(q0, sim->state().particles.angular_velocity[0]));
   const Vec3 l = rotate(q0, lb);
   const double omega_p = norm(l) / t.inertia.y, omega_r = lb.x * (1 / t.inertia.x - 1 / t.inertia.y);
   EXPECT_NEAR(omega_p, 18.867962, 1e-5);  // the run file's stated rate
   const double periods = 20, end = periods * 2 * pi / omega_p;
   double worst = 0;
-  while (sim->time < end) {
+  while (sim->state().time < end) {
     sim->advance();
-    if (sim->step % 50 != 0) continue;
-    const Quat exact = axis_angle(normalized(l), omega_p * sim->time) * q0 * axis_angle({1, 0, 0}, omega_r * sim->time);
-    worst = std::max(worst, angle_between(sim->particles.orientation[0], exact));
+    if (sim->state().step % 50 != 0) continue;
+    const Quat exact = axis_angle(normalized(l), omega_p * sim->state().time) * q0 * axis_angle({1, 0, 0}, omega_r * sim->state().time);
+    worst = std::max(worst, angle_between(sim->state().particles.orientation[0], exact));
   }
   std::printf("symmetric top: %llu steps, largest orientation error %.3g rad\n",
-              static_cast<unsigned long long>(sim->step), worst);
+              static_cast<unsigned long long>(sim->state().step), worst);
   EXPECT_LT(worst, 5e-5);
 }
 
@@ -83,8 +83,8 @@ TEST(FreeRotation, SymmetricTopPrecessesAboutL) {
 TEST(FreeRotation, IntermediateAxisFlips) {
   auto sim = build_scene(scene("free-rotation-dzhanibekov.ini"));
   sim->initial_forces();
-  const Vec3 in = sim->particles.types[0].inertia;
-  auto body_spin = [&] { return rotate_inverse(sim->particles.orientation[0], sim->particles.angular_velocity[0]); };
+  const Vec3 in = sim->state().particles.types[0].inertia;
+  auto body_spin = [&] { return rotate_inverse(sim->state().particles.orientation[0], sim->state().particles.angular_velocity[0]); };
   auto energy2 = [&](Vec3 w) { return in.x * w.x * w.x + in.y * w.y * w.y + in.z * w.z * w.z; };  // 2E
   const Vec3 w0 = body_spin();
   const double e2 = energy2(w0), l0 = norm(times(in, w0)), l2 = l0 * l0;
@@ -99,18 +99,18 @@ TEST(FreeRotation, IntermediateAxisFlips) {
 
   std::vector<double> crossings;
   double worst_energy = 0, worst_l = 0, before = w0.y;
-  while (sim->step < sim->max_steps) {
+  while (sim->state().step < sim->scene().max_steps) {
     sim->advance();
     const Vec3 w = body_spin();
     if ((w.y < 0) != (before < 0))  // linear interpolation of the zero within the step
-      crossings.push_back(sim->time - sim->dt * w.y / (w.y - before));
+      crossings.push_back(sim->state().time - sim->state().dt * w.y / (w.y - before));
     before = w.y;
     worst_energy = std::max(worst_energy, std::fabs(energy2(w) / e2 - 1));
-    const Vec3 l = rotate(sim->particles.orientation[0], times(in, w));
+    const Vec3 l = rotate(sim->state().particles.orientation[0], times(in, w));
     worst_l = std::max(worst_l, std::fabs(norm(l) / l0 - 1));
   }
   std::printf("intermediate axis: %zu sign changes of omega_y' in %llu steps; |L| error %.2g, energy error %.2g\n",
-              crossings.size(), static_cast<unsigned long long>(sim->step), worst_l, worst_energy);
+              crossings.size(), static_cast<unsigned long long>(sim->state().step), worst_l, worst_energy);
   ASSERT_GE(crossings.size(), 6u);
   for (std::size_t k = 1; k < crossings.size(); ++k) {
     const double interval = crossings[k] - crossings[k - 1];

@@ -179,8 +179,8 @@ int cmd_run(const Args& args) {
     // nothing (writers create their files at their first write).
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
-    if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
-    const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->planned_particles()));
+    if (restart.empty()) restart = sim->scene().restart_from;  // --restart wins over [run] restart
+    const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->scene().planned_particles()));
     options.threads = choice.used;
     options.threads_reason = choice.why;
     binding = set_threads(options.threads);
@@ -200,7 +200,7 @@ int cmd_run(const Args& args) {
   for (const auto& w : sim->warnings) spdlog::warn("{}", w);
   if (!options.threads_reason.empty())
     spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
-  if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->name, sim->steps_text(), sim->dt, sim->dt_reason);
+  if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->scene().name, sim->steps_text(), sim->state().dt, sim->scene().dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -208,8 +208,8 @@ int cmd_run(const Args& args) {
     if (!tty) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double eta = f > 0 ? wall * (1 - f) / f : 0;
-    const double rate = wall > 0 ? sim->particles.size() * static_cast<double>(sim->step) / wall : 0;
-    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, sim->time,
+    const double rate = wall > 0 ? sim->state().particles.size() * static_cast<double>(sim->state().step) / wall : 0;
+    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, sim->state().time,
                  human_seconds(wall).c_str(), human_seconds(eta).c_str(), rate);
   };
   std::string status;
@@ -235,7 +235,7 @@ int cmd_run(const Args& args) {
   stop::release();
   if (status == "interrupted") {  // the shell's convention: 128 + the signal
     const int sig = stop::first_signal();
-    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << sim->step << ", t = " << sim->time
+    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << sim->state().step << ", t = " << sim->state().time
               << " s\n(summary" << (cut_short ? "" : ", final frame and, with [output.checkpoint], a checkpoint to "
                                                     "--restart from")
               << " in " << dir.string() << ")\n";
@@ -246,9 +246,9 @@ int cmd_run(const Args& args) {
     return code;
   }
   if (!quiet) {
-    std::cout << sim->name << ": " << status << ", " << sim->step << " steps, t = " << sim->time << " s, "
-              << sim->particles.size() << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
-              << std::setprecision(3) << (sim->wall_seconds > 0 ? sim->particles.size() * sim->step / sim->wall_seconds : 0)
+    std::cout << sim->scene().name << ": " << status << ", " << sim->state().step << " steps, t = " << sim->state().time << " s, "
+              << sim->state().particles.size() << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
+              << std::setprecision(3) << (sim->wall_seconds > 0 ? sim->state().particles.size() * sim->state().step / sim->wall_seconds : 0)
               << " particle-steps/s\n  time by phase:";
     for (const auto& p : sim->phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";

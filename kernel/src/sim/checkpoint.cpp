@@ -100,14 +100,14 @@ void get_plugin(std::istream& in, Plugin* p, const char* kind) {
 }  // namespace
 
 void Simulation::keep_state_before_frame(WriterSlot& slot) {
-  if (slot.state_step == step) return;  // the first frame of this step is the one that counts
+  if (slot.state_step == state_.step) return;  // the first frame of this step is the one that counts
   slot.state_before_frame = saved_state(*slot.writer);
-  slot.state_step = step;
+  slot.state_step = state_.step;
 }
 
 std::string Simulation::writer_state(const WriterSlot& slot) const {
   // otherwise no frame of this step has reached it yet
-  return slot.state_step == step ? slot.state_before_frame : saved_state(*slot.writer);
+  return slot.state_step == state_.step ? slot.state_before_frame : saved_state(*slot.writer);
 }
 
 // Writers with a state, each under its section label and plugin name: a run
@@ -140,34 +140,26 @@ void Simulation::load_writers(std::istream& in) {
   }
 }
 
-std::uint64_t Simulation::planned_particles() const {
-  std::uint64_t n = scene_particles;
-  for (const auto& ins : insertions) n += ins.count;
-  return n;
-}
-
 void Simulation::save(std::ostream& sealed) const {
   sealed.write(kMagic, sizeof kMagic);
   io::put(sealed, kFormat);
   std::ostringstream out;
-  checkpoint::put_scene(out, *this);
-  put_types(out, particles);
-  io::put(out, step); io::put(out, time); io::put(out, dt);
+  checkpoint::put_scene(out, state_, scene_);
+  put_types(out, state_.particles);
+  io::put(out, state_.step); io::put(out, state_.time); io::put(out, state_.dt);
   std::ostringstream r;
-  r << rng;
+  r << state_.rng;
   io::put(out, r.str());
-  std::vector<std::uint8_t> done;
-  for (const auto& ins : insertions) done.push_back(ins.done);
-  io::put(out, done);
+  io::put(out, state_.inserted);
   io::put(out, static_cast<std::uint8_t>(porosity_history_stale_));
-  particles.save(out);
-  neighbours.save(out);
+  state_.particles.save(out);
+  state_.neighbours.save(out);
   contact_phase_.save(out);
   io::put(out, contact_stats);
   io::put(out, coupling_stats);
-  io::put(out, static_cast<std::uint8_t>(cells.has_value()));
-  if (cells) {
-    put_cells(out, *cells);
+  io::put(out, static_cast<std::uint8_t>(state_.cells.has_value()));
+  if (state_.cells) {
+    put_cells(out, *state_.cells);
     coupling_.save(out);
   }
   put_plugin(out, contact.get());
@@ -178,7 +170,7 @@ void Simulation::save(std::ostream& sealed) const {
     io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
   }
   save_writers(out);  // format 3 is format 4 without it
-  if (cells) fluidization.save(out);
+  if (state_.cells) fluidization.save(out);
   checkpoint::put_sealed(sealed, out.str());
 }
 
@@ -195,39 +187,39 @@ void Simulation::restore(std::istream& file) {
   // of it is used; older files are read as they come.
   std::istringstream body(format >= 5 ? checkpoint::get_sealed(file) : std::string());
   std::istream& in = format >= 5 ? static_cast<std::istream&>(body) : file;
-  if (format >= 5) checkpoint::check_scene(in, *this);
-  check_types(in, particles);
-  if (fluid && cells) {  // let the solver size its internals, then overwrite them
-    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
-    fluid->initialise(fctx, *cells);
+  if (format >= 5) checkpoint::check_scene(in, state_, scene_);
+  check_types(in, state_.particles);
+  if (fluid && state_.cells) {  // let the solver size its internals, then overwrite them
+    FluidContext fctx{&state_.particles, scene_.gas.density, scene_.gas.viscosity, scene_.gravity, state_.time};
+    fluid->initialise(fctx, *state_.cells);
   }
   double saved_dt = 0;
-  io::get(in, step); io::get(in, time); io::get(in, saved_dt);
-  if (saved_dt != dt)
+  io::get(in, state_.step); io::get(in, state_.time); io::get(in, saved_dt);
+  if (saved_dt != state_.dt)
     throw InputError("checkpoint was written with dt = " + std::to_string(saved_dt) + " s but the run file gives " +
-                     std::to_string(dt) + " s: a bit-for-bit continuation needs the same dt");
+                     std::to_string(state_.dt) + " s: a bit-for-bit continuation needs the same dt");
   std::string r;
   io::get(in, r);
   std::istringstream rs(r);
-  rs >> rng;
+  rs >> state_.rng;
   std::vector<std::uint8_t> done;
   io::get(in, done);
-  if (done.size() != insertions.size()) throw InputError("checkpoint insertions differ from the run file's");
-  for (std::size_t k = 0; k < done.size(); ++k) insertions[k].done = done[k];
+  if (done.size() != scene_.insertions.size()) throw InputError("checkpoint insertions differ from the run file's");
+  state_.inserted = done;
   std::uint8_t stale = 0;
   if (format >= 3) io::get(in, stale);
   porosity_history_stale_ = stale != 0;
-  particles.load(in);
-  neighbours.load(in);
+  state_.particles.load(in);
+  state_.neighbours.load(in);
   contact_phase_.load(in);
   io::get(in, contact_stats);
   io::get(in, coupling_stats);
   std::uint8_t has_cells = 0;
   io::get(in, has_cells);
-  if (static_cast<bool>(has_cells) != cells.has_value())
+  if (static_cast<bool>(has_cells) != state_.cells.has_value())
     throw InputError("checkpoint and run file disagree on whether the scene has gas");
-  if (cells) {
-    get_cells(in, *cells);
+  if (state_.cells) {
+    get_cells(in, *state_.cells);
     coupling_.load(in);
   }
   get_plugin(in, contact.get(), "contact");
@@ -241,10 +233,10 @@ void Simulation::restore(std::istream& file) {
     io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
   }
   if (format >= 4) load_writers(in);
-  if (format >= 6 && cells) fluidization.load(in);
+  if (format >= 6 && state_.cells) fluidization.load(in);
   if (format >= 5 && io::bytes_left(in) != 0)
     throw DamagedCheckpoint("checkpoint has data after its last part: it is damaged or of another build");
-  checkpoint::check_particles(*this);
+  checkpoint::check_particles(state_);
   setup_phases();
   restored_ = true;
 }

@@ -5,7 +5,8 @@
 #include <vector>
 
 #include "core/binary_io.hpp"
-#include "sim/simulation.hpp"
+#include "sim/scene_settings.hpp"
+#include "sim/sim_state.hpp"
 
 namespace ovoid::checkpoint {
 
@@ -49,15 +50,15 @@ struct Scene {
   std::uint64_t walls = 0, particles = 0, seed = 0;
 };
 
-Scene scene_of(const Simulation& sim) {
+Scene scene_of(const SimState& state, const SceneSettings& scene) {
   Scene s;
-  s.gravity = sim.gravity;
-  s.lo = sim.box.lo;
-  s.hi = sim.box.hi;
-  for (int k = 0; k < 3; ++k) s.periodic[k] = sim.box.periodic[static_cast<std::size_t>(k)];
-  s.walls = sim.box.walls.size();
-  s.particles = sim.planned_particles();
-  s.seed = sim.seed;
+  s.gravity = scene.gravity;
+  s.lo = state.box.lo;
+  s.hi = state.box.hi;
+  for (int k = 0; k < 3; ++k) s.periodic[k] = state.box.periodic[static_cast<std::size_t>(k)];
+  s.walls = state.box.walls.size();
+  s.particles = scene.planned_particles();
+  s.seed = scene.seed;
   return s;
 }
 
@@ -81,19 +82,19 @@ std::string axes(const std::uint8_t (&p)[3]) {
 }
 }  // namespace
 
-void put_scene(std::ostream& out, const Simulation& sim) {
-  const Scene s = scene_of(sim);
+void put_scene(std::ostream& out, const SimState& state, const SceneSettings& scene) {
+  const Scene s = scene_of(state, scene);
   io::put(out, s.gravity); io::put(out, s.lo); io::put(out, s.hi);
   for (auto p : s.periodic) io::put(out, p);
   io::put(out, s.walls); io::put(out, s.particles); io::put(out, s.seed);
 }
 
-void check_scene(std::istream& in, const Simulation& sim) {
+void check_scene(std::istream& in, const SimState& state, const SceneSettings& scene) {
   Scene c;
   io::get(in, c.gravity); io::get(in, c.lo); io::get(in, c.hi);
   for (auto& p : c.periodic) io::get(in, p);
   io::get(in, c.walls); io::get(in, c.particles); io::get(in, c.seed);
-  const Scene r = scene_of(sim);
+  const Scene r = scene_of(state, scene);
   std::vector<std::string> diffs;
   auto differ = [&](const std::string& what, const std::string& saved, const std::string& now) {
     diffs.push_back(what + " " + saved + " in the checkpoint, " + now + " in the run file");
@@ -118,8 +119,8 @@ bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::is
 bool finite(Quat q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
 }  // namespace
 
-void check_particles(const Simulation& sim) {
-  const ParticleStore& p = sim.particles;
+void check_particles(const SimState& state) {
+  const ParticleStore& p = state.particles;
   const std::size_t n = p.size();
   if (p.id.size() != n || p.type.size() != n || p.velocity.size() != n || p.orientation.size() != n ||
       p.angular_velocity.size() != n || p.force.size() != n || p.torque.size() != n || p.owned() > n)
@@ -137,9 +138,9 @@ void check_particles(const Simulation& sim) {
         // a particle pressed into a wall lies a little past the face; one
         // bounding diameter past it is no state a run reaches. Beyond an
         // open face a particle is on its way out (removed at the next check).
-        if ((x[k] < sim.box.lo[k] - 2 * r && !sim.box.is_open(k, false)) ||
-            (x[k] > sim.box.hi[k] + 2 * r && !sim.box.is_open(k, true)))
-          bad = "position " + text(x) + " m is outside the domain " + text(sim.box.lo) + " .. " + text(sim.box.hi);
+        if ((x[k] < state.box.lo[k] - 2 * r && !state.box.is_open(k, false)) ||
+            (x[k] > state.box.hi[k] + 2 * r && !state.box.is_open(k, true)))
+          bad = "position " + text(x) + " m is outside the domain " + text(state.box.lo) + " .. " + text(state.box.hi);
     if (!bad.empty())
       throw InputError("checkpoint particle " + std::to_string(p.id[i]) + ": " + bad +
                        "; the checkpoint is damaged or was edited, restart from another one");

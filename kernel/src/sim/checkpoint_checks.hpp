@@ -11,7 +11,8 @@
 
 namespace ovoid {
 
-class Simulation;
+struct SimState;
+struct SceneSettings;
 
 namespace checkpoint {
 
@@ -25,11 +26,11 @@ void put_sealed(std::ostream& out, const std::string& body);
 std::string get_sealed(std::istream& in);
 
 // The scene a checkpoint belongs to; the run file's must match it.
-void put_scene(std::ostream& out, const Simulation& sim);
-void check_scene(std::istream& in, const Simulation& sim);
+void put_scene(std::ostream& out, const SimState& state, const SceneSettings& scene);
+void check_scene(std::istream& in, const SimState& state, const SceneSettings& scene);
 
 // The restored particles: InputError naming the particle and the value.
-void check_particles(const Simulation& sim);
+void check_particles(const SimState& state);
 
 }  // namespace checkpoint
 }  // namespace ovoid

@@ -31,29 +31,29 @@ int open_face_left(const Box& box, const std::array<bool, 6>& open, Vec3 x) {
 }  // namespace
 
 bool Simulation::remove_escaped() {
-  const std::array<bool, 6> open = open_faces(box);
+  const std::array<bool, 6> open = open_faces(state_.box);
   if (std::find(open.begin(), open.end(), true) == open.end()) return false;
   std::vector<std::uint32_t> kept;
-  kept.reserve(particles.size());
+  kept.reserve(state_.particles.size());
   std::array<std::uint64_t, 6> left{};
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const int face = open_face_left(box, open, particles.position[i]);
+  for (std::size_t i = 0; i < state_.particles.size(); ++i) {
+    const int face = open_face_left(state_.box, open, state_.particles.position[i]);
     if (face < 0) kept.push_back(static_cast<std::uint32_t>(i));
     else ++left[static_cast<std::size_t>(face)];
   }
-  if (kept.size() == particles.size()) return false;
+  if (kept.size() == state_.particles.size()) return false;
   if (!guards.outflow_warned) {
     guards.outflow_warned = true;
     std::ostringstream o;
-    o << "particles left the domain through an open face at step " << step << " (t = " << time
+    o << "particles left the domain through an open face at step " << state_.step << " (t = " << state_.time
       << " s) and were removed:";
     for (int f = 0; f < 6; ++f)
       if (left[static_cast<std::size_t>(f)]) o << ' ' << left[static_cast<std::size_t>(f)] << " through " << Box::face_name(f / 2, f % 2 == 1);
     o << "; summary.json particles_removed counts them all (close the face with [domain] walls to keep them)";
     warn(*this, o.str());
   }
-  particles.retain(kept);
-  if (contact) neighbours.retain(kept);
+  state_.particles.retain(kept);
+  if (contact) state_.neighbours.retain(kept);
   renumber_others(kept);
   porosity_history_stale_ = true;  // as for an insertion: the cells' solid changed without moving gas
   return true;

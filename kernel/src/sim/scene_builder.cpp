@@ -55,10 +55,10 @@ struct SceneBuilder {
 
   void domain() {
     const ParamSet d = section("domain", sections::domain(), "the simulation box");
-    sim.box.lo = d.vec3("lo");
-    sim.box.hi = d.vec3("hi");
+    sim.state_.box.lo = d.vec3("lo");
+    sim.state_.box.hi = d.vec3("hi");
     for (int k = 0; k < 3; ++k)
-      if (!(sim.box.hi[k] > sim.box.lo[k]))
+      if (!(sim.state_.box.hi[k] > sim.state_.box.lo[k]))
         throw InputError(file.where("domain", "hi") + ": every component must exceed [domain] lo");
     const char axes[3] = {'x', 'y', 'z'};
     for (const auto& a : split(d.text("periodic"), ',')) {
@@ -66,7 +66,7 @@ struct SceneBuilder {
       const char* at = std::find(axes, axes + 3, a.size() == 1 ? a[0] : '?');
       if (at == axes + 3)
         throw InputError(file.where("domain", "periodic") + ": '" + echo(a) + "' is not an axis; accepted: x, y, z");
-      sim.box.periodic[at - axes] = true;
+      sim.state_.box.periodic[at - axes] = true;
     }
     const std::string walls = trim(d.text("walls"));
     if (walls == "none") return;
@@ -77,16 +77,16 @@ struct SceneBuilder {
         throw InputError(file.where("domain", "walls") + ": '" + echo(w) +
                          "' is not a box face; accepted: x-, x+, y-, y+, z-, z+ or none");
       const int k = static_cast<int>(std::find(axes, axes + 3, w[0]) - axes);
-      if (sim.box.periodic[k] && walls_given)
+      if (sim.state_.box.periodic[k] && walls_given)
         throw InputError(file.where("domain", "walls") + " lists " + w + ", but " + file.where("domain", "periodic") +
                          " makes " + w.substr(0, 1) + " periodic, and a periodic axis has no walls; remove " + w +
                          " from walls or " + w.substr(0, 1) + " from periodic");
-      if (sim.box.periodic[k]) continue;  // the default walls: a periodic axis has none
+      if (sim.state_.box.periodic[k]) continue;  // the default walls: a periodic axis has none
       Wall wall;
       wall.name = w;
-      wall.point = w[1] == '-' ? sim.box.lo : sim.box.hi;
+      wall.point = w[1] == '-' ? sim.state_.box.lo : sim.state_.box.hi;
       wall.normal[k] = w[1] == '-' ? 1.0 : -1.0;
-      sim.box.walls.push_back(wall);
+      sim.state_.box.walls.push_back(wall);
     }
   }
 
@@ -121,8 +121,8 @@ struct SceneBuilder {
         b = c = 0.5 * d_v / std::cbrt(eta);  // abc = (d_v/2)^3 with a = eta b
         a = eta * b;
       }
-      sim.particles.types.push_back(ParticleType::make(s.substr(5), a, b, c, t.real("density")));
-      check_derived(s, axes ? "semi_axes" : "d_v", sim.particles.types.back());
+      sim.state_.particles.types.push_back(ParticleType::make(s.substr(5), a, b, c, t.real("density")));
+      check_derived(s, axes ? "semi_axes" : "d_v", sim.state_.particles.types.back());
     }
   }
 
@@ -144,7 +144,7 @@ struct SceneBuilder {
   // fail after 200 attempts per particle, each against every particle placed.
   void check_fill(const std::string& s, const Insertion& ins) {
     constexpr double kJammed = 0.384;
-    const double r = sim.particles.types[ins.type].bounding_radius;
+    const double r = sim.state_.particles.types[ins.type].bounding_radius;
     const Vec3 size = ins.hi - ins.lo;
     const double fill = static_cast<double>(ins.count) * 4.0 / 3.0 * M_PI * r * r * r / (size.x * size.y * size.z);
     if (fill > kJammed)
@@ -156,9 +156,9 @@ struct SceneBuilder {
 
   std::uint32_t type_index(const std::string& section, const std::string& name) {
     std::vector<std::string> names;
-    for (std::size_t k = 0; k < sim.particles.types.size(); ++k) {
-      if (sim.particles.types[k].name == name) return static_cast<std::uint32_t>(k);
-      names.push_back(sim.particles.types[k].name);
+    for (std::size_t k = 0; k < sim.state_.particles.types.size(); ++k) {
+      if (sim.state_.particles.types[k].name == name) return static_cast<std::uint32_t>(k);
+      names.push_back(sim.state_.particles.types[k].name);
     }
     const std::string near = nearest(name, names);
     throw InputError(file.where(section, "type") + " = " + echo(name) + ": no [type." + echo(name) + "] section" +
@@ -180,18 +180,19 @@ struct SceneBuilder {
       ins.random_orientation = p.boolean("random_orientation");
       ins.time = p.real("time");
       for (int k = 0; k < 3; ++k)
-        if (!(ins.hi[k] > ins.lo[k]) || ins.lo[k] < sim.box.lo[k] || ins.hi[k] > sim.box.hi[k])
+        if (!(ins.hi[k] > ins.lo[k]) || ins.lo[k] < sim.state_.box.lo[k] || ins.hi[k] > sim.state_.box.hi[k])
           throw InputError(file.where(s, "region_hi") + ": the insertion region must be a non-empty box "
                            "inside [domain] lo..hi");
       check_fill(s, ins);
-      sim.insertions.push_back(ins);
+      sim.scene_.insertions.push_back(ins);
     }
+    sim.state_.inserted.assign(sim.scene_.insertions.size(), 0);
     for (const auto& s : file.sections_with_prefix("particle.")) {
       const ParamSet p = section(s, sections::particle(), "a single particle");
       const auto q = p.real_list("orientation");
       if (q.size() != 4 || std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) < 1e-12)
         throw InputError(file.where(s, "orientation") + ": expected a non-zero quaternion w,x,y,z");
-      sim.particles.add(type_index(s, p.text("type")), p.vec3("position"), Quat{q[0], q[1], q[2], q[3]},
+      sim.state_.particles.add(type_index(s, p.text("type")), p.vec3("position"), Quat{q[0], q[1], q[2], q[3]},
                         p.vec3("velocity"), p.vec3("angular_velocity"));
     }
   }
@@ -203,7 +204,7 @@ struct SceneBuilder {
     const ParamSpecs specs = sections::merged(kernel, e.params, e.name);
     const ParamSet all = section(sect, specs, "the " + e.name + " " + kind + " plugin");
     if (kernel_values) *kernel_values = all;
-    sim.plugin_names.emplace_back(kind, e.name);
+    sim.scene_.plugin_names.emplace_back(kind, e.name);
     return create<T>(e, all, ctx);
   }
 
@@ -231,7 +232,7 @@ struct SceneBuilder {
     const PluginEntry* model = sim.contact ? contact_entry() : nullptr;
     const std::vector<WallMaterial> walls =
         materials::read_walls(file, model ? model->material : MaterialKeys{}, model ? model->name : "",
-                              sim.box.walls, schema);
+                              sim.state_.box.walls, schema);
     if (sim.contact) materials::apply(file, *sim.contact, ContactMaterials{type_materials, walls});
   }
 
@@ -241,7 +242,7 @@ struct SceneBuilder {
   }
 
   void physics() {
-    const bool has_particles = !sim.insertions.empty() || sim.particles.size() > 0;
+    const bool has_particles = !sim.scene_.insertions.empty() || sim.state_.particles.size() > 0;
     if (has_particles || file.find("contact")) {
       const std::string model = file.get("contact", "model");
       if (model.empty())
@@ -256,30 +257,30 @@ struct SceneBuilder {
     sim.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
     const GridRequest g = sim.fluid->grid();
     const bool gridded = g.nx > 0 && g.ny > 0 && g.nz > 0;
-    check_memory(file, sim, gridded ? static_cast<double>(g.nx) * g.ny * g.nz : 0);
+    check_memory(file, sim.state_, sim.scene_, gridded ? static_cast<double>(g.nx) * g.ny * g.nz : 0);
     if (!gridded) {
       require_absent("drag", "the scene has no gas ([fluid] model = " + fluid_model +
                      "), so a drag law would not be used; remove [drag] or choose a fluid solver");
       require_absent("gas", "the scene has no gas ([fluid] model = " + fluid_model +
                      "); remove [gas] or choose a fluid solver");
-      sim.left_out.push_back("couple, fluid, fluid_forces: [fluid] model = " + fluid_model +
+      sim.scene_.left_out.push_back("couple, fluid, fluid_forces: [fluid] model = " + fluid_model +
                              " (no gas: no cells allocated, no drag law loaded)");
       return;
     }
-    sim.coupling_interval = static_cast<int>(fluid_values.integer("coupling_interval"));
+    sim.scene_.coupling_interval = static_cast<int>(fluid_values.integer("coupling_interval"));
     sim.coupling_.configure(static_cast<int>(fluid_values.integer("porosity_samples")),
                             fluid_values.real("porosity_floor"), fluid_values.real("smoothing_width"));
-    sim.cells.emplace(g.nx, g.ny, g.nz, sim.box.lo, sim.box.hi);
-    sim.particles.enable_fluid();
+    sim.state_.cells.emplace(g.nx, g.ny, g.nz, sim.state_.box.lo, sim.state_.box.hi);
+    sim.state_.particles.enable_fluid();
     const std::string drag_model = file.get("drag", "model");
     if (drag_model.empty())
       throw InputError(file.where("drag", "model") + ": missing; a scene with gas needs a drag law (available: " +
                        join(registry.available("drag"), ", ") + ")");
     sim.drag = plugin<DragLaw>("drag", "drag", sections::drag(), drag_model, nullptr);
     sim.has_fluid_phase_ = true;
-    const double smallest_cell = std::min({sim.cells->spacing.x, sim.cells->spacing.z,
-                                           g.ny > 1 ? sim.cells->spacing.y : 1e300});
-    for (const auto& t : sim.particles.types)
+    const double smallest_cell = std::min({sim.state_.cells->spacing.x, sim.state_.cells->spacing.z,
+                                           g.ny > 1 ? sim.state_.cells->spacing.y : 1e300});
+    for (const auto& t : sim.state_.particles.types)
       if (smallest_cell < t.d_v && fluid_values.real("smoothing_width") == 0)
         sim.warnings.push_back("cells (" + num(smallest_cell) + " m) are smaller than particle type " +
                                t.name + " (d_v " + num(t.d_v) + " m): porosity will be noisy; set "
@@ -290,6 +291,8 @@ struct SceneBuilder {
   // before a run creates its folder), so their own checks of their values run
   // too; a writer creates no file before its first write (writer.hpp), and
   // the stand-in folder below cannot hold one.
+  void choose_time_step(const ParamSet& run);  // below
+
   void writers() {
     std::map<std::string, std::string> files_of;  // writer and prefix -> the section writing those files
     for (const auto& s : file.sections_with_prefix("output.")) {
@@ -301,7 +304,7 @@ struct SceneBuilder {
       slot.label = label;
       slot.name = e.name;
       slot.interval = static_cast<std::uint64_t>(all.integer("interval"));
-      sim.plugin_names.emplace_back("output", e.name);
+      sim.scene_.plugin_names.emplace_back("output", e.name);
       if (all.has("prefix")) {
         const auto [it, fresh] = files_of.emplace(e.name + "\n" + all.text("prefix"), s);
         if (!fresh)
@@ -314,7 +317,7 @@ struct SceneBuilder {
       if (!options.output_dir.empty()) slot.writer = std::move(writer);
       sim.writers.push_back(std::move(slot));
     }
-    if (sim.writers.empty()) sim.left_out.push_back("output: no [output.*] section (only summary.json is written)");
+    if (sim.writers.empty()) sim.scene_.left_out.push_back("output: no [output.*] section (only summary.json is written)");
   }
 };
 
@@ -323,14 +326,14 @@ struct SceneBuilder {
 namespace ovoid {
 
 namespace {
-double estimated_impact_speed(const Simulation& sim) {
+double estimated_impact_speed(const SimState& state, const SceneSettings& scene) {
   // Fastest inserted particle plus free fall over the box height.
   double v = 0;
-  for (const auto& ins : sim.insertions)
+  for (const auto& ins : scene.insertions)
     v = std::max(v, norm(ins.velocity) + std::sqrt(3.0) * ins.velocity_spread);
-  for (const auto& u : sim.particles.velocity) v = std::max(v, norm(u));
-  const double h = sim.box.hi.z - sim.box.lo.z;
-  return std::max(0.1, v + std::sqrt(2 * norm(sim.gravity) * h));
+  for (const auto& u : state.particles.velocity) v = std::max(v, norm(u));
+  const double h = state.box.hi.z - state.box.lo.z;
+  return std::max(0.1, v + std::sqrt(2 * norm(scene.gravity) * h));
 }
 
 // What a given dt costs in restitution when the shortest contact lasts fewer
@@ -355,35 +358,37 @@ std::string restitution_warning(const TimeStepLimit& lim, double dt) {
   return buf;
 }
 
-void choose_time_step(SceneBuilder& b, const ParamSet& run) {
-  Simulation& sim = b.sim;
-  const double impact = run.is_auto("impact_speed") ? estimated_impact_speed(sim) : run.real("impact_speed");
+}  // namespace
+
+void SceneBuilder::choose_time_step(const ParamSet& run) {
+  const double impact =
+      run.is_auto("impact_speed") ? estimated_impact_speed(sim.state_, sim.scene_) : run.real("impact_speed");
   if (!sim.contact) {
     if (run.is_auto("dt"))
-      throw InputError(b.file.where("run", "dt") + " = auto needs a contact model to set the time step; "
+      throw InputError(file.where("run", "dt") + " = auto needs a contact model to set the time step; "
                        "give dt in seconds");
-    sim.dt = run.real("dt");
-    sim.dt_reason = "given";
+    sim.state_.dt = run.real("dt");
+    sim.scene_.dt_reason = "given";
     return;
   }
-  const TimeStepLimit lim = sim.contact->time_step_limit(sim.particles, impact);
+  const TimeStepLimit lim = sim.contact->time_step_limit(sim.state_.particles, impact);
   if (run.is_auto("dt")) {
-    sim.dt = lim.recommended;
-    sim.dt_reason = "auto: " + lim.reason + " at impact speed " + num(impact) + " m/s";
+    sim.state_.dt = lim.recommended;
+    sim.scene_.dt_reason = "auto: " + lim.reason + " at impact speed " + num(impact) + " m/s";
     return;
   }
-  sim.dt = run.real("dt");
-  sim.dt_reason = "given";
-  if (sim.dt > lim.hard_limit)
-    throw InputError(b.file.where("run", "dt") + " = " + num(sim.dt) + " s is above the stable limit " +
+  sim.state_.dt = run.real("dt");
+  sim.scene_.dt_reason = "given";
+  if (sim.state_.dt > lim.hard_limit)
+    throw InputError(file.where("run", "dt") + " = " + num(sim.state_.dt) + " s is above the stable limit " +
                      num(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
                      num(impact) + " m/s); use dt = auto or dt <= " + num(lim.recommended));
-  if (sim.dt > lim.recommended)
-    sim.warnings.push_back("[run] dt = " + num(sim.dt) + " s is above the recommended " + num(lim.recommended) +
-                           " s (" + lim.reason + "): contacts are resolved coarsely; " +
-                           restitution_warning(lim, sim.dt) + "use dt = auto or dt <= " + num(lim.recommended));
+  if (sim.state_.dt > lim.recommended)
+    sim.warnings.push_back("[run] dt = " + num(sim.state_.dt) + " s is above the recommended " +
+                           num(lim.recommended) + " s (" + lim.reason + "): contacts are resolved coarsely; " +
+                           restitution_warning(lim, sim.state_.dt) + "use dt = auto or dt <= " +
+                           num(lim.recommended));
 }
-}  // namespace
 
 std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegistry& registry,
                                               const RunOptions& options) {
@@ -393,56 +398,56 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   const ParamSet run = b.section("run", sections::run(), "the run");
   if (!run.has("end_time") && !run.has("steps"))
     throw InputError(file.where("run", "end_time") + ": missing; give end_time (s) or steps");
-  sim->gravity = run.vec3("gravity");
-  sim->end_time = run.has("end_time") ? run.real("end_time") : 0;
-  sim->max_steps = run.has("steps") ? static_cast<std::uint64_t>(run.integer("steps")) : 0;
-  sim->settle_speed = run.real("settle_speed");
-  sim->overlap_stop_ratio = run.real("overlap_stop_ratio");
-  sim->seed = static_cast<std::uint64_t>(run.integer("seed"));
-  sim->rng.seed(sim->seed);
-  sim->restart_from = run.text("restart");
-  sim->average_from = run.has("average_from") ? run.real("average_from") : -1;
-  sim->average_interval = static_cast<std::uint64_t>(run.integer("average_interval"));
-  sim->run_file = echo(file.path, 400);
-  sim->name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
+  sim->scene_.gravity = run.vec3("gravity");
+  sim->scene_.end_time = run.has("end_time") ? run.real("end_time") : 0;
+  sim->scene_.max_steps = run.has("steps") ? static_cast<std::uint64_t>(run.integer("steps")) : 0;
+  sim->scene_.settle_speed = run.real("settle_speed");
+  sim->scene_.overlap_stop_ratio = run.real("overlap_stop_ratio");
+  sim->scene_.seed = static_cast<std::uint64_t>(run.integer("seed"));
+  sim->state_.rng.seed(sim->scene_.seed);
+  sim->scene_.restart_from = run.text("restart");
+  sim->scene_.average_from = run.has("average_from") ? run.real("average_from") : -1;
+  sim->scene_.average_interval = static_cast<std::uint64_t>(run.integer("average_interval"));
+  sim->scene_.run_file = echo(file.path, 400);
+  sim->scene_.name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
   b.domain();
   const ParamSet gas = b.section("gas", sections::gas(), "the gas");
-  sim->gas.density = gas.real("density");
-  sim->gas.viscosity = gas.real("viscosity");
+  sim->scene_.gas.density = gas.real("density");
+  sim->scene_.gas.viscosity = gas.real("viscosity");
   b.ctx.log = spdlog::default_logger();
   b.ctx.output_dir = options.output_dir;
-  b.ctx.domain_lo = sim->box.lo;
-  b.ctx.domain_hi = sim->box.hi;
-  b.ctx.gravity = sim->gravity;
+  b.ctx.domain_lo = sim->state_.box.lo;
+  b.ctx.domain_hi = sim->state_.box.hi;
+  b.ctx.gravity = sim->scene_.gravity;
   b.types();
   b.placements();
-  sim->scene_particles = sim->particles.size();
-  check_initial_particles(file, *sim);
-  b.ctx.particle_count = scene_particle_count(*sim);
+  sim->scene_.scene_particles = sim->state_.particles.size();
+  check_initial_particles(file, sim->state_, sim->scene_);
+  b.ctx.particle_count = scene_particle_count(sim->state_, sim->scene_);
   b.physics();
-  if (sim->fluid && sim->cells) {
-    b.ctx.gas_density = sim->gas.density;
-    b.ctx.gas_viscosity = sim->gas.viscosity;
+  if (sim->fluid && sim->state_.cells) {
+    b.ctx.gas_density = sim->scene_.gas.density;
+    b.ctx.gas_viscosity = sim->scene_.gas.viscosity;
   }
   prepare_guards(*sim);  // terminal velocities for the elutriation guard
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
-  choose_time_step(b, run);
-  check_step_count(file, *sim);
+  b.choose_time_step(run);
+  check_step_count(file, sim->state_, sim->scene_);
   check_all_validated(file, b.schema);
   for (int k = 0; k < 3; ++k)
-    if (sim->box.periodic[k] && !sim->particles.types.empty()) {
+    if (sim->state_.box.periodic[k] && !sim->state_.particles.types.empty()) {
       double r = 0;
-      for (const auto& t : sim->particles.types) r = std::max(r, t.bounding_radius);
-      if (sim->box.hi[k] - sim->box.lo[k] < 6 * r)
+      for (const auto& t : sim->state_.particles.types) r = std::max(r, t.bounding_radius);
+      if (sim->state_.box.hi[k] - sim->state_.box.lo[k] < 6 * r)
         throw InputError(file.where("domain", "periodic") + ": the box must be at least 3 particle "
                          "diameters long along a periodic axis");
     }
   double rmin = 1e300;
-  for (const auto& t : sim->particles.types) rmin = std::min(rmin, t.bounding_radius);
+  for (const auto& t : sim->state_.particles.types) rmin = std::min(rmin, t.bounding_radius);
   const double skin = run.is_auto("skin") ? 0.2 * rmin : run.real("skin");
-  sim->neighbours.configure(skin, sim->contact ? sim->contact->history_width() : 0);
-  sim->contact_phase_.configure(sim->contact.get(), sim->box.walls.size());
+  sim->state_.neighbours.configure(skin, sim->contact ? sim->contact->history_width() : 0);
+  sim->contact_phase_.configure(sim->contact.get(), sim->state_.box.walls.size());
   return sim;
 }
 

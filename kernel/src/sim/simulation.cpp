@@ -31,21 +31,21 @@ void Simulation::timed(std::size_t phase, const std::function<void()>& work) {
 
 std::string Simulation::plan() const {
   std::ostringstream o;
-  o << "scene " << name << ": " << particles.size() << " particles now";
+  o << "scene " << scene_.name << ": " << state_.particles.size() << " particles now";
   std::uint64_t inserted = 0;
-  for (const auto& ins : insertions) inserted += ins.count;
+  for (const auto& ins : scene_.insertions) inserted += ins.count;
   if (inserted) o << ", " << inserted << " to insert";
-  o << ", " << particles.types.size() << " particle type(s), " << box.walls.size() << " wall(s)\n";
-  o << "time step " << dt << " s (" << dt_reason << ")";
-  if (end_time > 0) o << ", end time " << end_time << " s";
-  if (max_steps > 0) o << ", at most " << max_steps << " steps";
+  o << ", " << state_.particles.types.size() << " particle type(s), " << state_.box.walls.size() << " wall(s)\n";
+  o << "time step " << state_.dt << " s (" << scene_.dt_reason << ")";
+  if (scene_.end_time > 0) o << ", end time " << scene_.end_time << " s";
+  if (scene_.max_steps > 0) o << ", at most " << scene_.max_steps << " steps";
   o << ": " << steps_text() << "\n";
-  if (cells) o << "cells " << cells->nx << " x " << cells->ny << " x " << cells->nz << "\n";
+  if (state_.cells) o << "cells " << state_.cells->nx << " x " << state_.cells->ny << " x " << state_.cells->nz << "\n";
   o << "phases of a step:\n";
   for (const auto& p : phases) o << "  " << p.name << "  <- " << p.bound << "  (" << p.when << ")\n";
-  if (!left_out.empty()) {
+  if (!scene_.left_out.empty()) {
     o << "left out (not needed by this scene):\n";
-    for (const auto& l : left_out) o << "  " << l << "\n";
+    for (const auto& l : scene_.left_out) o << "  " << l << "\n";
   }
   for (const auto& w : warnings) o << "warning: " << w << "\n";
   return o.str();
@@ -54,14 +54,18 @@ std::string Simulation::plan() const {
 std::string Simulation::steps_text() const {
   std::ostringstream o;
   o.precision(15);
-  o << planned_steps(*this) << " steps";
+  o << planned_steps(state_, scene_) << " steps";
   return o.str();
 }
 
 void Simulation::insert_due() {
-  for (auto& ins : insertions) {
-    if (ins.done || time + 0.5 * dt < ins.time) continue;
-    ins.done = true;
+  ParticleStore& particles = state_.particles;
+  std::mt19937_64& rng = state_.rng;
+  const std::string& run_file = scene_.run_file;
+  for (std::size_t k = 0; k < scene_.insertions.size(); ++k) {
+    const Insertion& ins = scene_.insertions[k];
+    if (state_.inserted[k] || state_.time + 0.5 * state_.dt < ins.time) continue;
+    state_.inserted[k] = true;
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
     const ParticleType& t = particles.types[ins.type];
@@ -105,19 +109,13 @@ void Simulation::insert_due() {
 // One range of particles per thread, cut at equal shares of particles plus
 // candidate pairs; recut after each neighbour-list build.
 void Simulation::balance_ranges(bool group) {
-  const std::size_t n = particles.size();
-  const bool listed = contact && neighbours.first.size() == n + 1;
+  const std::size_t n = state_.particles.size();
+  const bool listed = contact && state_.neighbours.first.size() == n + 1;
   executor_.ranges().balance(
-      n, listed ? neighbours.first.data() : nullptr,
-      listed && neighbours.active.size() == neighbours.pairs() ? neighbours.active.data() : nullptr,
+      n, listed ? state_.neighbours.first.data() : nullptr,
+      listed && state_.neighbours.active.size() == state_.neighbours.pairs() ? state_.neighbours.active.data() : nullptr,
       Executor::threads());
   if (listed && group) group_borders();
-}
-
-std::string Simulation::plugin_of(const std::string& kind) const {
-  for (const auto& [k, n] : plugin_names)
-    if (k == kind) return n;
-  return "-";
 }
 
 void Simulation::setup_phases() {
@@ -127,12 +125,12 @@ void Simulation::setup_phases() {
     return phases.size() - 1;
   };
   ph_integrate_ = add("integrate", "kernel: velocity Verlet + body-frame free rotation", "every step");
-  ph_neighbour_ = add("neighbour", "kernel: linked cells + Verlet list (skin " + num(neighbours.skin) + " m)",
+  ph_neighbour_ = add("neighbour", "kernel: linked cells + Verlet list (skin " + num(state_.neighbours.skin) + " m)",
                       "every step, rebuilt when a particle moved skin/2");
-  ph_contact_ = add("contact", "contact plugin " + plugin_of("contact"), "every step");
+  ph_contact_ = add("contact", "contact plugin " + scene_.plugin_of("contact"), "every step");
   if (has_fluid_phase_) {
-    ph_couple_ = add("couple", "kernel: porosity, drag law " + plugin_of("drag"), every(coupling_interval));
-    ph_fluid_ = add("fluid", "fluid plugin " + plugin_of("fluid"), every(coupling_interval));
+    ph_couple_ = add("couple", "kernel: porosity, drag law " + scene_.plugin_of("drag"), every(scene_.coupling_interval));
+    ph_fluid_ = add("fluid", "fluid plugin " + scene_.plugin_of("fluid"), every(scene_.coupling_interval));
     ph_fluid_forces_ = add("fluid_forces", "kernel: drag (implicit) + pressure gradient", "every step");
   }
   if (!writers.empty()) {
@@ -145,26 +143,26 @@ void Simulation::setup_phases() {
 void Simulation::initial_forces() {
   setup_phases();
   if (has_fluid_phase_) {
-    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
-    fluid->initialise(fctx, *cells);
+    FluidContext fctx{&state_.particles, scene_.gas.density, scene_.gas.viscosity, scene_.gravity, state_.time};
+    fluid->initialise(fctx, *state_.cells);
   }
   insert_due();
-  particles.clear_forces();
+  state_.particles.clear_forces();
   balance_ranges();
   executor_.run([&](Team& team) {
     if (team.leader()) lap_mark_ = std::chrono::steady_clock::now();
     if (contact) {
-      neighbours.build(particles, box, team);
+      state_.neighbours.build(state_.particles, state_.box, team);
       team.once([&] { after_list_build(); });
-      contact_phase_.run(particles, neighbours, box, dt, contact_stats, team);
+      contact_phase_.run(state_.particles, state_.neighbours, state_.box, state_.dt, contact_stats, team);
       team.each_range([&](int, std::size_t begin, std::size_t end) {
-        contact_phase_.add_spills(particles, begin, end);
-        ContactPhase::add_contact_forces(particles, begin, end);
+        contact_phase_.add_spills(state_.particles, begin, end);
+        ContactPhase::add_contact_forces(state_.particles, begin, end);
       });
     }
     if (has_fluid_phase_) couple_on(team);
   });
-  if (has_fluid_phase_) coupling_.apply_fluid_forces(particles);
+  if (has_fluid_phase_) coupling_.apply_fluid_forces(state_.particles);
 }
 
 // The list build renumbered the particles (near in space, near in memory):
@@ -174,7 +172,7 @@ void Simulation::initial_forces() {
 // some tens of steps gain from it. The guess is from the state alone, so a
 // restarted run decides as the uninterrupted one did.
 void Simulation::after_list_build() {
-  renumber_others(neighbours.renumbered);
+  renumber_others(state_.neighbours.renumbered);
   constexpr double kGroupingPaysAfter = 100;  // steps the list is expected to last
   balance_ranges(list_outlasts(kGroupingPaysAfter));
 }
@@ -183,18 +181,21 @@ void Simulation::after_list_build() {
 // `steps` steps: the list is expected to last that long.
 bool Simulation::list_outlasts(double steps) const {
   double fastest2 = 0;
+  const ParticleStore& particles = state_.particles;
   for (std::size_t i = 0; i < particles.owned(); ++i) fastest2 = std::max(fastest2, norm2(particles.velocity[i]));
-  return std::sqrt(fastest2) * dt * steps < 0.5 * neighbours.skin;
+  return std::sqrt(fastest2) * state_.dt * steps < 0.5 * state_.neighbours.skin;
 }
 
 // After a new cut, each range's border particles are grouped at its ends
 // (range_borders.hpp), whether the cut came with a list build or not (a
 // new thread count, a measured recut).
 void Simulation::group_borders() {
-  const std::vector<std::uint32_t> grouped = border_order(PairLists{neighbours.first, neighbours.partner}, executor_.ranges(), particles.size());
+  const NeighbourList& list = state_.neighbours;
+  const std::vector<std::uint32_t> grouped =
+      border_order(PairLists{list.first, list.partner}, executor_.ranges(), state_.particles.size());
   if (grouped.empty()) return;
-  particles.reorder(grouped);
-  neighbours.renumber(grouped);
+  state_.particles.reorder(grouped);
+  state_.neighbours.renumber(grouped);
   renumber_others(grouped);
 }
 
@@ -206,7 +207,7 @@ void Simulation::renumber_others(const std::vector<std::uint32_t>& order) {
 }
 
 Frame Simulation::frame(bool final) const {
-  return Frame{step, time, &particles, cells ? &*cells : nullptr, &monitors, final, this};
+  return Frame{state_.step, state_.time, &state_.particles, state_.cells ? &*state_.cells : nullptr, &monitors, final, this};
 }
 
 void Simulation::write_frame(bool final) {
@@ -216,7 +217,7 @@ void Simulation::write_frame(bool final) {
     const Frame f = frame(final);
     for (auto& w : writers) {
       if (final && skip_final_output && skip_final_output()) break;
-      if (w.writer && (final || step % w.interval == 0)) {
+      if (w.writer && (final || state_.step % w.interval == 0)) {
         keep_state_before_frame(w);
         w.writer->write(f);
       }
@@ -257,34 +258,34 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     // A checkpoint of a sampling step was written before that step's sample
     // (the frames come first): the continued run takes it, as the
     // uninterrupted one did.
-    if (restored_ && cells && fluidization.due(step)) sample_fluidization();
+    if (restored_ && state_.cells && fluidization.due(state_.step)) sample_fluidization();
     // After a restart this is the checkpoint's own step once more: the
     // writers' restored states are from before its frame (writer.hpp), and a
     // writer whose files already hold it skips it.
     write_frame(false);
     auto done = [&] {
-      return (max_steps > 0 && step >= max_steps) || (end_time > 0 && time >= end_time - 0.5 * dt);
+      return (scene_.max_steps > 0 && state_.step >= scene_.max_steps) || (scene_.end_time > 0 && state_.time >= scene_.end_time - 0.5 * state_.dt);
     };
-    const auto total = static_cast<std::uint64_t>(planned_steps(*this));
+    const auto total = static_cast<std::uint64_t>(planned_steps(state_, scene_));
     while (!done()) {
       advance(steps_to_next_event());
       const bool stopping = stop_requested && stop_requested();
       if (stopping) status = "interrupted";  // the final frame below is this step's
       if (!writers.empty() && !stopping) {
         bool due = false;
-        for (const auto& w : writers) due = due || step % w.interval == 0;
+        for (const auto& w : writers) due = due || state_.step % w.interval == 0;
         if (due) write_frame(false);
       }
-      if (average_from >= 0 && time >= average_from - 0.5 * dt && step % average_interval == 0) accumulate_means();
+      if (scene_.average_from >= 0 && state_.time >= scene_.average_from - 0.5 * state_.dt && state_.step % scene_.average_interval == 0) accumulate_means();
       if (stopping) break;
-      if (step % 200 == 0) {
-        progress(total ? static_cast<double>(step) / total : 0);
+      if (state_.step % 200 == 0) {
+        progress(total ? static_cast<double>(state_.step) / total : 0);
         static_assert(FluidizationRecord::interval_steps == 200, "sampled with the progress check");
-        if (cells) sample_fluidization();
-        if (settle_speed > 0) {
-          if (!cells) compute_monitors();  // else just computed for the sample
+        if (state_.cells) sample_fluidization();
+        if (scene_.settle_speed > 0) {
+          if (!state_.cells) compute_monitors();  // else just computed for the sample
           const Figure* rms = monitors.find("rms_speed");
-          if (all_inserted() && rms && rms->value < settle_speed) { status = "settled"; break; }
+          if (all_inserted() && rms && rms->value < scene_.settle_speed) { status = "settled"; break; }
         }
       }
     }
@@ -305,29 +306,27 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
 // kBatch, so that a stop request is seen within that many steps.
 std::uint64_t Simulation::steps_to_next_event() const {
   constexpr std::uint64_t kBatch = 25, kCheck = 200;
-  const auto to_multiple = [this](std::uint64_t m) { return m - step % m; };
+  const auto to_multiple = [this](std::uint64_t m) { return m - state_.step % m; };
   std::uint64_t k = std::min(kBatch, to_multiple(kCheck));
   for (const auto& w : writers) k = std::min(k, to_multiple(w.interval));
-  if (average_from >= 0) k = std::min(k, to_multiple(average_interval));
-  if (max_steps > 0) k = std::min(k, max_steps > step ? max_steps - step : 1);
-  if (end_time > 0) {
+  if (scene_.average_from >= 0) k = std::min(k, to_multiple(scene_.average_interval));
+  if (scene_.max_steps > 0) k = std::min(k, scene_.max_steps > state_.step ? scene_.max_steps - state_.step : 1);
+  if (scene_.end_time > 0) {
     // done() at time >= end_time - dt/2; stop two steps short of it (time
     // sums dt step by step) and go on one step at a time
-    const double left = (end_time - 0.5 * dt - time) / dt;
+    const double left = (scene_.end_time - 0.5 * state_.dt - state_.time) / state_.dt;
     k = std::min(k, left > 3 ? static_cast<std::uint64_t>(left) - 2 : 1);
   }
   return std::max<std::uint64_t>(k, 1);
 }
 
 bool Simulation::all_inserted() const {
-  for (const auto& ins : insertions)
-    if (!ins.done) return false;
-  return true;
+  return std::all_of(state_.inserted.begin(), state_.inserted.end(), [](std::uint8_t done) { return done != 0; });
 }
 
 void Simulation::sample_fluidization() {
   compute_monitors();
-  fluidization.sample(step, time, monitors, all_inserted());
+  fluidization.sample(state_.step, state_.time, monitors, all_inserted());
 }
 
 void Simulation::accumulate_means() {
@@ -341,7 +340,7 @@ void Simulation::accumulate_means() {
 }
 
 std::size_t Simulation::memory_bytes() const {
-  return particles.bytes() + neighbours.bytes() + contact_phase_.bytes() + coupling_.bytes();
+  return state_.particles.bytes() + state_.neighbours.bytes() + contact_phase_.bytes() + coupling_.bytes();
 }
 
 }  // namespace ovoid

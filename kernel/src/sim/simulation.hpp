@@ -19,12 +19,12 @@
 #include "ovoid/fluid.hpp"
 #include "ovoid/particles.hpp"
 #include "ovoid/writer.hpp"
-#include "sim/box.hpp"
 #include "sim/fluidization_record.hpp"
 #include "sim/contact_phase.hpp"
 #include "sim/coupling.hpp"
 #include "sim/guards.hpp"
-#include "sim/neighbour.hpp"
+#include "sim/scene_settings.hpp"
+#include "sim/sim_state.hpp"
 #include "parallel/executor.hpp"
 
 namespace ovoid {
@@ -37,17 +37,6 @@ struct PhaseInfo {
   std::string bound;     // plugin or kernel routine bound to it
   std::string when;      // "every step", "every 10 steps", ...
   double seconds = 0;    // wall time spent
-};
-
-struct Insertion {
-  std::string name;
-  std::uint32_t type = 0;
-  std::uint64_t count = 0;
-  Vec3 lo, hi, velocity;
-  double velocity_spread = 0;  // m/s, uniform in [-s, s] per component
-  bool random_orientation = true;
-  double time = 0;             // s
-  bool done = false;
 };
 
 struct WriterSlot {
@@ -102,53 +91,33 @@ class Simulation : public StateSource {
   // not one to go on from.
   void restore(std::istream& in);
 
-  // --- state (read by the summary, tests and writers) ---
-  ParticleStore particles;
-  std::optional<CellStore> cells;
-  Box box;
-  double dt = 0;               // s
-  std::string dt_reason;       // how dt was chosen
-  double end_time = 0;         // s
-  std::uint64_t max_steps = 0; // 0: none
-  double settle_speed = 0;     // m/s, 0: off
-  std::uint64_t step = 0;
-  double time = 0;             // s
-  Vec3 gravity;
-  GasProperties gas;
-  int coupling_interval = 1;
+  // The state a step changes and the scene as built, read-only.
+  const SimState& state() const { return state_; }
+  const SceneSettings& scene() const { return scene_; }
+  // For tests that plant a state (a NaN, a particle pushed out of the box)
+  // and see what the step, the guards or a checkpoint make of it.
+  ParticleStore& particles_mut() { return state_.particles; }
+  std::vector<double>& pair_history_mut() { return state_.neighbours.history; }
+
+  // --- what the run tallies (read by the summary, tests and writers) ---
   std::vector<PhaseInfo> phases;
-  std::vector<std::string> left_out;   // phases / stores the scene does not need, and why
   std::vector<std::string> warnings;
-  std::vector<std::pair<std::string, std::string>> plugin_names;  // kind -> name
   ContactStats contact_stats;
   CouplingStats coupling_stats;
-  NeighbourList neighbours;
   Figures monitors;            // latest monitors
-  std::string name;
-  std::uint64_t seed = 0;             // [run] seed
-  std::uint64_t scene_particles = 0;  // placed by [particle.*] sections
-  // All the scene's particles: [particle.*] and every [insert.*] count.
-  std::uint64_t planned_particles() const;
-  std::string run_file;        // path of the run file it was built from, for messages
-  std::string restart_from;    // [run] restart, resolved; "" when none
-  // Time averages of the monitors from average_from (s; < 0: off), sampled
-  // every average_interval steps: what converges in a chaotic fluidized bed.
+  // Time averages of the monitors from SceneSettings::average_from.
   struct Mean {
     std::string name, unit;
     double sum = 0;
     std::uint64_t samples = 0;
   };
-  double average_from = -1;
-  std::uint64_t average_interval = 100;
   std::vector<Mean> means;
   void accumulate_means();
   // Scenes with gas: samples for summary.json's "fluidization" figures.
   FluidizationRecord fluidization;
   void sample_fluidization();
   bool all_inserted() const;  // no insertion is still to come
-  double floor_area() const { return (box.hi.x - box.lo.x) * (box.hi.y - box.lo.y); }  // m^2
   double wall_seconds = 0;
-  double overlap_stop_ratio = 0.5;
   std::uint64_t non_finite = 0;
   GuardState guards;           // run-time guards (sim/guards.hpp)
 
@@ -157,8 +126,6 @@ class Simulation : public StateSource {
   std::unique_ptr<FluidSolver> fluid;
   std::unique_ptr<DragLaw> drag;
   std::vector<WriterSlot> writers;
-  std::vector<Insertion> insertions;
-  std::mt19937_64 rng;
 
   void compute_monitors();
   void insert_due();
@@ -170,10 +137,11 @@ class Simulation : public StateSource {
   const ParticleRanges& particle_ranges() const { return executor_.ranges(); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
-  std::string plugin_of(const std::string& kind) const;
 
  private:
   Simulation() = default;
+  SimState state_;
+  SceneSettings scene_;
   void timed(std::size_t phase, const std::function<void()>& work);
   // A new cut; `group`: then group each range's border particles at its ends.
   void balance_ranges(bool group = true);

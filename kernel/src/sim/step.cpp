@@ -45,7 +45,7 @@ void Simulation::advance() { advance(1); }
 // limit ends the region (settle_books then throws for it).
 void Simulation::advance(std::uint64_t steps) {
   if (steps == 0) return;
-  if (!executor_.ranges().fits(particles.size(), Executor::threads())) balance_ranges();
+  if (!executor_.ranges().fits(state_.particles.size(), Executor::threads())) balance_ranges();
   try {
     executor_.run([&](Team& team) {
       for (std::uint64_t s = 0; s < steps; ++s)
@@ -62,8 +62,8 @@ void Simulation::advance(std::uint64_t steps) {
 // contacts, for the particles [begin, end) of one range, in one pass. The
 // neighbour list's moved check runs in it too.
 void Simulation::first_pass(std::size_t begin, std::size_t end, StepFlags& flags) {
-  const double h = 0.5 * dt;
-  const std::size_t owned = particles.owned();
+  const double h = 0.5 * state_.dt;
+  const std::size_t owned = state_.particles.owned();
   // In blocks that stay in the core's first-level cache from the kicks to
   // the screen.
   constexpr std::size_t block = 128;
@@ -71,11 +71,11 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, StepFlags& flags
   for (std::size_t first = begin; first < end; first += block) {
     const std::size_t last = std::min(first + block, end);
     const std::size_t b = std::min(first, owned), e = std::min(last, owned);
-    Integrator::kick(particles, b, e, h, gravity);
-    Integrator::drift(particles, b, e, dt);
-    particles.clear_forces(first, last);
-    range_finite = drifted_finite(particles, b, e) && range_finite;
-    if (contact && !range_moved) range_moved = neighbours.moved_beyond_half_skin(particles, first, last);
+    Integrator::kick(state_.particles, b, e, h, scene_.gravity);
+    Integrator::drift(state_.particles, b, e, state_.dt);
+    state_.particles.clear_forces(first, last);
+    range_finite = drifted_finite(state_.particles, b, e) && range_finite;
+    if (contact && !range_moved) range_moved = state_.neighbours.moved_beyond_half_skin(state_.particles, first, last);
   }
   if (!range_finite) flags.finite.store(false, std::memory_order_relaxed);
   if (range_moved) flags.moved.store(true, std::memory_order_relaxed);
@@ -86,13 +86,13 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, StepFlags& flags
 // kick (the drag implicit in it). False when the kicked state is not finite.
 bool Simulation::last_pass(std::size_t begin, std::size_t end) {
   if (contact) {
-    contact_phase_.add_spills(particles, begin, end);
-    ContactPhase::add_contact_forces(particles, begin, end);
+    contact_phase_.add_spills(state_.particles, begin, end);
+    ContactPhase::add_contact_forces(state_.particles, begin, end);
   }
-  const std::size_t owned = particles.owned();
+  const std::size_t owned = state_.particles.owned();
   const std::size_t b = std::min(begin, owned), e = std::min(end, owned);
-  Integrator::kick(particles, b, e, 0.5 * dt, gravity);
-  return kicked_finite(particles, b, e);
+  Integrator::kick(state_.particles, b, e, 0.5 * state_.dt, scene_.gravity);
+  return kicked_finite(state_.particles, b, e);
 }
 
 // The tail as a stage of the team; a non-finite kick is named (and throws)
@@ -122,15 +122,15 @@ bool Simulation::step_on(Team& team) {
   // step's while every thread may still read this one's.
   // Every decision between stages is read from values no stage writes
   // until every thread has read them: the clock moves in the books.
-  StepFlags& flags = step_flags_[step % 2];
-  const bool couples_now = has_fluid_phase_ && (step + 1) % static_cast<std::uint64_t>(coupling_interval) == 0;
+  StepFlags& flags = step_flags_[state_.step % 2];
+  const bool couples_now = has_fluid_phase_ && (state_.step + 1) % static_cast<std::uint64_t>(scene_.coupling_interval) == 0;
   team.each_range([&](int, std::size_t begin, std::size_t end) { first_pass(begin, end, flags); });
   lap(team, ph_integrate_);
   const bool moved = flags.moved.load(std::memory_order_relaxed);
   team.once([&] { step_books(flags, moved, couples_now); });
   if (contact) {
     if (list_due_) {
-      neighbours.build(particles, box, team);
+      state_.neighbours.build(state_.particles, state_.box, team);
       team.once([&] {
         after_list_build();
         prepare_contacts();
@@ -139,12 +139,12 @@ bool Simulation::step_on(Team& team) {
     lap(team, ph_neighbour_);
     if (contact_phase_.needs_prepare())
       team.each_range([&](int, std::size_t begin, std::size_t end) {
-        contact_phase_.prepare_range(particles, begin, end, dt);
+        contact_phase_.prepare_range(state_.particles, begin, end, state_.dt);
       });
     team.each_range([&](int r, std::size_t begin, std::size_t end) {
-      contact_phase_.sweep_range(particles, neighbours, box, r, begin, end, dt);
-      if (has_fluid_phase_ && !couples_now) coupling_.apply_fluid_forces(particles, begin, end);
-      if (contact_phase_.overlap_ratio(r) > overlap_stop_ratio) overlapped_.store(true, std::memory_order_relaxed);
+      contact_phase_.sweep_range(state_.particles, state_.neighbours, state_.box, r, begin, end, state_.dt);
+      if (has_fluid_phase_ && !couples_now) coupling_.apply_fluid_forces(state_.particles, begin, end);
+      if (contact_phase_.overlap_ratio(r) > scene_.overlap_stop_ratio) overlapped_.store(true, std::memory_order_relaxed);
     });
     lap(team, ph_contact_);
     if (overlapped_.load(std::memory_order_relaxed)) {
@@ -155,7 +155,7 @@ bool Simulation::step_on(Team& team) {
   if (has_fluid_phase_ && (couples_now || !contact)) {
     if (couples_now) couple_on(team);
     team.each_range([&](int, std::size_t begin, std::size_t end) {
-      coupling_.apply_fluid_forces(particles, begin, end);
+      coupling_.apply_fluid_forces(state_.particles, begin, end);
     });
     lap(team, ph_fluid_forces_);
   }
@@ -168,18 +168,18 @@ bool Simulation::step_on(Team& team) {
 // list is due (list_due_, read by every thread after this stage).
 void Simulation::step_books(StepFlags& flags, bool moved, bool couples_now) {
   settle_books();
-  step_flags_[(step + 1) % 2].clear();
-  ++step;
-  time += dt;
+  step_flags_[(state_.step + 1) % 2].clear();
+  ++state_.step;
+  state_.time += state_.dt;
   if (!flags.finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
   // An escape is looked for where it matters: before a list build (a
   // particle that leaves moves far) and before the gas sees the particles.
   const bool removed = (moved || couples_now) && remove_escaped();
-  const std::size_t before = particles.size();
+  const std::size_t before = state_.particles.size();
   insert_due();
-  const bool changed = removed || particles.size() != before;
-  if (particles.size() != before) particles.clear_forces();
-  list_due_ = contact && neighbours.due(particles, executor_.ranges(), changed, moved);
+  const bool changed = removed || state_.particles.size() != before;
+  if (state_.particles.size() != before) state_.particles.clear_forces();
+  list_due_ = contact && state_.neighbours.due(state_.particles, executor_.ranges(), changed, moved);
   if (!contact && changed) balance_ranges();
   if (contact && !list_due_) prepare_contacts();
   books_pending_ = true;
@@ -188,8 +188,8 @@ void Simulation::step_books(StepFlags& flags, bool moved, bool couples_now) {
 // The contact phase's tables for this step's store, list and cut, and the
 // model's begin_step.
 void Simulation::prepare_contacts() {
-  contact_phase_.begin_step(particles, dt);
-  contact_phase_.prepare_steps(particles, neighbours, box, executor_.ranges());
+  contact_phase_.begin_step(state_.particles, state_.dt);
+  contact_phase_.prepare_steps(state_.particles, state_.neighbours, state_.box, executor_.ranges());
 }
 
 // The end of the last step, kept for the next step's books (no stage of its
@@ -206,9 +206,9 @@ void Simulation::settle_books() {
 // at the particles, in stages of the team.
 void Simulation::couple_on(Team& team) {
   try {
-    coupling_.particles_to_cells(particles, *cells, *drag, gas, coupling_stats, team);
+    coupling_.particles_to_cells(state_.particles, *state_.cells, *drag, scene_.gas, coupling_stats, team);
     team.once([&] {
-      if (porosity_history_stale_) fluid->reset_porosity_history(*cells);
+      if (porosity_history_stale_) fluid->reset_porosity_history(*state_.cells);
       porosity_history_stale_ = false;
     });
   } catch (const TeamAbandoned&) {
@@ -216,15 +216,15 @@ void Simulation::couple_on(Team& team) {
   }
   lap(team, ph_couple_);
   team.once([&] {
-    FluidContext fctx{&particles, gas.density, gas.viscosity, gravity, time};
+    FluidContext fctx{&state_.particles, scene_.gas.density, scene_.gas.viscosity, scene_.gravity, state_.time};
     try {
-      fluid->advance(fctx, *cells, dt * coupling_interval);
+      fluid->advance(fctx, *state_.cells, state_.dt * scene_.coupling_interval);
     } catch (const RunError& e) {
       ++guards.fluid_failures;
       throw RunError(fluid_failure_message(*this, "fluid", e.what()));
     }
   });
-  coupling_.cells_to_particles(particles, *cells, team);
+  coupling_.cells_to_particles(state_.particles, *state_.cells, team);
   team.once([&] { after_fluid_step(*this); });
   lap(team, ph_fluid_);
 }

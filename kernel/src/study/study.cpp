@@ -145,7 +145,7 @@ std::size_t check_runs(const RawRunFile& file, PluginRegistry& registry, const S
   for (std::size_t i = 0; i < plan.values.size(); ++i) {
     try {
       const auto sim = Simulation::build(at_value(file, plan, i), registry, run_options(plan, o, i, ""));
-      most = std::max(most, static_cast<std::size_t>(sim->planned_particles()));
+      most = std::max(most, static_cast<std::size_t>(sim->scene().planned_particles()));
     } catch (const InputError& e) {
       throw InputError("--vary " + plan.dotted() + " = " + plan.value_text[i] + ": " + e.what());
     }
