@@ -120,19 +120,19 @@ void settle(Simulation& sim, const char* runfile) {
   while (sim.state().time < sim.scene().end_time) {  // the run's own criterion
     sim.advance(200);
     sim.compute_monitors();
-    if (sim.monitors.find("rms_speed")->value < sim.scene().settle_speed) break;
+    if (sim.record().monitors.find("rms_speed")->value < sim.scene().settle_speed) break;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sim.compute_monitors();
   std::printf("scene %s: %zu particles settled at t = %.3f s after %llu steps (%.1f s wall); "
               "%.2f contacts per particle, %zu neighbour pairs\n",
               runfile, sim.state().particles.size(), sim.state().time, static_cast<unsigned long long>(sim.state().step), wall,
-              sim.monitors.find("coordination_number")->value, sim.state().neighbours.pairs());
-  for (auto& ph : sim.phases) ph.seconds = 0;  // phase times printed cover the timed steps only
+              sim.record().monitors.find("coordination_number")->value, sim.state().neighbours.pairs());
+  sim.reset_phase_times();  // phase times printed cover the timed steps only
 }
 
 void print_footer(const Simulation& sim, std::uint64_t builds_before, long timed_steps) {
-  for (const auto& p : sim.phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
+  for (const auto& p : sim.record().phases) std::printf("  phase %-12s %.3f s\n", p.name.c_str(), p.seconds);
   std::printf("  neighbour-list builds %llu in %ld steps; work shares",
               static_cast<unsigned long long>(sim.state().neighbours.builds - builds_before), timed_steps);
   for (const double share : sim.particle_ranges().work_shares()) std::printf(" %.3f", share);

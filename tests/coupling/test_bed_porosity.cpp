@@ -60,7 +60,7 @@ model = hertz-mindlin
 
 double monitor_porosity(Simulation& sim) {
   sim.compute_monitors();
-  const auto* f = sim.monitors.find("porosity");
+  const auto* f = sim.record().monitors.find("porosity");
   return f ? f->value : -1;
 }
 }  // namespace

@@ -106,7 +106,7 @@ double ergun_gradient(double eps, double U, double d, const GasProperties& g) {
          1.75 * g.density * U * U * (1 - eps) / (eps * eps * eps * d);
 }
 
-double pressure_drop(const Simulation& sim) { return sim.monitors.find("pressure_drop")->value; }
+double pressure_drop(const Simulation& sim) { return sim.record().monitors.find("pressure_drop")->value; }
 }  // namespace
 
 // Reference: the Ergun equation evaluated independently on the porosity of
@@ -134,7 +134,7 @@ TEST(FixedBed, PressureDropFollowsErgunWithPlugFlowAndFvm) {
                     (ergun_gradient(c.porosity[k], U, 0.003, sim->scene().gas) + ergun_gradient(c.porosity[k + 1], U, 0.003, sim->scene().gas));
       const double measured = c.pressure[k1] - c.pressure[k2];
       EXPECT_NEAR(measured / expected, 1, 0.02) << fluid << " U = " << U;
-      EXPECT_LT(sim->monitors.find("rms_speed")->value, 0.01) << "the bed must stay fixed";
+      EXPECT_LT(sim->record().monitors.find("rms_speed")->value, 0.01) << "the bed must stay fixed";
     }
   }
 }
@@ -151,7 +151,7 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
                                                  "periodic = x,y\n"));
   ovoid::testing::run_until(*sim, 0.5);
   sim->compute_monitors();
-  const double packed_height = sim->monitors.find("bed_height")->value;
+  const double packed_height = sim->record().monitors.find("bed_height")->value;
   ovoid::testing::run_until(*sim, 0.8);
   const ParticleType& t = sim->state().particles.types[0];
   auto momentum_z = [&] {
@@ -175,8 +175,8 @@ TEST(FluidizedBed, PressureDropPlateauIsTheBedWeight) {
   const double momentum_rate = (momentum_z() - pz0) / (sim->state().time - t0) / area;  // Pa
   EXPECT_NEAR((sum / n - momentum_rate) / weight, 1, 0.03);
   sim->compute_monitors();
-  EXPECT_GT(sim->monitors.find("bed_height")->value, packed_height) << "the bed must have expanded";
-  EXPECT_GT(sim->monitors.find("rms_speed")->value, 0.02) << "the particles must be moving";
+  EXPECT_GT(sim->record().monitors.find("bed_height")->value, packed_height) << "the bed must have expanded";
+  EXPECT_GT(sim->record().monitors.find("rms_speed")->value, 0.02) << "the particles must be moving";
 }
 
 namespace {
@@ -247,7 +247,7 @@ TEST(Insertion, NewParticlesDisplaceNoGas) {
     for (int k = c.nz - 2; k < c.nz; ++k) EXPECT_NEAR(layer_flux(c, k), 0.2, 0.02) << fluid << " layer " << k;
     ovoid::testing::run_until(*sim, 0.6);  // the second batch lands and settles, gas on throughout
     sim->compute_monitors();
-    const Figure* mb = sim->monitors.find("mass_balance_error");
+    const Figure* mb = sim->record().monitors.find("mass_balance_error");
     ASSERT_NE(mb, nullptr) << fluid;
     EXPECT_LT(mb->value, 1e-3) << fluid;
     for (int k = c.nz - 2; k < c.nz; ++k) EXPECT_NEAR(layer_flux(c, k), 0.2, 0.02) << fluid << " layer " << k;

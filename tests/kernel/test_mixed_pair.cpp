@@ -29,7 +29,7 @@ TEST(MixedPair, SphereTouchesTheEllipsoidTipAtTheSumOfRadii) {
     sim->advance();
     const ParticleStore& p = sim->state().particles;
     const double distance = p.position[p.index_of(1)].x - p.position[p.index_of(0)].x;
-    if (first_touch < 0 && sim->contact_stats.pair_contacts > 0) first_touch = distance;
+    if (first_touch < 0 && sim->record().contact_stats.pair_contacts > 0) first_touch = distance;
   }
   ASSERT_GT(first_touch, 0) << "the sphere never touched the ellipsoid";
   EXPECT_LE(first_touch, a + r);
@@ -39,7 +39,7 @@ TEST(MixedPair, SphereTouchesTheEllipsoidTipAtTheSumOfRadii) {
   const ParticleStore& p = sim->state().particles;
   const Vec3 grain = p.velocity[p.index_of(0)], ball = p.velocity[p.index_of(1)];
   const double m_grain = p.type_of(p.index_of(0)).mass, m_ball = p.type_of(p.index_of(1)).mass;
-  EXPECT_EQ(sim->contact_stats.pair_contacts, 0u);
+  EXPECT_EQ(sim->record().contact_stats.pair_contacts, 0u);
   EXPECT_NEAR(ball.x - grain.x, 0.5 * v, 0.05 * v);
   EXPECT_NEAR(m_grain * grain.x + m_ball * ball.x, -m_ball * v, 1e-9 * m_ball * v);
 }

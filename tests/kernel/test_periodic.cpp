@@ -30,7 +30,7 @@ TEST(Periodic, CollisionAcrossTheFaceEqualsTheSameCollisionInside) {
   // ellipsoids 0.0045 m apart along x, closing at 2 x 0.5 m/s, hit within the 4 ms
   auto inside = scene(0.01275, 0.01725, 0.5);
   auto across = scene(0.02775, 0.00225, 0.5);  // the same pair, straddling x = 0.03 == 0
-  ASSERT_GT(inside->contact_stats.detection_failures + 1, 0u);
+  ASSERT_GT(inside->record().contact_stats.detection_failures + 1, 0u);
   for (std::uint64_t id = 0; id < 2; ++id) {  // by id: the kernel renumbers particles
     const std::size_t i = inside->state().particles.index_of(id), a = across->state().particles.index_of(id);
     const Vec3 vi = inside->state().particles.velocity[i], va = across->state().particles.velocity[a];

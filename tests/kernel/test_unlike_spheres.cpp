@@ -37,7 +37,7 @@ TEST(UnlikeSpheres, TouchAtTheSumOfRadiiAndPartAfterTheHertzContactTime) {
     sim->advance();
     const ParticleStore& p = sim->state().particles;
     const double distance = p.position[p.index_of(1)].x - p.position[p.index_of(0)].x;
-    if (sim->contact_stats.pair_contacts > 0) {
+    if (sim->record().contact_stats.pair_contacts > 0) {
       if (first_touch < 0) first_touch = distance;
       ++contact_steps;
     }

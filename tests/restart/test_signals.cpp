@@ -129,8 +129,7 @@ TEST(StopSignals, CutShortSkipsTheFinalFrameAndCheckpoint) {
     options.output_dir = dir + "/out";
     boost::filesystem::create_directories(options.output_dir);
     auto sim = Simulation::build(read_run_file(file, {}), *registry, options);
-    sim->stop_requested = [] { return true; };
-    sim->skip_final_output = [cut] { return cut; };
+    sim->set_stop_checks([] { return true; }, [cut] { return cut; });
     EXPECT_EQ(sim->run([](double) {}), "interrupted");
     ASSERT_GT(sim->state().step, 0u);
     // the checkpoint of the last step (the one of step 0 is written either way)

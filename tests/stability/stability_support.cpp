@@ -164,7 +164,7 @@ std::string warning_with(const nlohmann::json& summary, const std::string& part)
 }
 
 std::string warning_with(const Simulation& sim, const std::string& part) {
-  for (const auto& w : sim.warnings)
+  for (const auto& w : sim.record().warnings)
     if (w.find(part) != std::string::npos) return w;
   return "";
 }

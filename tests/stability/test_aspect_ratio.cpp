@@ -97,18 +97,18 @@ TEST(AspectRatio, PouredPackingsOfDiscsAndNeedlesStayBoundedAndDetectEveryContac
     const auto steps = static_cast<std::uint64_t>(std::ceil(sim->scene().end_time / sim->state().dt));
     for (std::uint64_t s = 1; s <= steps; ++s) {
       sim->advance();
-      worst_overlap = std::max(worst_overlap, sim->contact_stats.max_overlap_ratio);
+      worst_overlap = std::max(worst_overlap, sim->record().contact_stats.max_overlap_ratio);
       if (s % 20 == 0) e_max = std::max(e_max, stability::mechanical_energy(*sim));
     }
-    EXPECT_EQ(sim->contact_stats.detection_failures, 0u);
+    EXPECT_EQ(sim->record().contact_stats.detection_failures, 0u);
     EXPECT_LE(e_max, e0 * 1.01);
     EXPECT_LT(worst_overlap, 0.2);
     sim->compute_monitors();
-    const double rms_speed = sim->monitors.find("rms_speed")->value;
+    const double rms_speed = sim->record().monitors.find("rms_speed")->value;
     std::printf("eta %g pour: dt %.3g s, %llu steps, worst overlap %.4f, E max/start - 1 = %.2e, rms speed %.3g m/s\n",
                 eta, sim->state().dt, static_cast<unsigned long long>(steps), worst_overlap, e_max / e0 - 1, rms_speed);
     EXPECT_LT(rms_speed, 0.05);  // at rest on the floor
-    EXPECT_GT(sim->contact_stats.wall_contacts, 0u);
+    EXPECT_GT(sim->record().contact_stats.wall_contacts, 0u);
     RecordProperty("eta_" + std::to_string(eta) + "_worst_overlap_ratio", std::to_string(worst_overlap));
   }
 }
@@ -132,13 +132,13 @@ TEST(AspectRatio, CollisionsAtRandomOrientationsConserveMomentumAndDoNotGainEner
       double e_max = e0;
       for (int s = 0; s < 40000; ++s) {
         sim->advance();
-        const bool touching = sim->contact_stats.pair_contacts > 0;
+        const bool touching = sim->record().contact_stats.pair_contacts > 0;
         touched = touched || touching;
         e_max = std::max(e_max, stability::kinetic_energy(*sim));
         if (touched && !touching) break;
       }
       collided += touched;
-      EXPECT_EQ(sim->contact_stats.detection_failures, 0u);
+      EXPECT_EQ(sim->record().contact_stats.detection_failures, 0u);
       if (e_max > e0)
         std::printf("eta %g restitution %g collision %d: dt %.3g s, kinetic energy max/start %.6f\n", eta, e, k,
                     sim->state().dt, e_max / e0);

@@ -73,7 +73,7 @@ TEST(FineParticles, FiftyMicronGlassInAirReachesItsTerminalVelocity) {
   const double vt = law_terminal_speed(*sim);
   while (sim->state().time < 8 * tau) sim->advance();
   EXPECT_NEAR(-sim->state().particles.velocity[0].z / vt, 1.0, 0.005);
-  EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);
+  EXPECT_NEAR(sim->record().guards.terminal[0].slowest / vt, 1.0, 1e-6);
   std::printf("50 um glass in air: tau %.4g s, dt %.3g s, terminal velocity %.4g m/s, reached %.5f of it at t = %.3g s\n",
               tau, sim->state().dt, vt, -sim->state().particles.velocity[0].z / vt, sim->state().time);
 }
@@ -100,5 +100,5 @@ TEST(FineParticles, ResponseTimeFarBelowTheTimeStepIsStableAndMonotone) {
   std::printf("mu 60 Pa s: tau %.3g s, dt %.3g s (dt/tau %.1f), v/v_t after 2000 steps %.8f\n", tau, sim->state().dt,
               sim->state().dt / tau, previous / vt);
   EXPECT_NEAR(previous / vt, 1.0, 1e-4);
-  EXPECT_NEAR(sim->guards.terminal[0].slowest / vt, 1.0, 1e-6);
+  EXPECT_NEAR(sim->record().guards.terminal[0].slowest / vt, 1.0, 1e-6);
 }

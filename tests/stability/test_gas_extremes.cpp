@@ -105,20 +105,20 @@ TEST(GasExtremes, SmoothingWidthRemovesBothWarningsAndTheClamps) {
 
 TEST(GasExtremes, DiluteFreeboardBelowTerminalVelocitySettlesQuietly) {
   auto sim = stability::build_scene(column("0.5", 0.3));
-  const double vt = sim->guards.terminal[0].slowest;
+  const double vt = sim->record().guards.terminal[0].slowest;
   std::printf("1 mm glass: terminal velocity %.4g m/s (di-felice, porosity 1)\n", vt);
   EXPECT_GT(vt, 0.5);
   while (sim->state().time < sim->scene().end_time) sim->advance();
-  EXPECT_EQ(sim->warnings.size(), 0u) << sim->warnings.front();
-  EXPECT_NEAR(sim->coupling_stats.max_porosity, 1.0, 1e-12);  // the freeboard: empty cells
+  EXPECT_EQ(sim->record().warnings.size(), 0u) << sim->record().warnings.front();
+  EXPECT_NEAR(sim->record().coupling_stats.max_porosity, 1.0, 1e-12);  // the freeboard: empty cells
   sim->compute_monitors();
-  EXPECT_TRUE(std::isfinite(sim->monitors.find("pressure_drop")->value));
+  EXPECT_TRUE(std::isfinite(sim->record().monitors.find("pressure_drop")->value));
   for (const auto& x : sim->state().particles.position) EXPECT_LT(x.z, 0.002);  // all on the floor
 }
 
 TEST(GasExtremes, InletAboveTerminalVelocityWarnsOfElutriationAndParticlesRise) {
   auto probe = stability::build_scene(column("0.5", 0.3));
-  const double vt = probe->guards.terminal[0].slowest;
+  const double vt = probe->record().guards.terminal[0].slowest;
   char u[40];
   std::snprintf(u, sizeof u, "%.4g", 1.5 * vt);
   auto sim = stability::build_scene(column(u, 0.1));
@@ -131,12 +131,12 @@ TEST(GasExtremes, InletAboveTerminalVelocityWarnsOfElutriationAndParticlesRise) 
   double vz = 0;
   for (const auto& v : sim->state().particles.velocity) vz += v.z / sim->state().particles.size();
   EXPECT_GT(vz, 0) << "the warning is right: they go up";
-  EXPECT_EQ(sim->warnings.size(), 1u);  // once per type
+  EXPECT_EQ(sim->record().warnings.size(), 1u);  // once per type
 }
 
 TEST(GasExtremes, RampedInletWarnsWhenItCrossesTheTerminalVelocity) {
   auto probe = stability::build_scene(column("0.5", 0.3));
-  const double vt = probe->guards.terminal[0].slowest;
+  const double vt = probe->record().guards.terminal[0].slowest;
   char u[80];
   std::snprintf(u, sizeof u, "0:0, 0.1:%.4g", 2 * vt);  // crosses v_t at t = 0.05 s
   auto sim = stability::build_scene(column(u, 0.08));

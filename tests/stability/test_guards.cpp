@@ -42,9 +42,11 @@ superficial_velocity = 0.1
 model = di-felice
 )";
 
-std::string message_of(Simulation& sim) {
+// The guard's message for the state now ("" when it passes); its count goes
+// into `record`.
+std::string message_of(const Simulation& sim, RunRecord& record) {
   try {
-    check_finite_state(sim);
+    check_finite_state(sim.state(), sim.scene(), record);
   } catch (const RunError& e) {
     return e.what();
   }
@@ -71,14 +73,15 @@ TEST(Guards, NonFiniteValueNamesItsPhaseParticleStepAndSetting) {
   for (const auto& c : cases) {
     auto sim = stability::build_scene(kScene);
     for (int s = 0; s < 3; ++s) sim->advance();
-    EXPECT_EQ(message_of(*sim), "");
+    RunRecord record;
+    EXPECT_EQ(message_of(*sim, record), "");
     c.plant(sim->particles_mut());
-    const std::string m = message_of(*sim);
+    const std::string m = message_of(*sim, record);
     EXPECT_NE(m.find(c.phase), std::string::npos) << m;
     EXPECT_NE(m.find(c.setting), std::string::npos) << m;
     EXPECT_NE(m.find("particle " + std::to_string(sim->state().particles.id[1])), std::string::npos) << m;
     EXPECT_NE(m.find("at step 3"), std::string::npos) << m;
-    EXPECT_EQ(sim->non_finite, 1u);
+    EXPECT_EQ(record.non_finite, 1u);
   }
 }
 

@@ -64,8 +64,8 @@ TEST(ImpactSpeed, TwentyMetresPerSecondKeepOverlapSmallWithAutoTimeStep) {
       bool touched = false;
       for (int s = 0; s < 100000; ++s) {
         sim->advance();
-        const bool touching = sim->contact_stats.wall_contacts > 0;
-        worst = std::max(worst, sim->contact_stats.max_overlap_ratio);
+        const bool touching = sim->record().contact_stats.wall_contacts > 0;
+        worst = std::max(worst, sim->record().contact_stats.max_overlap_ratio);
         e_max = std::max(e_max, stability::kinetic_energy(*sim));
         if (touching) { touched = true; ++contact_steps; }
         if (touched && !touching) break;
@@ -75,7 +75,7 @@ TEST(ImpactSpeed, TwentyMetresPerSecondKeepOverlapSmallWithAutoTimeStep) {
       EXPECT_TRUE(touched);
       EXPECT_GE(contact_steps, 10);
       EXPECT_LE(e_max, e0 * 1.01);
-      EXPECT_EQ(sim->contact_stats.detection_failures, 0u);
+      EXPECT_EQ(sim->record().contact_stats.detection_failures, 0u);
       if (E >= 6e10) {  // glass and steel: a few percent
         EXPECT_LT(worst, 0.06);
       }

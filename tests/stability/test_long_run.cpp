@@ -59,7 +59,7 @@ TEST(LongRun, MillionStepsOfASmallBedWithoutDrift) {
     ASSERT_EQ(sim->state().particles.size(), 20u) << "step " << s;
     ASSERT_EQ(total_mass(*sim), m0) << "step " << s;
     e_max = std::max(e_max, stability::mechanical_energy(*sim));
-    worst_overlap = std::max(worst_overlap, sim->contact_stats.max_overlap_ratio);
+    worst_overlap = std::max(worst_overlap, sim->record().contact_stats.max_overlap_ratio);
     for (const auto& x : sim->state().particles.position)
       for (int k = 0; k < 3; ++k) ASSERT_TRUE(x[k] >= sim->state().box.lo[k] && x[k] <= sim->state().box.hi[k]) << "step " << s;
     if (s == half) at_half = sim->state().particles.position;
@@ -70,7 +70,7 @@ TEST(LongRun, MillionStepsOfASmallBedWithoutDrift) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(sim->state().step, steps);
   EXPECT_LE(e_max, e0 * (1 + 1e-9));
-  EXPECT_EQ(sim->contact_stats.detection_failures, 0u);
+  EXPECT_EQ(sim->record().contact_stats.detection_failures, 0u);
   EXPECT_LT(worst_overlap, 0.05);
   EXPECT_LT(creep, 0.01 * 0.002);
   EXPECT_LT(ke_late, 1e-12);

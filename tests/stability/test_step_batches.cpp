@@ -80,7 +80,7 @@ TEST(StepBatches, RunEqualsOneStepAtATime) {
       reference->advance();
       if (reference->state().step % 7 != 0) continue;
       reference->compute_monitors();
-      energy_sum += reference->monitors.find("kinetic_energy")->value;
+      energy_sum += reference->record().monitors.find("kinetic_energy")->value;
       ++samples;
     }
     std::string averaged = scene;  // the same scene, its monitors averaged every 7 steps from the start
@@ -88,9 +88,9 @@ TEST(StepBatches, RunEqualsOneStepAtATime) {
     auto ran = stability::build_scene(averaged);
     ran->run([](double) {});
     stability::expect_same_state(*reference, *ran);
-    const auto mean = std::find_if(ran->means.begin(), ran->means.end(),
-                                   [](const Simulation::Mean& m) { return m.name == "kinetic_energy"; });
-    ASSERT_NE(mean, ran->means.end());
+    const auto mean = std::find_if(ran->record().means.begin(), ran->record().means.end(),
+                                   [](const RunRecord::Mean& m) { return m.name == "kinetic_energy"; });
+    ASSERT_NE(mean, ran->record().means.end());
     EXPECT_EQ(mean->samples, samples);
     EXPECT_EQ(mean->sum, energy_sum);
   }

@@ -126,10 +126,10 @@ TEST(StepRegions, ManyStepsPerRegionSameStateAsOne) {
     stability::expect_same_state(*by_step, *batch);
     EXPECT_GT(batch->state().neighbours.builds, 3u);
     EXPECT_EQ(by_step->state().neighbours.builds, batch->state().neighbours.builds);
-    EXPECT_EQ(by_step->contact_stats.pair_contacts, batch->contact_stats.pair_contacts);
-    EXPECT_EQ(by_step->contact_stats.wall_contacts, batch->contact_stats.wall_contacts);
-    EXPECT_GT(batch->contact_stats.pair_contacts, 20u);
-    EXPECT_EQ(by_step->guards.worst_overlap_ratio, batch->guards.worst_overlap_ratio);
+    EXPECT_EQ(by_step->record().contact_stats.pair_contacts, batch->record().contact_stats.pair_contacts);
+    EXPECT_EQ(by_step->record().contact_stats.wall_contacts, batch->record().contact_stats.wall_contacts);
+    EXPECT_GT(batch->record().contact_stats.pair_contacts, 20u);
+    EXPECT_EQ(by_step->record().guards.worst_overlap_ratio, batch->record().guards.worst_overlap_ratio);
   }
 }
 
@@ -177,6 +177,6 @@ TEST(StepRegions, NonFinitePositionStopsAtTheSameStepWithTheSameMessage) {
     ASSERT_NE(expected.find("integrate (drift)"), std::string::npos) << expected;
     EXPECT_EQ(got, expected);
     EXPECT_EQ(batch->state().step, by_step->state().step);
-    EXPECT_EQ(batch->non_finite, by_step->non_finite);
+    EXPECT_EQ(batch->record().non_finite, by_step->record().non_finite);
   }
 }

@@ -71,8 +71,8 @@ Impact impact(const Ball& b, const std::string& dt) {
   bool touched = false;
   for (int s = 0; s < 100000; ++s) {
     sim->advance();
-    const bool touching = sim->contact_stats.wall_contacts > 0;
-    out.max_overlap = std::max(out.max_overlap, sim->contact_stats.max_overlap);
+    const bool touching = sim->record().contact_stats.wall_contacts > 0;
+    out.max_overlap = std::max(out.max_overlap, sim->record().contact_stats.max_overlap);
     out.energy_ratio_max = std::max(out.energy_ratio_max, stability::kinetic_energy(*sim) / e0);
     if (touching) { touched = true; ++out.contact_steps; }
     if (touched && !touching) break;

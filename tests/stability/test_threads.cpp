@@ -34,12 +34,12 @@ TEST(Threads, TwoThreadsGiveTheOneThreadContactForces) {
     largest_force = std::max(largest_force, norm(a.contact_force[i]));
     largest_torque = std::max(largest_torque, norm(a.torque[i]));
   }
-  ASSERT_GT(one->contact_stats.pair_contacts, 300u);
-  EXPECT_EQ(one->contact_stats.pair_contacts, two->contact_stats.pair_contacts);
-  EXPECT_EQ(one->contact_stats.wall_contacts, two->contact_stats.wall_contacts);
+  ASSERT_GT(one->record().contact_stats.pair_contacts, 300u);
+  EXPECT_EQ(one->record().contact_stats.pair_contacts, two->record().contact_stats.pair_contacts);
+  EXPECT_EQ(one->record().contact_stats.wall_contacts, two->record().contact_stats.wall_contacts);
   // Each pair contact counts at both particles, each wall contact at one.
   const std::uint64_t counted = std::accumulate(a.contacts.begin(), a.contacts.end(), std::uint64_t{0});
-  EXPECT_EQ(counted, 2 * one->contact_stats.pair_contacts + one->contact_stats.wall_contacts);
+  EXPECT_EQ(counted, 2 * one->record().contact_stats.pair_contacts + one->record().contact_stats.wall_contacts);
   for (std::size_t i = 0; i < a.size(); ++i) {
     // The two-thread run groups each range's border particles at its ends
     // (a renumbering at its new cut): the same particle, by id.

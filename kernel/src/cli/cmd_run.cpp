@@ -84,7 +84,7 @@ void restore_checkpoint(std::unique_ptr<Simulation>& sim, const std::string& pat
     try {
       if (!in) throw InputError("cannot be read");
       sim->restore(in);
-      for (const auto& w : passed_over) sim->warnings.push_back(w + "; restarted from " + files[k] + " instead");
+      for (const auto& w : passed_over) sim->add_warning(w + "; restarted from " + files[k] + " instead");
       return;
     } catch (const DamagedCheckpoint& e) {
       if (k + 1 == files.size() || files.size() == 1) {
@@ -197,7 +197,7 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: " << e.what() << "\n";
     return 2;
   }
-  for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  for (const auto& w : sim->record().warnings) spdlog::warn("{}", w);
   if (!options.threads_reason.empty())
     spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
   if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->scene().name, sim->steps_text(), sim->state().dt, sim->scene().dt_reason);
@@ -214,8 +214,7 @@ int cmd_run(const Args& args) {
   };
   std::string status;
   int code = 0;
-  sim->stop_requested = stop::requested;
-  sim->skip_final_output = stop::cut_short;
+  sim->set_stop_checks(stop::requested, stop::cut_short);
   try {
     status = sim->run(progress);
   } catch (const InputError& e) {
@@ -228,8 +227,8 @@ int cmd_run(const Args& args) {
   if (tty) std::fprintf(stderr, "\n");
   const bool cut_short = stop::cut_short();
   if (cut_short)
-    sim->warnings.push_back("a second stop signal came while the run was ending: what was left of its final frame "
-                            "and checkpoint was not written");
+    sim->add_warning("a second stop signal came while the run was ending: what was left of its final frame "
+                     "and checkpoint was not written");
   // a signal now is still the same request: the summary is written regardless
   replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
   stop::release();
@@ -247,10 +246,10 @@ int cmd_run(const Args& args) {
   }
   if (!quiet) {
     std::cout << sim->scene().name << ": " << status << ", " << sim->state().step << " steps, t = " << sim->state().time << " s, "
-              << sim->state().particles.size() << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
-              << std::setprecision(3) << (sim->wall_seconds > 0 ? sim->state().particles.size() * sim->state().step / sim->wall_seconds : 0)
+              << sim->state().particles.size() << " particles, wall " << human_seconds(sim->record().wall_seconds) << ", "
+              << std::setprecision(3) << (sim->record().wall_seconds > 0 ? sim->state().particles.size() * sim->state().step / sim->record().wall_seconds : 0)
               << " particle-steps/s\n  time by phase:";
-    for (const auto& p : sim->phases)
+    for (const auto& p : sim->record().phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";
     std::cout << "\n  summary: " << (dir / "summary.json").string() << "\n";
   }

@@ -114,7 +114,7 @@ std::string Simulation::writer_state(const WriterSlot& slot) const {
 // file that renames, adds or drops writers still restores the others.
 void Simulation::save_writers(std::ostream& out) const {
   std::vector<std::pair<const WriterSlot*, std::string>> saved;
-  for (const auto& w : writers)
+  for (const auto& w : plugins_.writers)
     if (w.writer) {
       std::string blob = writer_state(w);
       if (!blob.empty()) saved.emplace_back(&w, std::move(blob));
@@ -133,7 +133,7 @@ void Simulation::load_writers(std::istream& in) {
     std::string label, name;
     io::get(in, label); io::get(in, name);
     const std::string blob = get_blob(in);
-    for (auto& w : writers) {
+    for (auto& w : plugins_.writers) {
       if (w.label == label && w.name == name && w.writer)
         restore_state(*w.writer, blob, "the state of [output." + label + "] (" + name + " writer)");
     }
@@ -155,22 +155,22 @@ void Simulation::save(std::ostream& sealed) const {
   state_.particles.save(out);
   state_.neighbours.save(out);
   contact_phase_.save(out);
-  io::put(out, contact_stats);
-  io::put(out, coupling_stats);
+  io::put(out, record_.contact_stats);
+  io::put(out, record_.coupling_stats);
   io::put(out, static_cast<std::uint8_t>(state_.cells.has_value()));
   if (state_.cells) {
     put_cells(out, *state_.cells);
     coupling_.save(out);
   }
-  put_plugin(out, contact.get());
-  put_plugin(out, fluid.get());
-  put_plugin(out, drag.get());
-  io::put(out, static_cast<std::uint64_t>(means.size()));
-  for (const auto& m : means) {
+  put_plugin(out, plugins_.contact.get());
+  put_plugin(out, plugins_.fluid.get());
+  put_plugin(out, plugins_.drag.get());
+  io::put(out, static_cast<std::uint64_t>(record_.means.size()));
+  for (const auto& m : record_.means) {
     io::put(out, m.name); io::put(out, m.unit); io::put(out, m.sum); io::put(out, m.samples);
   }
   save_writers(out);  // format 3 is format 4 without it
-  if (state_.cells) fluidization.save(out);
+  if (state_.cells) record_.fluidization.save(out);
   checkpoint::put_sealed(sealed, out.str());
 }
 
@@ -189,9 +189,9 @@ void Simulation::restore(std::istream& file) {
   std::istream& in = format >= 5 ? static_cast<std::istream&>(body) : file;
   if (format >= 5) checkpoint::check_scene(in, state_, scene_);
   check_types(in, state_.particles);
-  if (fluid && state_.cells) {  // let the solver size its internals, then overwrite them
+  if (plugins_.fluid && state_.cells) {  // let the solver size its internals, then overwrite them
     FluidContext fctx{&state_.particles, scene_.gas.density, scene_.gas.viscosity, scene_.gravity, state_.time};
-    fluid->initialise(fctx, *state_.cells);
+    plugins_.fluid->initialise(fctx, *state_.cells);
   }
   double saved_dt = 0;
   io::get(in, state_.step); io::get(in, state_.time); io::get(in, saved_dt);
@@ -212,8 +212,8 @@ void Simulation::restore(std::istream& file) {
   state_.particles.load(in);
   state_.neighbours.load(in);
   contact_phase_.load(in);
-  io::get(in, contact_stats);
-  io::get(in, coupling_stats);
+  io::get(in, record_.contact_stats);
+  io::get(in, record_.coupling_stats);
   std::uint8_t has_cells = 0;
   io::get(in, has_cells);
   if (static_cast<bool>(has_cells) != state_.cells.has_value())
@@ -222,18 +222,18 @@ void Simulation::restore(std::istream& file) {
     get_cells(in, *state_.cells);
     coupling_.load(in);
   }
-  get_plugin(in, contact.get(), "contact");
-  get_plugin(in, fluid.get(), "fluid");
-  get_plugin(in, drag.get(), "drag");
+  get_plugin(in, plugins_.contact.get(), "contact");
+  get_plugin(in, plugins_.fluid.get(), "fluid");
+  get_plugin(in, plugins_.drag.get(), "drag");
   std::uint64_t n_means = 0;
   io::get(in, n_means);
   if (n_means > 10000) throw InputError("checkpoint holds an implausible number of averages: not a checkpoint");
-  means.resize(n_means);
-  for (auto& m : means) {
+  record_.means.resize(n_means);
+  for (auto& m : record_.means) {
     io::get(in, m.name); io::get(in, m.unit); io::get(in, m.sum); io::get(in, m.samples);
   }
   if (format >= 4) load_writers(in);
-  if (format >= 6 && state_.cells) fluidization.load(in);
+  if (format >= 6 && state_.cells) record_.fluidization.load(in);
   if (format >= 5 && io::bytes_left(in) != 0)
     throw DamagedCheckpoint("checkpoint has data after its last part: it is damaged or of another build");
   checkpoint::check_particles(state_);

@@ -21,8 +21,11 @@
 
 namespace ovoid {
 
-class Simulation;
 class DragLaw;
+class FluidSolver;
+struct SimState;
+struct SceneSettings;
+struct RunRecord;
 
 struct TerminalVelocity {
   std::string type;        // particle type name
@@ -41,25 +44,31 @@ struct GuardState {
   bool outflow_warned = false;             // particles left through an open face (removed)
 };
 
+// The guards read the state and the scene, and write only their own
+// findings into the record (guards, warnings, non_finite).
+
 // A warning: logged, and kept for summary.json's warning_messages.
-void warn(Simulation& sim, const std::string& message);
+void warn(RunRecord& record, const std::string& message);
 
 // Terminal velocity (m/s) of type index t falling through still gas at
 // porosity 1 with body axis `axis` (0, 1, 2) along gravity, from the drag law:
 // K(v) v = (m - rho_f V) g, by bisection. 0 if the particle does not sink.
-double terminal_velocity(const Simulation& sim, DragLaw& law, std::uint32_t t, int axis);
+double terminal_velocity(const SimState& state, const SceneSettings& scene, DragLaw& law, std::uint32_t t,
+                         int axis);
 
-// Scene build (after the drag law exists): terminal velocities per type.
-void prepare_guards(Simulation& sim);
+// Scene build (after the drag law exists; null: no gas): terminal velocities per type.
+GuardState prepare_guards(const SimState& state, const SceneSettings& scene, DragLaw* drag);
 // After each step: throws RunError if any particle state or force is not
 // finite, naming particle, step and the phase it came from.
-void check_finite_state(Simulation& sim);
+void check_finite_state(const SimState& state, const SceneSettings& scene, RunRecord& record);
 // After each step: throws RunError if an overlap exceeds run.overlap_stop_ratio.
-void check_overlap(Simulation& sim);
+void check_overlap(const SimState& state, const SceneSettings& scene, RunRecord& record);
 // After each couple + fluid step: elutriation and porosity-clamp warnings.
-void after_fluid_step(Simulation& sim);
+void after_fluid_step(const SimState& state, const SceneSettings& scene, const FluidSolver& fluid,
+                      RunRecord& record);
 // The message of a couple or fluid phase failure (drag law or fluid solver)
 // with the phase, step and coupling settings.
-std::string fluid_failure_message(const Simulation& sim, const std::string& phase, const std::string& what);
+std::string fluid_failure_message(const SimState& state, const SceneSettings& scene, const std::string& phase,
+                                  const std::string& what);
 
 }  // namespace ovoid

@@ -42,18 +42,18 @@ bool Simulation::remove_escaped() {
     else ++left[static_cast<std::size_t>(face)];
   }
   if (kept.size() == state_.particles.size()) return false;
-  if (!guards.outflow_warned) {
-    guards.outflow_warned = true;
+  if (!record_.guards.outflow_warned) {
+    record_.guards.outflow_warned = true;
     std::ostringstream o;
     o << "particles left the domain through an open face at step " << state_.step << " (t = " << state_.time
       << " s) and were removed:";
     for (int f = 0; f < 6; ++f)
       if (left[static_cast<std::size_t>(f)]) o << ' ' << left[static_cast<std::size_t>(f)] << " through " << Box::face_name(f / 2, f % 2 == 1);
     o << "; summary.json particles_removed counts them all (close the face with [domain] walls to keep them)";
-    warn(*this, o.str());
+    warn(record_, o.str());
   }
   state_.particles.retain(kept);
-  if (contact) state_.neighbours.retain(kept);
+  if (plugins_.contact) state_.neighbours.retain(kept);
   renumber_others(kept);
   porosity_history_stale_ = true;  // as for an insertion: the cells' solid changed without moving gas
   return true;

@@ -229,11 +229,11 @@ struct SceneBuilder {
 
   // [walls] and [wall.FACE] in the model's keys, then every material to the model.
   void wall_materials() {
-    const PluginEntry* model = sim.contact ? contact_entry() : nullptr;
+    const PluginEntry* model = sim.plugins_.contact ? contact_entry() : nullptr;
     const std::vector<WallMaterial> walls =
         materials::read_walls(file, model ? model->material : MaterialKeys{}, model ? model->name : "",
                               sim.state_.box.walls, schema);
-    if (sim.contact) materials::apply(file, *sim.contact, ContactMaterials{type_materials, walls});
+    if (sim.plugins_.contact) materials::apply(file, *sim.plugins_.contact, ContactMaterials{type_materials, walls});
   }
 
   void require_absent(const std::string& s, const std::string& why) {
@@ -249,13 +249,13 @@ struct SceneBuilder {
         throw InputError(file.where("contact", "model") + ": missing; the scene has particles, so name a "
                          "contact model, e.g. [contact] model = hertz-mindlin (available: " +
                          join(registry.available("contact"), ", ") + ")");
-      sim.contact = plugin<ContactModel>("contact", "contact", sections::contact(), model, nullptr);
+      sim.plugins_.contact = plugin<ContactModel>("contact", "contact", sections::contact(), model, nullptr);
     }
     wall_materials();
     ParamSet fluid_values;
     const std::string fluid_model = file.get("fluid", "model", "none");
-    sim.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
-    const GridRequest g = sim.fluid->grid();
+    sim.plugins_.fluid = plugin<FluidSolver>("fluid", "fluid", sections::fluid(), fluid_model, &fluid_values);
+    const GridRequest g = sim.plugins_.fluid->grid();
     const bool gridded = g.nx > 0 && g.ny > 0 && g.nz > 0;
     check_memory(file, sim.state_, sim.scene_, gridded ? static_cast<double>(g.nx) * g.ny * g.nz : 0);
     if (!gridded) {
@@ -276,13 +276,13 @@ struct SceneBuilder {
     if (drag_model.empty())
       throw InputError(file.where("drag", "model") + ": missing; a scene with gas needs a drag law (available: " +
                        join(registry.available("drag"), ", ") + ")");
-    sim.drag = plugin<DragLaw>("drag", "drag", sections::drag(), drag_model, nullptr);
+    sim.plugins_.drag = plugin<DragLaw>("drag", "drag", sections::drag(), drag_model, nullptr);
     sim.has_fluid_phase_ = true;
     const double smallest_cell = std::min({sim.state_.cells->spacing.x, sim.state_.cells->spacing.z,
                                            g.ny > 1 ? sim.state_.cells->spacing.y : 1e300});
     for (const auto& t : sim.state_.particles.types)
       if (smallest_cell < t.d_v && fluid_values.real("smoothing_width") == 0)
-        sim.warnings.push_back("cells (" + num(smallest_cell) + " m) are smaller than particle type " +
+        sim.record_.warnings.push_back("cells (" + num(smallest_cell) + " m) are smaller than particle type " +
                                t.name + " (d_v " + num(t.d_v) + " m): porosity will be noisy; set "
                                "[fluid] smoothing_width to about 2 d_v");
   }
@@ -315,9 +315,9 @@ struct SceneBuilder {
       if (options.output_dir.empty()) wctx.output_dir = "/dev/null/ovoid-check";
       std::unique_ptr<Writer> writer = create<Writer>(e, all, wctx);
       if (!options.output_dir.empty()) slot.writer = std::move(writer);
-      sim.writers.push_back(std::move(slot));
+      sim.plugins_.writers.push_back(std::move(slot));
     }
-    if (sim.writers.empty()) sim.scene_.left_out.push_back("output: no [output.*] section (only summary.json is written)");
+    if (sim.plugins_.writers.empty()) sim.scene_.left_out.push_back("output: no [output.*] section (only summary.json is written)");
   }
 };
 
@@ -361,9 +361,8 @@ std::string restitution_warning(const TimeStepLimit& lim, double dt) {
 }  // namespace
 
 void SceneBuilder::choose_time_step(const ParamSet& run) {
-  const double impact =
-      run.is_auto("impact_speed") ? estimated_impact_speed(sim.state_, sim.scene_) : run.real("impact_speed");
-  if (!sim.contact) {
+  const double impact = run.is_auto("impact_speed") ? estimated_impact_speed(sim.state_, sim.scene_) : run.real("impact_speed");
+  if (!sim.plugins_.contact) {
     if (run.is_auto("dt"))
       throw InputError(file.where("run", "dt") + " = auto needs a contact model to set the time step; "
                        "give dt in seconds");
@@ -371,7 +370,7 @@ void SceneBuilder::choose_time_step(const ParamSet& run) {
     sim.scene_.dt_reason = "given";
     return;
   }
-  const TimeStepLimit lim = sim.contact->time_step_limit(sim.state_.particles, impact);
+  const TimeStepLimit lim = sim.plugins_.contact->time_step_limit(sim.state_.particles, impact);
   if (run.is_auto("dt")) {
     sim.state_.dt = lim.recommended;
     sim.scene_.dt_reason = "auto: " + lim.reason + " at impact speed " + num(impact) + " m/s";
@@ -384,10 +383,9 @@ void SceneBuilder::choose_time_step(const ParamSet& run) {
                      num(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
                      num(impact) + " m/s); use dt = auto or dt <= " + num(lim.recommended));
   if (sim.state_.dt > lim.recommended)
-    sim.warnings.push_back("[run] dt = " + num(sim.state_.dt) + " s is above the recommended " +
-                           num(lim.recommended) + " s (" + lim.reason + "): contacts are resolved coarsely; " +
-                           restitution_warning(lim, sim.state_.dt) + "use dt = auto or dt <= " +
-                           num(lim.recommended));
+    sim.record_.warnings.push_back("[run] dt = " + num(sim.state_.dt) + " s is above the recommended " + num(lim.recommended) +
+                           " s (" + lim.reason + "): contacts are resolved coarsely; " +
+                           restitution_warning(lim, sim.state_.dt) + "use dt = auto or dt <= " + num(lim.recommended));
 }
 
 std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegistry& registry,
@@ -425,11 +423,11 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   check_initial_particles(file, sim->state_, sim->scene_);
   b.ctx.particle_count = scene_particle_count(sim->state_, sim->scene_);
   b.physics();
-  if (sim->fluid && sim->state_.cells) {
+  if (sim->plugins_.fluid && sim->state_.cells) {
     b.ctx.gas_density = sim->scene_.gas.density;
     b.ctx.gas_viscosity = sim->scene_.gas.viscosity;
   }
-  prepare_guards(*sim);  // terminal velocities for the elutriation guard
+  sim->record_.guards = prepare_guards(sim->state_, sim->scene_, sim->plugins_.drag.get());  // terminal velocities for the elutriation guard
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
   b.choose_time_step(run);
@@ -446,8 +444,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   double rmin = 1e300;
   for (const auto& t : sim->state_.particles.types) rmin = std::min(rmin, t.bounding_radius);
   const double skin = run.is_auto("skin") ? 0.2 * rmin : run.real("skin");
-  sim->state_.neighbours.configure(skin, sim->contact ? sim->contact->history_width() : 0);
-  sim->contact_phase_.configure(sim->contact.get(), sim->state_.box.walls.size());
+  sim->state_.neighbours.configure(skin, sim->plugins_.contact ? sim->plugins_.contact->history_width() : 0);
+  sim->contact_phase_.configure(sim->plugins_.contact.get(), sim->state_.box.walls.size());
   return sim;
 }
 

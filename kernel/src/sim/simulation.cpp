@@ -8,6 +8,7 @@
 #include "core/text.hpp"
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
+#include "sim/monitors.hpp"
 #include "parallel/halo.hpp"
 #include "sim/scene_checks.hpp"
 
@@ -16,18 +17,8 @@ namespace ovoid {
 Simulation::~Simulation() = default;
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 std::string every(std::uint64_t n) { return n == 1 ? "every step" : "every " + std::to_string(n) + " steps"; }
 }  // namespace
-
-void Simulation::timed(std::size_t phase, const std::function<void()>& work) {
-  const auto t0 = Clock::now();
-  work();
-  phases[phase].seconds += seconds_since(t0);
-}
 
 std::string Simulation::plan() const {
   std::ostringstream o;
@@ -42,12 +33,12 @@ std::string Simulation::plan() const {
   o << ": " << steps_text() << "\n";
   if (state_.cells) o << "cells " << state_.cells->nx << " x " << state_.cells->ny << " x " << state_.cells->nz << "\n";
   o << "phases of a step:\n";
-  for (const auto& p : phases) o << "  " << p.name << "  <- " << p.bound << "  (" << p.when << ")\n";
+  for (const auto& p : record_.phases) o << "  " << p.name << "  <- " << p.bound << "  (" << p.when << ")\n";
   if (!scene_.left_out.empty()) {
     o << "left out (not needed by this scene):\n";
     for (const auto& l : scene_.left_out) o << "  " << l << "\n";
   }
-  for (const auto& w : warnings) o << "warning: " << w << "\n";
+  for (const auto& w : record_.warnings) o << "warning: " << w << "\n";
   return o.str();
 }
 
@@ -59,24 +50,21 @@ std::string Simulation::steps_text() const {
 }
 
 void Simulation::insert_due() {
-  ParticleStore& particles = state_.particles;
-  std::mt19937_64& rng = state_.rng;
-  const std::string& run_file = scene_.run_file;
   for (std::size_t k = 0; k < scene_.insertions.size(); ++k) {
     const Insertion& ins = scene_.insertions[k];
     if (state_.inserted[k] || state_.time + 0.5 * state_.dt < ins.time) continue;
     state_.inserted[k] = true;
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
-    const ParticleType& t = particles.types[ins.type];
+    const ParticleType& t = state_.particles.types[ins.type];
     const double r = t.bounding_radius;
     // Random sequential insertion of non-overlapping bounding spheres.
     const std::uint64_t max_attempts = 200 * ins.count + 10000;
     std::uint64_t placed = 0, attempts = 0;
-    particles.reserve(particles.size() + ins.count);
+    state_.particles.reserve(state_.particles.size() + ins.count);
     while (placed < ins.count) {
       if (++attempts > max_attempts)
-        throw InputError(run_file + " [insert." + ins.name + "] count: the region holds only " + std::to_string(placed) + " of " +
+        throw InputError(scene_.run_file + " [insert." + ins.name + "] count: the region holds only " + std::to_string(placed) + " of " +
                          std::to_string(ins.count) + " non-overlapping particles of type " + t.name +
                          "; enlarge region_lo..region_hi (its solid fraction by bounding spheres must stay "
                          "below about 0.3) or insert fewer");
@@ -84,22 +72,22 @@ void Simulation::insert_due() {
       bool fits = true;
       for (int k = 0; k < 3 && fits; ++k) {
         if (ins.hi[k] - ins.lo[k] < 2 * r) fits = false;
-        x[k] = ins.lo[k] + r + u01(rng) * (ins.hi[k] - ins.lo[k] - 2 * r);
+        x[k] = ins.lo[k] + r + u01(state_.rng) * (ins.hi[k] - ins.lo[k] - 2 * r);
       }
       if (!fits)
-        throw InputError(run_file + " [insert." + ins.name + "]: the region is thinner than one particle (bounding "
+        throw InputError(scene_.run_file + " [insert." + ins.name + "]: the region is thinner than one particle (bounding "
                          "diameter " + num(2 * r) + " m)");
-      for (std::size_t j = 0; j < particles.size() && fits; ++j) {
-        const double rr = r + particles.types[particles.type[j]].bounding_radius;
-        if (norm2(particles.position[j] - x) < rr * rr) fits = false;
+      for (std::size_t j = 0; j < state_.particles.size() && fits; ++j) {
+        const double rr = r + state_.particles.types[state_.particles.type[j]].bounding_radius;
+        if (norm2(state_.particles.position[j] - x) < rr * rr) fits = false;
       }
       if (!fits) continue;
       Quat q;
       if (ins.random_orientation)
-        q = normalized(Quat{gauss(rng), gauss(rng), gauss(rng), gauss(rng)});  // uniform on SO(3)
+        q = normalized(Quat{gauss(state_.rng), gauss(state_.rng), gauss(state_.rng), gauss(state_.rng)});  // uniform on SO(3)
       const double s = ins.velocity_spread;
-      const Vec3 v = ins.velocity + Vec3{s * (2 * u01(rng) - 1), s * (2 * u01(rng) - 1), s * (2 * u01(rng) - 1)};
-      particles.add(ins.type, x, q, v);
+      const Vec3 v = ins.velocity + Vec3{s * (2 * u01(state_.rng) - 1), s * (2 * u01(state_.rng) - 1), s * (2 * u01(state_.rng) - 1)};
+      state_.particles.add(ins.type, x, q, v);
       ++placed;
     }
     porosity_history_stale_ = porosity_history_stale_ || placed > 0;
@@ -110,7 +98,7 @@ void Simulation::insert_due() {
 // candidate pairs; recut after each neighbour-list build.
 void Simulation::balance_ranges(bool group) {
   const std::size_t n = state_.particles.size();
-  const bool listed = contact && state_.neighbours.first.size() == n + 1;
+  const bool listed = plugins_.contact && state_.neighbours.first.size() == n + 1;
   executor_.ranges().balance(
       n, listed ? state_.neighbours.first.data() : nullptr,
       listed && state_.neighbours.active.size() == state_.neighbours.pairs() ? state_.neighbours.active.data() : nullptr,
@@ -118,11 +106,12 @@ void Simulation::balance_ranges(bool group) {
   if (listed && group) group_borders();
 }
 
+
 void Simulation::setup_phases() {
-  phases.clear();
+  record_.phases.clear();
   auto add = [&](const std::string& n, const std::string& b, const std::string& w) {
-    phases.push_back({n, b, w, 0});
-    return phases.size() - 1;
+    record_.phases.push_back({n, b, w, 0});
+    return record_.phases.size() - 1;
   };
   ph_integrate_ = add("integrate", "kernel: velocity Verlet + body-frame free rotation", "every step");
   ph_neighbour_ = add("neighbour", "kernel: linked cells + Verlet list (skin " + num(state_.neighbours.skin) + " m)",
@@ -133,9 +122,9 @@ void Simulation::setup_phases() {
     ph_fluid_ = add("fluid", "fluid plugin " + scene_.plugin_of("fluid"), every(scene_.coupling_interval));
     ph_fluid_forces_ = add("fluid_forces", "kernel: drag (implicit) + pressure gradient", "every step");
   }
-  if (!writers.empty()) {
+  if (!plugins_.writers.empty()) {
     std::string names;
-    for (const auto& w : writers) names += (names.empty() ? "" : ", ") + w.name + " (" + every(w.interval) + ")";
+    for (const auto& w : plugins_.writers) names += (names.empty() ? "" : ", ") + w.name + " (" + every(w.interval) + ")";
     ph_output_ = add("output", names, "per writer");
   }
 }
@@ -144,17 +133,17 @@ void Simulation::initial_forces() {
   setup_phases();
   if (has_fluid_phase_) {
     FluidContext fctx{&state_.particles, scene_.gas.density, scene_.gas.viscosity, scene_.gravity, state_.time};
-    fluid->initialise(fctx, *state_.cells);
+    plugins_.fluid->initialise(fctx, *state_.cells);
   }
   insert_due();
   state_.particles.clear_forces();
   balance_ranges();
   executor_.run([&](Team& team) {
     if (team.leader()) lap_mark_ = std::chrono::steady_clock::now();
-    if (contact) {
+    if (plugins_.contact) {
       state_.neighbours.build(state_.particles, state_.box, team);
       team.once([&] { after_list_build(); });
-      contact_phase_.run(state_.particles, state_.neighbours, state_.box, state_.dt, contact_stats, team);
+      contact_phase_.run(state_.particles, state_.neighbours, state_.box, state_.dt, record_.contact_stats, team);
       team.each_range([&](int, std::size_t begin, std::size_t end) {
         contact_phase_.add_spills(state_.particles, begin, end);
         ContactPhase::add_contact_forces(state_.particles, begin, end);
@@ -181,8 +170,7 @@ void Simulation::after_list_build() {
 // `steps` steps: the list is expected to last that long.
 bool Simulation::list_outlasts(double steps) const {
   double fastest2 = 0;
-  const ParticleStore& particles = state_.particles;
-  for (std::size_t i = 0; i < particles.owned(); ++i) fastest2 = std::max(fastest2, norm2(particles.velocity[i]));
+  for (std::size_t i = 0; i < state_.particles.owned(); ++i) fastest2 = std::max(fastest2, norm2(state_.particles.velocity[i]));
   return std::sqrt(fastest2) * state_.dt * steps < 0.5 * state_.neighbours.skin;
 }
 
@@ -190,9 +178,7 @@ bool Simulation::list_outlasts(double steps) const {
 // (range_borders.hpp), whether the cut came with a list build or not (a
 // new thread count, a measured recut).
 void Simulation::group_borders() {
-  const NeighbourList& list = state_.neighbours;
-  const std::vector<std::uint32_t> grouped =
-      border_order(PairLists{list.first, list.partner}, executor_.ranges(), state_.particles.size());
+  const std::vector<std::uint32_t> grouped = border_order(PairLists{state_.neighbours.first, state_.neighbours.partner}, executor_.ranges(), state_.particles.size());
   if (grouped.empty()) return;
   state_.particles.reorder(grouped);
   state_.neighbours.renumber(grouped);
@@ -206,141 +192,23 @@ void Simulation::renumber_others(const std::vector<std::uint32_t>& order) {
   coupling_.renumber_particles(order);
 }
 
-Frame Simulation::frame(bool final) const {
-  return Frame{state_.step, state_.time, &state_.particles, state_.cells ? &*state_.cells : nullptr, &monitors, final, this};
-}
-
-void Simulation::write_frame(bool final) {
-  if (writers.empty()) return;
-  timed(ph_output_, [&] {
-    compute_monitors();
-    const Frame f = frame(final);
-    for (auto& w : writers) {
-      if (final && skip_final_output && skip_final_output()) break;
-      if (w.writer && (final || state_.step % w.interval == 0)) {
-        keep_state_before_frame(w);
-        w.writer->write(f);
-      }
-    }
-  });
-}
-
-void Simulation::resume_writers() {
-  compute_monitors();
-  const Frame at = frame(false);
-  for (auto& w : writers)
-    if (w.writer) w.writer->resume(at);
-}
-
-// After a failure (failed) a writer's own error must not hide the run's, nor
-// keep the other writers from saving what they hold.
-void Simulation::finish_writers(const std::string& status, bool failed) {
-  compute_monitors();
-  const Frame last = frame(true);
-  for (auto& w : writers) {
-    if (!w.writer) continue;
-    if (skip_final_output && skip_final_output()) break;
-    try {
-      keep_state_before_frame(w);
-      w.writer->finish(last, status);
-    } catch (...) {
-      if (!failed) throw;
-    }
-  }
-}
-
-std::string Simulation::run(const std::function<void(double)>& progress) {
-  const auto t0 = Clock::now();
-  std::string status = "completed";
-  try {
-    if (restored_) resume_writers();
-    else initial_forces();
-    // A checkpoint of a sampling step was written before that step's sample
-    // (the frames come first): the continued run takes it, as the
-    // uninterrupted one did.
-    if (restored_ && state_.cells && fluidization.due(state_.step)) sample_fluidization();
-    // After a restart this is the checkpoint's own step once more: the
-    // writers' restored states are from before its frame (writer.hpp), and a
-    // writer whose files already hold it skips it.
-    write_frame(false);
-    auto done = [&] {
-      return (scene_.max_steps > 0 && state_.step >= scene_.max_steps) || (scene_.end_time > 0 && state_.time >= scene_.end_time - 0.5 * state_.dt);
-    };
-    const auto total = static_cast<std::uint64_t>(planned_steps(state_, scene_));
-    while (!done()) {
-      advance(steps_to_next_event());
-      const bool stopping = stop_requested && stop_requested();
-      if (stopping) status = "interrupted";  // the final frame below is this step's
-      if (!writers.empty() && !stopping) {
-        bool due = false;
-        for (const auto& w : writers) due = due || state_.step % w.interval == 0;
-        if (due) write_frame(false);
-      }
-      if (scene_.average_from >= 0 && state_.time >= scene_.average_from - 0.5 * state_.dt && state_.step % scene_.average_interval == 0) accumulate_means();
-      if (stopping) break;
-      if (state_.step % 200 == 0) {
-        progress(total ? static_cast<double>(state_.step) / total : 0);
-        static_assert(FluidizationRecord::interval_steps == 200, "sampled with the progress check");
-        if (state_.cells) sample_fluidization();
-        if (scene_.settle_speed > 0) {
-          if (!state_.cells) compute_monitors();  // else just computed for the sample
-          const Figure* rms = monitors.find("rms_speed");
-          if (all_inserted() && rms && rms->value < scene_.settle_speed) { status = "settled"; break; }
-        }
-      }
-    }
-  } catch (const std::exception& e) {
-    wall_seconds = seconds_since(t0);
-    finish_writers(e.what(), true);
-    throw;
-  }
-  write_frame(true);
-  finish_writers(status, false);
-  wall_seconds = seconds_since(t0);
-  progress(1.0);
-  return status;
-}
-
-// Steps until the run loop has work between steps: a frame, a sample of the
-// means, the progress and settle check, the end of the run; at most
-// kBatch, so that a stop request is seen within that many steps.
-std::uint64_t Simulation::steps_to_next_event() const {
-  constexpr std::uint64_t kBatch = 25, kCheck = 200;
-  const auto to_multiple = [this](std::uint64_t m) { return m - state_.step % m; };
-  std::uint64_t k = std::min(kBatch, to_multiple(kCheck));
-  for (const auto& w : writers) k = std::min(k, to_multiple(w.interval));
-  if (scene_.average_from >= 0) k = std::min(k, to_multiple(scene_.average_interval));
-  if (scene_.max_steps > 0) k = std::min(k, scene_.max_steps > state_.step ? scene_.max_steps - state_.step : 1);
-  if (scene_.end_time > 0) {
-    // done() at time >= end_time - dt/2; stop two steps short of it (time
-    // sums dt step by step) and go on one step at a time
-    const double left = (scene_.end_time - 0.5 * state_.dt - state_.time) / state_.dt;
-    k = std::min(k, left > 3 ? static_cast<std::uint64_t>(left) - 2 : 1);
-  }
-  return std::max<std::uint64_t>(k, 1);
-}
-
 bool Simulation::all_inserted() const {
   return std::all_of(state_.inserted.begin(), state_.inserted.end(), [](std::uint8_t done) { return done != 0; });
 }
 
-void Simulation::sample_fluidization() {
-  compute_monitors();
-  fluidization.sample(state_.step, state_.time, monitors, all_inserted());
-}
-
-void Simulation::accumulate_means() {
-  compute_monitors();
-  for (const auto& f : monitors.all()) {
-    auto it = std::find_if(means.begin(), means.end(), [&](const Mean& m) { return m.name == f.name; });
-    if (it == means.end()) it = means.insert(means.end(), Mean{f.name, f.unit, 0, 0});
-    it->sum += f.value;
-    ++it->samples;
-  }
-}
-
 std::size_t Simulation::memory_bytes() const {
   return state_.particles.bytes() + state_.neighbours.bytes() + contact_phase_.bytes() + coupling_.bytes();
+}
+
+
+void Simulation::compute_monitors() {
+  if (plugins_.contact) contact_phase_.count_contacts(state_.particles, state_.neighbours);
+  // a monitor that no longer applies must not linger: made anew each time
+  record_.monitors = run_monitors(state_, scene_, record_, plugins_.fluid.get());
+}
+
+void Simulation::reset_phase_times() {
+  for (auto& p : record_.phases) p.seconds = 0;
 }
 
 }  // namespace ovoid

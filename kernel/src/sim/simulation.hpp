@@ -8,21 +8,14 @@
 #include <chrono>
 #include <functional>
 #include <memory>
-#include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
-#include "ovoid/cells.hpp"
-#include "ovoid/contact.hpp"
-#include "ovoid/drag.hpp"
-#include "ovoid/fluid.hpp"
-#include "ovoid/particles.hpp"
 #include "ovoid/writer.hpp"
-#include "sim/fluidization_record.hpp"
 #include "sim/contact_phase.hpp"
 #include "sim/coupling.hpp"
-#include "sim/guards.hpp"
+#include "sim/run_record.hpp"
+#include "sim/scene_plugins.hpp"
 #include "sim/scene_settings.hpp"
 #include "sim/sim_state.hpp"
 #include "parallel/executor.hpp"
@@ -32,23 +25,6 @@ namespace ovoid {
 class PluginRegistry;
 struct RawRunFile;
 
-struct PhaseInfo {
-  std::string name;
-  std::string bound;     // plugin or kernel routine bound to it
-  std::string when;      // "every step", "every 10 steps", ...
-  double seconds = 0;    // wall time spent
-};
-
-struct WriterSlot {
-  std::string label, name;
-  std::uint64_t interval = 1000;
-  std::unique_ptr<Writer> writer;
-  // The writer's save_state from before it got the frame of step state_step:
-  // what a checkpoint of that step holds (writer.hpp).
-  std::string state_before_frame;
-  std::optional<std::uint64_t> state_step;
-};
-
 struct RunOptions {
   std::string output_dir;
   int threads = 1;         // threads used
@@ -57,6 +33,11 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set, for the summary
 };
 
+// Holds the parts of a run, each with one job: the state a step changes
+// (SimState), the scene as built (SceneSettings, filled by SceneBuilder),
+// what the run tallies (RunRecord) and the plugins (ScenePlugins). Readers
+// get them const; the run loop (sim/run_loop.cpp), the step (sim/step.cpp)
+// and checkpoints (sim/checkpoint.cpp) are the ones that change them.
 class Simulation : public StateSource {
  public:
   // Validates the whole run file (both passes) and builds the scene; throws
@@ -74,12 +55,11 @@ class Simulation : public StateSource {
   // true: the run ends after the current step, with its final frame, as a
   // completed one does) or throws RunError after calling writers' finish.
   std::string run(const std::function<void(double)>& progress);
-  // Polled once per step; empty: never stop early (set by `ovoid run` for
-  // SIGINT, SIGTERM and SIGHUP).
-  std::function<bool()> stop_requested;
-  // Polled before each writer's final frame and finish; true skips what is
+  // stop_requested is polled once per step; empty: never stop early (set
+  // by `ovoid run` for SIGINT, SIGTERM and SIGHUP). skip_final_output is
+  // polled before each writer's final frame and finish; true skips what is
   // left of them (`ovoid run` on a later second signal, sim/stop_signals.hpp).
-  std::function<bool()> skip_final_output;
+  void set_stop_checks(std::function<bool()> stop_requested, std::function<bool()> skip_final_output);
   // Checkpoints: the whole state, binary (StateSource::save), and restoring it
   // into a scene built from the same run file. After restore(), run()
   // continues from the checkpoint's step: it calls the writers' resume and
@@ -91,44 +71,23 @@ class Simulation : public StateSource {
   // not one to go on from.
   void restore(std::istream& in);
 
-  // The state a step changes and the scene as built, read-only.
+  // The parts, read-only.
   const SimState& state() const { return state_; }
   const SceneSettings& scene() const { return scene_; }
+  const RunRecord& record() const { return record_; }
+  const ScenePlugins& plugins() const { return plugins_; }
+
   // For tests that plant a state (a NaN, a particle pushed out of the box)
   // and see what the step, the guards or a checkpoint make of it.
   ParticleStore& particles_mut() { return state_.particles; }
   std::vector<double>& pair_history_mut() { return state_.neighbours.history; }
-
-  // --- what the run tallies (read by the summary, tests and writers) ---
-  std::vector<PhaseInfo> phases;
-  std::vector<std::string> warnings;
-  ContactStats contact_stats;
-  CouplingStats coupling_stats;
-  Figures monitors;            // latest monitors
-  // Time averages of the monitors from SceneSettings::average_from.
-  struct Mean {
-    std::string name, unit;
-    double sum = 0;
-    std::uint64_t samples = 0;
-  };
-  std::vector<Mean> means;
-  void accumulate_means();
-  // Scenes with gas: samples for summary.json's "fluidization" figures.
-  FluidizationRecord fluidization;
-  void sample_fluidization();
-  bool all_inserted() const;  // no insertion is still to come
-  double wall_seconds = 0;
-  std::uint64_t non_finite = 0;
-  GuardState guards;           // run-time guards (sim/guards.hpp)
-
-  // plugins (objects die before the registry that made them)
-  std::unique_ptr<ContactModel> contact;
-  std::unique_ptr<FluidSolver> fluid;
-  std::unique_ptr<DragLaw> drag;
-  std::vector<WriterSlot> writers;
+  // A warning found outside the run (a restart that passed over a damaged
+  // checkpoint), for summary.json's warning_messages.
+  void add_warning(const std::string& message) { record_.warnings.push_back(message); }
+  // Phase times from zero again (a bench that times only later steps).
+  void reset_phase_times();
 
   void compute_monitors();
-  void insert_due();
   std::size_t memory_bytes() const;
   // One step, or `steps` steps in one parallel region (public for tests,
   // the study and the bench commands).
@@ -136,12 +95,19 @@ class Simulation : public StateSource {
   void advance(std::uint64_t steps);
   const ParticleRanges& particle_ranges() const { return executor_.ranges(); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
-  void setup_phases();
 
  private:
   Simulation() = default;
   SimState state_;
   SceneSettings scene_;
+  RunRecord record_;
+  ScenePlugins plugins_;
+  std::function<bool()> stop_requested_, skip_final_output_;
+  void setup_phases();
+  void insert_due();
+  bool all_inserted() const;  // no insertion is still to come
+  void accumulate_means();
+  void sample_fluidization();
   void timed(std::size_t phase, const std::function<void()>& work);
   // A new cut; `group`: then group each range's border particles at its ends.
   void balance_ranges(bool group = true);

@@ -75,7 +75,7 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, StepFlags& flags
     Integrator::drift(state_.particles, b, e, state_.dt);
     state_.particles.clear_forces(first, last);
     range_finite = drifted_finite(state_.particles, b, e) && range_finite;
-    if (contact && !range_moved) range_moved = state_.neighbours.moved_beyond_half_skin(state_.particles, first, last);
+    if (plugins_.contact && !range_moved) range_moved = state_.neighbours.moved_beyond_half_skin(state_.particles, first, last);
   }
   if (!range_finite) flags.finite.store(false, std::memory_order_relaxed);
   if (range_moved) flags.moved.store(true, std::memory_order_relaxed);
@@ -85,7 +85,7 @@ void Simulation::first_pass(std::size_t begin, std::size_t end, StepFlags& flags
 // j sides and the contact forces into the total force, then the second half
 // kick (the drag implicit in it). False when the kicked state is not finite.
 bool Simulation::last_pass(std::size_t begin, std::size_t end) {
-  if (contact) {
+  if (plugins_.contact) {
     contact_phase_.add_spills(state_.particles, begin, end);
     ContactPhase::add_contact_forces(state_.particles, begin, end);
   }
@@ -102,7 +102,7 @@ void Simulation::finish_step(Team& team, StepFlags& flags) {
     if (!last_pass(begin, end)) flags.tail_finite.store(false, std::memory_order_relaxed);
   });
   lap(team, ph_integrate_);
-  if (!flags.tail_finite.load(std::memory_order_relaxed)) team.once([&] { check_finite_state(*this); });
+  if (!flags.tail_finite.load(std::memory_order_relaxed)) team.once([&] { check_finite_state(state_, scene_, record_); });
 }
 
 // The phase clock of a region: the leader adds the time since its last lap
@@ -110,7 +110,7 @@ void Simulation::finish_step(Team& team, StepFlags& flags) {
 void Simulation::lap(const Team& team, std::size_t phase) {
   if (!team.leader()) return;
   const auto now = std::chrono::steady_clock::now();
-  phases[phase].seconds += std::chrono::duration<double>(now - lap_mark_).count();
+  record_.phases[phase].seconds += std::chrono::duration<double>(now - lap_mark_).count();
   lap_mark_ = now;
 }
 
@@ -128,7 +128,7 @@ bool Simulation::step_on(Team& team) {
   lap(team, ph_integrate_);
   const bool moved = flags.moved.load(std::memory_order_relaxed);
   team.once([&] { step_books(flags, moved, couples_now); });
-  if (contact) {
+  if (plugins_.contact) {
     if (list_due_) {
       state_.neighbours.build(state_.particles, state_.box, team);
       team.once([&] {
@@ -152,7 +152,7 @@ bool Simulation::step_on(Team& team) {
       return false;
     }
   }
-  if (has_fluid_phase_ && (couples_now || !contact)) {
+  if (has_fluid_phase_ && (couples_now || !plugins_.contact)) {
     if (couples_now) couple_on(team);
     team.each_range([&](int, std::size_t begin, std::size_t end) {
       coupling_.apply_fluid_forces(state_.particles, begin, end);
@@ -171,7 +171,7 @@ void Simulation::step_books(StepFlags& flags, bool moved, bool couples_now) {
   step_flags_[(state_.step + 1) % 2].clear();
   ++state_.step;
   state_.time += state_.dt;
-  if (!flags.finite.load(std::memory_order_relaxed)) check_finite_state(*this);  // names it and throws
+  if (!flags.finite.load(std::memory_order_relaxed)) check_finite_state(state_, scene_, record_);  // names it and throws
   // An escape is looked for where it matters: before a list build (a
   // particle that leaves moves far) and before the gas sees the particles.
   const bool removed = (moved || couples_now) && remove_escaped();
@@ -179,9 +179,9 @@ void Simulation::step_books(StepFlags& flags, bool moved, bool couples_now) {
   insert_due();
   const bool changed = removed || state_.particles.size() != before;
   if (state_.particles.size() != before) state_.particles.clear_forces();
-  list_due_ = contact && state_.neighbours.due(state_.particles, executor_.ranges(), changed, moved);
-  if (!contact && changed) balance_ranges();
-  if (contact && !list_due_) prepare_contacts();
+  list_due_ = plugins_.contact && state_.neighbours.due(state_.particles, executor_.ranges(), changed, moved);
+  if (!plugins_.contact && changed) balance_ranges();
+  if (plugins_.contact && !list_due_) prepare_contacts();
   books_pending_ = true;
 }
 
@@ -197,35 +197,35 @@ void Simulation::prepare_contacts() {
 void Simulation::settle_books() {
   if (!books_pending_) return;
   books_pending_ = false;
-  if (contact) contact_phase_.end_step(contact_stats);
+  if (plugins_.contact) contact_phase_.end_step(record_.contact_stats);
   overlapped_.store(false, std::memory_order_relaxed);
-  check_overlap(*this);
+  check_overlap(state_, scene_, record_);
 }
 
 // The couple phase (porosity, drag sums), the fluid step and the gas back
 // at the particles, in stages of the team.
 void Simulation::couple_on(Team& team) {
   try {
-    coupling_.particles_to_cells(state_.particles, *state_.cells, *drag, scene_.gas, coupling_stats, team);
+    coupling_.particles_to_cells(state_.particles, *state_.cells, *plugins_.drag, scene_.gas, record_.coupling_stats, team);
     team.once([&] {
-      if (porosity_history_stale_) fluid->reset_porosity_history(*state_.cells);
+      if (porosity_history_stale_) plugins_.fluid->reset_porosity_history(*state_.cells);
       porosity_history_stale_ = false;
     });
   } catch (const TeamAbandoned&) {
-    team.relabel_failure([&](const std::string& message) { return fluid_failure_message(*this, "couple", message); });
+    team.relabel_failure([&](const std::string& message) { return fluid_failure_message(state_, scene_, "couple", message); });
   }
   lap(team, ph_couple_);
   team.once([&] {
     FluidContext fctx{&state_.particles, scene_.gas.density, scene_.gas.viscosity, scene_.gravity, state_.time};
     try {
-      fluid->advance(fctx, *state_.cells, state_.dt * scene_.coupling_interval);
+      plugins_.fluid->advance(fctx, *state_.cells, state_.dt * scene_.coupling_interval);
     } catch (const RunError& e) {
-      ++guards.fluid_failures;
-      throw RunError(fluid_failure_message(*this, "fluid", e.what()));
+      ++record_.guards.fluid_failures;
+      throw RunError(fluid_failure_message(state_, scene_, "fluid", e.what()));
     }
   });
   coupling_.cells_to_particles(state_.particles, *state_.cells, team);
-  team.once([&] { after_fluid_step(*this); });
+  team.once([&] { after_fluid_step(state_, scene_, *plugins_.fluid, record_); });
   lap(team, ph_fluid_);
 }
 

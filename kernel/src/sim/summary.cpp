@@ -8,56 +8,58 @@
 
 namespace ovoid {
 
-std::string summary_json(const Simulation& sim, const std::string& status, const RunOptions& options) {
+std::string summary_json(const SimState& state, const SceneSettings& scene, const RunRecord& record,
+                         const ScenePlugins& plugins, const RunCost& cost, const std::string& status,
+                         const RunOptions& options) {
   nlohmann::ordered_json j;
   j["status"] = status;
-  j["name"] = sim.scene().name;
-  j["steps"] = sim.state().step;
-  j["time"] = sim.state().time;
-  j["dt"] = sim.state().dt;
-  j["dt_reason"] = sim.scene().dt_reason;
-  j["wall_seconds"] = sim.wall_seconds;
-  j["particles"] = sim.state().particles.size();
-  j["particles_removed"] = sim.state().particles.added() - sim.state().particles.size();  // left through an open face
+  j["name"] = scene.name;
+  j["steps"] = state.step;
+  j["time"] = state.time;
+  j["dt"] = state.dt;
+  j["dt_reason"] = scene.dt_reason;
+  j["wall_seconds"] = record.wall_seconds;
+  j["particles"] = state.particles.size();
+  j["particles_removed"] = state.particles.added() - state.particles.size();  // left through an open face
   j["threads"] = options.threads;
   j["threads_asked"] = options.threads_asked;
   if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
-  j["thread_work_shares"] = sim.particle_ranges().work_shares();  // per thread, at the last cut
-  const double ps = sim.wall_seconds > 0 ? static_cast<double>(sim.state().particles.size()) * sim.state().step / sim.wall_seconds : 0;
+  j["thread_work_shares"] = cost.thread_work_shares;  // per thread, at the last cut
+  const double ps = record.wall_seconds > 0 ? static_cast<double>(state.particles.size()) * state.step / record.wall_seconds : 0;
   j["particle_steps_per_second"] = ps;
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
-  for (const auto& p : sim.phases) phases[p.name] = phases.contains(p.name) ? phases[p.name].get<double>() + p.seconds : p.seconds;
+  for (const auto& p : record.phases) phases[p.name] = phases.contains(p.name) ? phases[p.name].get<double>() + p.seconds : p.seconds;
   j["phases"] = phases;
   std::map<std::string, std::vector<std::string>> by_kind;
-  for (const auto& [kind, name] : sim.scene().plugin_names) by_kind[kind].push_back(name);
+  for (const auto& [kind, name] : scene.plugin_names) by_kind[kind].push_back(name);
   j["plugins"] = by_kind;
-  j["warnings"] = sim.warnings.size();
-  j["warning_messages"] = sim.warnings;
+  j["warnings"] = record.warnings.size();
+  j["warning_messages"] = record.warnings;
   j["overrides"] = options.overrides;
-  for (const auto& f : sim.monitors.all()) j[f.name] = f.value;
-  if (!sim.means.empty()) {
+  for (const auto& f : record.monitors.all()) j[f.name] = f.value;
+  if (!record.means.empty()) {
     nlohmann::ordered_json mean;
-    for (const auto& m : sim.means) mean[m.name] = m.sum / static_cast<double>(m.samples);
+    for (const auto& m : record.means) mean[m.name] = m.sum / static_cast<double>(m.samples);
     j["mean"] = mean;
-    j["mean_samples"] = sim.means.front().samples;
-    j["mean_from"] = sim.scene().average_from;
+    j["mean_samples"] = record.means.front().samples;
+    j["mean_from"] = scene.average_from;
   }
-  j["contact_detection_failures"] = sim.contact_stats.detection_failures;
-  j["neighbour_builds"] = sim.state().neighbours.builds;
-  j["non_finite"] = sim.non_finite;
-  j["worst_overlap_ratio"] = sim.guards.worst_overlap_ratio;
-  if (sim.drag) {
-    j["fluid_failures"] = sim.guards.fluid_failures;
-    j["drag_porosity_clamps"] = sim.drag->porosity_clamps() - sim.guards.drag_clamps_at_build;
+  j["contact_detection_failures"] = record.contact_stats.detection_failures;
+  j["neighbour_builds"] = state.neighbours.builds;
+  j["non_finite"] = record.non_finite;
+  j["worst_overlap_ratio"] = record.guards.worst_overlap_ratio;
+  if (plugins.drag) {
+    j["fluid_failures"] = record.guards.fluid_failures;
+    j["drag_porosity_clamps"] = plugins.drag->porosity_clamps() - record.guards.drag_clamps_at_build;
     nlohmann::ordered_json vt = nlohmann::ordered_json::object();  // m/s, porosity 1, slowest orientation
-    for (const auto& t : sim.guards.terminal) vt[t.type] = t.slowest;
+    for (const auto& t : record.guards.terminal) vt[t.type] = t.slowest;
     j["terminal_velocity"] = vt;
   }
   j["memory_bytes_per_particle"] =
-      sim.state().particles.size() ? static_cast<double>(sim.memory_bytes()) / sim.state().particles.size() : 0.0;
-  if (sim.state().cells) j["cells"] = {sim.state().cells->nx, sim.state().cells->ny, sim.state().cells->nz};
-  if (sim.state().cells && sim.fluidization.samples() > 0)
-    j["fluidization"] = sim.fluidization.summary(sim.monitors, sim.state().floor_area());
+      state.particles.size() ? static_cast<double>(cost.memory_bytes) / state.particles.size() : 0.0;
+  if (state.cells) j["cells"] = {state.cells->nx, state.cells->ny, state.cells->nz};
+  if (state.cells && record.fluidization.samples() > 0)
+    j["fluidization"] = record.fluidization.summary(record.monitors, state.floor_area());
   auto add_figures = [&](const char* key, const Plugin* p) {
     if (!p) return;
     Figures f;
@@ -67,10 +69,10 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
     for (const auto& x : f.all()) o[x.name] = x.value;
     j[key] = o;
   };
-  add_figures("contact_model", sim.contact.get());
-  add_figures("fluid_solver", sim.fluid.get());
-  add_figures("drag_law", sim.drag.get());
-  for (const auto& w : sim.writers) {
+  add_figures("contact_model", plugins.contact.get());
+  add_figures("fluid_solver", plugins.fluid.get());
+  add_figures("drag_law", plugins.drag.get());
+  for (const auto& w : plugins.writers) {
     Figures f;
     if (w.writer) w.writer->report(f);
     if (f.all().empty()) continue;
@@ -79,6 +81,11 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
     j["output"][w.label] = o;
   }
   return j.dump(2) + "\n";
+}
+
+std::string summary_json(const Simulation& sim, const std::string& status, const RunOptions& options) {
+  const RunCost cost{sim.particle_ranges().work_shares(), sim.memory_bytes()};
+  return summary_json(sim.state(), sim.scene(), sim.record(), sim.plugins(), cost, status, options);
 }
 
 }  // namespace ovoid

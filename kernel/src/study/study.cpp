@@ -199,7 +199,7 @@ StudyResult run_study(const RawRunFile& file, PluginRegistry& registry, const St
         if (dynamic_cast<const InputError*>(&e)) throw InputError(where + ": " + e.what());
         throw RunError("the run at " + where + " failed: " + e.what());
       }
-      if (r > 0) row.wall_seconds = std::min(row.wall_seconds, sim->wall_seconds);
+      if (r > 0) row.wall_seconds = std::min(row.wall_seconds, sim->record().wall_seconds);
       if (r == plan.repeat) summary = summary_json(*sim, row.status, options);
     }
     write_text(dir + "/summary.json", summary);
