@@ -126,7 +126,8 @@ void settle(Simulation& sim, const char* runfile) {
   sim.compute_monitors();
   std::printf("scene %s: %zu particles settled at t = %.3f s after %llu steps (%.1f s wall); "
               "%.2f contacts per particle, %zu neighbour pairs\n",
-              runfile, sim.state().particles.size(), sim.state().time, static_cast<unsigned long long>(sim.state().step), wall,
+              runfile, sim.state().particles.size(), sim.state().time,
+              static_cast<unsigned long long>(sim.state().step), wall,
               sim.record().monitors.find("coordination_number")->value, sim.state().neighbours.pairs());
   sim.reset_phase_times();  // phase times printed cover the timed steps only
 }

@@ -197,10 +197,13 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: " << e.what() << "\n";
     return 2;
   }
-  for (const auto& w : sim->record().warnings) spdlog::warn("{}", w);
+  const SimState& state = sim->state();
+  const RunRecord& record = sim->record();
+  for (const auto& w : record.warnings) spdlog::warn("{}", w);
   if (!options.threads_reason.empty())
     spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
-  if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->scene().name, sim->steps_text(), sim->state().dt, sim->scene().dt_reason);
+  if (!quiet)
+    spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->scene().name, sim->steps_text(), state.dt, sim->scene().dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -208,8 +211,8 @@ int cmd_run(const Args& args) {
     if (!tty) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double eta = f > 0 ? wall * (1 - f) / f : 0;
-    const double rate = wall > 0 ? sim->state().particles.size() * static_cast<double>(sim->state().step) / wall : 0;
-    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, sim->state().time,
+    const double rate = wall > 0 ? state.particles.size() * static_cast<double>(state.step) / wall : 0;
+    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, state.time,
                  human_seconds(wall).c_str(), human_seconds(eta).c_str(), rate);
   };
   std::string status;
@@ -234,7 +237,7 @@ int cmd_run(const Args& args) {
   stop::release();
   if (status == "interrupted") {  // the shell's convention: 128 + the signal
     const int sig = stop::first_signal();
-    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << sim->state().step << ", t = " << sim->state().time
+    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << state.step << ", t = " << state.time
               << " s\n(summary" << (cut_short ? "" : ", final frame and, with [output.checkpoint], a checkpoint to "
                                                     "--restart from")
               << " in " << dir.string() << ")\n";
@@ -245,11 +248,11 @@ int cmd_run(const Args& args) {
     return code;
   }
   if (!quiet) {
-    std::cout << sim->scene().name << ": " << status << ", " << sim->state().step << " steps, t = " << sim->state().time << " s, "
-              << sim->state().particles.size() << " particles, wall " << human_seconds(sim->record().wall_seconds) << ", "
-              << std::setprecision(3) << (sim->record().wall_seconds > 0 ? sim->state().particles.size() * sim->state().step / sim->record().wall_seconds : 0)
-              << " particle-steps/s\n  time by phase:";
-    for (const auto& p : sim->record().phases)
+    const double wall = record.wall_seconds;
+    std::cout << sim->scene().name << ": " << status << ", " << state.step << " steps, t = " << state.time << " s, "
+              << state.particles.size() << " particles, wall " << human_seconds(wall) << ", " << std::setprecision(3)
+              << (wall > 0 ? state.particles.size() * state.step / wall : 0) << " particle-steps/s\n  time by phase:";
+    for (const auto& p : record.phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";
     std::cout << "\n  summary: " << (dir / "summary.json").string() << "\n";
   }

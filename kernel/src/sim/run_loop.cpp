@@ -28,7 +28,8 @@ void Simulation::timed(std::size_t phase, const std::function<void()>& work) {
 }
 
 Frame Simulation::frame(bool final) const {
-  return Frame{state_.step, state_.time, &state_.particles, state_.cells ? &*state_.cells : nullptr, &record_.monitors, final, this};
+  const CellStore* cells = state_.cells ? &*state_.cells : nullptr;
+  return Frame{state_.step, state_.time, &state_.particles, cells, &record_.monitors, final, this};
 }
 
 void Simulation::write_frame(bool final) {
@@ -85,7 +86,8 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     // writer whose files already hold it skips it.
     write_frame(false);
     auto done = [&] {
-      return (scene_.max_steps > 0 && state_.step >= scene_.max_steps) || (scene_.end_time > 0 && state_.time >= scene_.end_time - 0.5 * state_.dt);
+      return (scene_.max_steps > 0 && state_.step >= scene_.max_steps) ||
+             (scene_.end_time > 0 && state_.time >= scene_.end_time - 0.5 * state_.dt);
     };
     const auto total = static_cast<std::uint64_t>(planned_steps(state_, scene_));
     while (!done()) {
@@ -97,7 +99,9 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
         for (const auto& w : plugins_.writers) due = due || state_.step % w.interval == 0;
         if (due) write_frame(false);
       }
-      if (scene_.average_from >= 0 && state_.time >= scene_.average_from - 0.5 * state_.dt && state_.step % scene_.average_interval == 0) accumulate_means();
+      if (scene_.average_from >= 0 && state_.time >= scene_.average_from - 0.5 * state_.dt &&
+          state_.step % scene_.average_interval == 0)
+        accumulate_means();
       if (stopping) break;
       if (state_.step % 200 == 0) {
         progress(total ? static_cast<double>(state_.step) / total : 0);
@@ -148,9 +152,10 @@ void Simulation::sample_fluidization() {
 
 void Simulation::accumulate_means() {
   compute_monitors();
+  std::vector<RunRecord::Mean>& means = record_.means;
   for (const auto& f : record_.monitors.all()) {
-    auto it = std::find_if(record_.means.begin(), record_.means.end(), [&](const RunRecord::Mean& m) { return m.name == f.name; });
-    if (it == record_.means.end()) it = record_.means.insert(record_.means.end(), RunRecord::Mean{f.name, f.unit, 0, 0});
+    auto it = std::find_if(means.begin(), means.end(), [&](const RunRecord::Mean& m) { return m.name == f.name; });
+    if (it == means.end()) it = means.insert(means.end(), RunRecord::Mean{f.name, f.unit, 0, 0});
     it->sum += f.value;
     ++it->samples;
   }

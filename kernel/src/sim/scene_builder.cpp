@@ -317,7 +317,8 @@ struct SceneBuilder {
       if (!options.output_dir.empty()) slot.writer = std::move(writer);
       sim.plugins_.writers.push_back(std::move(slot));
     }
-    if (sim.plugins_.writers.empty()) sim.scene_.left_out.push_back("output: no [output.*] section (only summary.json is written)");
+    if (sim.plugins_.writers.empty())
+      sim.scene_.left_out.push_back("output: no [output.*] section (only summary.json is written)");
   }
 };
 
@@ -361,7 +362,8 @@ std::string restitution_warning(const TimeStepLimit& lim, double dt) {
 }  // namespace
 
 void SceneBuilder::choose_time_step(const ParamSet& run) {
-  const double impact = run.is_auto("impact_speed") ? estimated_impact_speed(sim.state_, sim.scene_) : run.real("impact_speed");
+  const double impact =
+      run.is_auto("impact_speed") ? estimated_impact_speed(sim.state_, sim.scene_) : run.real("impact_speed");
   if (!sim.plugins_.contact) {
     if (run.is_auto("dt"))
       throw InputError(file.where("run", "dt") + " = auto needs a contact model to set the time step; "
@@ -383,9 +385,10 @@ void SceneBuilder::choose_time_step(const ParamSet& run) {
                      num(lim.hard_limit) + " s of the contact model (" + lim.reason + ", impact speed " +
                      num(impact) + " m/s); use dt = auto or dt <= " + num(lim.recommended));
   if (sim.state_.dt > lim.recommended)
-    sim.record_.warnings.push_back("[run] dt = " + num(sim.state_.dt) + " s is above the recommended " + num(lim.recommended) +
-                           " s (" + lim.reason + "): contacts are resolved coarsely; " +
-                           restitution_warning(lim, sim.state_.dt) + "use dt = auto or dt <= " + num(lim.recommended));
+    sim.record_.warnings.push_back("[run] dt = " + num(sim.state_.dt) + " s is above the recommended " +
+                                   num(lim.recommended) + " s (" + lim.reason + "): contacts are resolved coarsely; " +
+                                   restitution_warning(lim, sim.state_.dt) + "use dt = auto or dt <= " +
+                                   num(lim.recommended));
 }
 
 std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegistry& registry,
@@ -427,7 +430,8 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
     b.ctx.gas_density = sim->scene_.gas.density;
     b.ctx.gas_viscosity = sim->scene_.gas.viscosity;
   }
-  sim->record_.guards = prepare_guards(sim->state_, sim->scene_, sim->plugins_.drag.get());  // terminal velocities for the elutriation guard
+  // terminal velocities for the elutriation guard
+  sim->record_.guards = prepare_guards(sim->state_, sim->scene_, sim->plugins_.drag.get());
   b.writers();
   if (file.find("study")) b.section("study", sections::study(), "the study of this scene");
   b.choose_time_step(run);

@@ -21,7 +21,8 @@ std::string vec_text(Vec3 v) { return num(v.x, 6) + "," + num(v.y, 6) + "," + nu
 
 double inscribed_radius(const ParticleType& t) { return std::min({t.a, t.b, t.c}); }
 
-void check_inside(const RawRunFile& file, const SimState& state, const SceneSettings& scene, const std::vector<std::string>& names) {
+void check_inside(const RawRunFile& file, const SimState& state, const SceneSettings& scene,
+                  const std::vector<std::string>& names) {
   const ParticleStore& p = state.particles;
   const double ratio = scene.overlap_stop_ratio;
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -44,7 +45,8 @@ void check_inside(const RawRunFile& file, const SimState& state, const SceneSett
 
 // Sweep along x over the particles sorted by x; along a periodic x the
 // particles near hi also appear shifted by -L, so pairs across it are seen.
-void check_apart(const RawRunFile& file, const SimState& state, const SceneSettings& scene, const std::vector<std::string>& names) {
+void check_apart(const RawRunFile& file, const SimState& state, const SceneSettings& scene,
+                 const std::vector<std::string>& names) {
   const ParticleStore& p = state.particles;
   const std::size_t n = names.size();
   double reach = 0;

@@ -50,21 +50,24 @@ std::string Simulation::steps_text() const {
 }
 
 void Simulation::insert_due() {
+  ParticleStore& particles = state_.particles;
+  std::mt19937_64& rng = state_.rng;
+  const std::string& run_file = scene_.run_file;
   for (std::size_t k = 0; k < scene_.insertions.size(); ++k) {
     const Insertion& ins = scene_.insertions[k];
     if (state_.inserted[k] || state_.time + 0.5 * state_.dt < ins.time) continue;
     state_.inserted[k] = true;
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
-    const ParticleType& t = state_.particles.types[ins.type];
+    const ParticleType& t = particles.types[ins.type];
     const double r = t.bounding_radius;
     // Random sequential insertion of non-overlapping bounding spheres.
     const std::uint64_t max_attempts = 200 * ins.count + 10000;
     std::uint64_t placed = 0, attempts = 0;
-    state_.particles.reserve(state_.particles.size() + ins.count);
+    particles.reserve(particles.size() + ins.count);
     while (placed < ins.count) {
       if (++attempts > max_attempts)
-        throw InputError(scene_.run_file + " [insert." + ins.name + "] count: the region holds only " + std::to_string(placed) + " of " +
+        throw InputError(run_file + " [insert." + ins.name + "] count: the region holds only " + std::to_string(placed) + " of " +
                          std::to_string(ins.count) + " non-overlapping particles of type " + t.name +
                          "; enlarge region_lo..region_hi (its solid fraction by bounding spheres must stay "
                          "below about 0.3) or insert fewer");
@@ -72,22 +75,22 @@ void Simulation::insert_due() {
       bool fits = true;
       for (int k = 0; k < 3 && fits; ++k) {
         if (ins.hi[k] - ins.lo[k] < 2 * r) fits = false;
-        x[k] = ins.lo[k] + r + u01(state_.rng) * (ins.hi[k] - ins.lo[k] - 2 * r);
+        x[k] = ins.lo[k] + r + u01(rng) * (ins.hi[k] - ins.lo[k] - 2 * r);
       }
       if (!fits)
-        throw InputError(scene_.run_file + " [insert." + ins.name + "]: the region is thinner than one particle (bounding "
+        throw InputError(run_file + " [insert." + ins.name + "]: the region is thinner than one particle (bounding "
                          "diameter " + num(2 * r) + " m)");
-      for (std::size_t j = 0; j < state_.particles.size() && fits; ++j) {
-        const double rr = r + state_.particles.types[state_.particles.type[j]].bounding_radius;
-        if (norm2(state_.particles.position[j] - x) < rr * rr) fits = false;
+      for (std::size_t j = 0; j < particles.size() && fits; ++j) {
+        const double rr = r + particles.types[particles.type[j]].bounding_radius;
+        if (norm2(particles.position[j] - x) < rr * rr) fits = false;
       }
       if (!fits) continue;
       Quat q;
       if (ins.random_orientation)
-        q = normalized(Quat{gauss(state_.rng), gauss(state_.rng), gauss(state_.rng), gauss(state_.rng)});  // uniform on SO(3)
+        q = normalized(Quat{gauss(rng), gauss(rng), gauss(rng), gauss(rng)});  // uniform on SO(3)
       const double s = ins.velocity_spread;
-      const Vec3 v = ins.velocity + Vec3{s * (2 * u01(state_.rng) - 1), s * (2 * u01(state_.rng) - 1), s * (2 * u01(state_.rng) - 1)};
-      state_.particles.add(ins.type, x, q, v);
+      const Vec3 v = ins.velocity + Vec3{s * (2 * u01(rng) - 1), s * (2 * u01(rng) - 1), s * (2 * u01(rng) - 1)};
+      particles.add(ins.type, x, q, v);
       ++placed;
     }
     porosity_history_stale_ = porosity_history_stale_ || placed > 0;
@@ -170,7 +173,8 @@ void Simulation::after_list_build() {
 // `steps` steps: the list is expected to last that long.
 bool Simulation::list_outlasts(double steps) const {
   double fastest2 = 0;
-  for (std::size_t i = 0; i < state_.particles.owned(); ++i) fastest2 = std::max(fastest2, norm2(state_.particles.velocity[i]));
+  const ParticleStore& particles = state_.particles;
+  for (std::size_t i = 0; i < particles.owned(); ++i) fastest2 = std::max(fastest2, norm2(particles.velocity[i]));
   return std::sqrt(fastest2) * state_.dt * steps < 0.5 * state_.neighbours.skin;
 }
 
@@ -178,7 +182,9 @@ bool Simulation::list_outlasts(double steps) const {
 // (range_borders.hpp), whether the cut came with a list build or not (a
 // new thread count, a measured recut).
 void Simulation::group_borders() {
-  const std::vector<std::uint32_t> grouped = border_order(PairLists{state_.neighbours.first, state_.neighbours.partner}, executor_.ranges(), state_.particles.size());
+  const NeighbourList& list = state_.neighbours;
+  const std::vector<std::uint32_t> grouped =
+      border_order(PairLists{list.first, list.partner}, executor_.ranges(), state_.particles.size());
   if (grouped.empty()) return;
   state_.particles.reorder(grouped);
   state_.neighbours.renumber(grouped);

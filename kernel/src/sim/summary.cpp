@@ -25,7 +25,8 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
   j["threads_asked"] = options.threads_asked;
   if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
   j["thread_work_shares"] = cost.thread_work_shares;  // per thread, at the last cut
-  const double ps = record.wall_seconds > 0 ? static_cast<double>(state.particles.size()) * state.step / record.wall_seconds : 0;
+  const double wall = record.wall_seconds;
+  const double ps = wall > 0 ? static_cast<double>(state.particles.size()) * state.step / wall : 0;
   j["particle_steps_per_second"] = ps;
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
   for (const auto& p : record.phases) phases[p.name] = phases.contains(p.name) ? phases[p.name].get<double>() + p.seconds : p.seconds;
