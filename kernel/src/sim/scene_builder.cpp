@@ -269,7 +269,7 @@ struct SceneBuilder {
     }
     sim.scene_.coupling_interval = static_cast<int>(fluid_values.integer("coupling_interval"));
     sim.coupling_.configure(static_cast<int>(fluid_values.integer("porosity_samples")),
-                            fluid_values.real("porosity_floor"), fluid_values.real("smoothing_width"));
+                            sim.plugins_.fluid->porosity_floor(), fluid_values.real("smoothing_width"));
     sim.state_.cells.emplace(g.nx, g.ny, g.nz, sim.state_.box.lo, sim.state_.box.hi);
     sim.state_.particles.enable_fluid();
     const std::string drag_model = file.get("drag", "model");

@@ -25,6 +25,9 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
   j["threads_asked"] = options.threads_asked;
   if (!options.threads_reason.empty()) j["threads_reason"] = options.threads_reason;
   j["thread_work_shares"] = cost.thread_work_shares;  // per thread, at the last cut
+  // Steps one thread ran for all ranges: trials, and where the machine was busier (TeamGovernor).
+  if (options.threads > 1) j["steps_on_one_thread"] = cost.steps_on_one_thread;
+  if (!cost.threads_note.empty()) j["threads_note"] = cost.threads_note;
   const double wall = record.wall_seconds;
   const double ps = wall > 0 ? static_cast<double>(state.particles.size()) * state.step / wall : 0;
   j["particle_steps_per_second"] = ps;
@@ -85,7 +88,8 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
 }
 
 std::string summary_json(const Simulation& sim, const std::string& status, const RunOptions& options) {
-  const RunCost cost{sim.particle_ranges().work_shares(), sim.memory_bytes()};
+  const TeamGovernor& governor = sim.team_governor();
+  const RunCost cost{sim.particle_ranges().work_shares(), sim.memory_bytes(), governor.steps_alone(), governor.note()};
   return summary_json(sim.state(), sim.scene(), sim.record(), sim.plugins(), cost, status, options);
 }
 

@@ -1,6 +1,7 @@
 // summary.json: what a run did, what it cost and where the time went.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct ScenePlugins;
 struct RunCost {
   std::vector<double> thread_work_shares;  // per thread, at the last cut
   std::size_t memory_bytes = 0;            // the kernel's stores
+  std::uint64_t steps_on_one_thread = 0;   // one thread ran all ranges (TeamGovernor)
+  std::string threads_note;                // why the run went on one thread, "" if it did not
 };
 
 // Returns the JSON text. status: "completed", "settled", "interrupted", or the error message.
