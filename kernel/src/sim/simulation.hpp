@@ -87,6 +87,8 @@ class Simulation : public StateSource {
   // Phase times from zero again (a bench that times only later steps).
   void reset_phase_times();
 
+  // The monitors of the state now into record().monitors (run_monitors),
+  // each particle's contacts counted first.
   void compute_monitors();
   std::size_t memory_bytes() const;
   // One step, or `steps` steps in one parallel region (public for tests,
