@@ -129,12 +129,11 @@ TEST(StopSignals, CutShortSkipsTheFinalFrameAndCheckpoint) {
     options.output_dir = dir + "/out";
     boost::filesystem::create_directories(options.output_dir);
     auto sim = Simulation::build(read_run_file(file, {}), *registry, options);
-    sim->stop_requested = [] { return true; };
-    sim->skip_final_output = [cut] { return cut; };
+    sim->set_stop_checks([] { return true; }, [cut] { return cut; });
     EXPECT_EQ(sim->run([](double) {}), "interrupted");
-    ASSERT_GT(sim->step, 0u);
+    ASSERT_GT(sim->state().step, 0u);
     // the checkpoint of the last step (the one of step 0 is written either way)
-    EXPECT_EQ(boost::filesystem::exists(checkpoint_at(options.output_dir, static_cast<int>(sim->step))), !cut)
+    EXPECT_EQ(boost::filesystem::exists(checkpoint_at(options.output_dir, static_cast<int>(sim->state().step))), !cut)
         << (cut ? "cut short" : "one signal");
     // series.csv: its header and the row of step 0, and with one signal the final row too
     EXPECT_EQ(lines_in(options.output_dir + "/series.csv"), cut ? 2u : 3u);

@@ -68,15 +68,15 @@ std::unique_ptr<Simulation> run_in_pieces(const char* text, std::uint64_t steps,
 void expect_same_for_any_team(const char* text, std::uint64_t steps) {
   const auto reference = run_in_pieces(text, steps, steps, {2});
   ASSERT_EQ(reference->particle_ranges().count(), 2);
-  EXPECT_GT(reference->contact_stats.pair_contacts, 20u);
+  EXPECT_GT(reference->record().contact_stats.pair_contacts, 20u);
   for (const auto& sizes : std::vector<std::vector<int>>{{1}, {1, 2}, {2, 1, 1}, {0}}) {
     const auto other = run_in_pieces(text, steps, 250, sizes);
     stability::expect_same_state(*reference, *other);
-    EXPECT_EQ(reference->contact_stats.pair_contacts, other->contact_stats.pair_contacts);
-    EXPECT_EQ(reference->neighbours.builds, other->neighbours.builds);
-    if (reference->cells) {
-      EXPECT_TRUE(stability::same_bits(reference->cells->drag_beta, other->cells->drag_beta));
-      EXPECT_TRUE(stability::same_bits(reference->cells->pressure, other->cells->pressure));
+    EXPECT_EQ(reference->record().contact_stats.pair_contacts, other->record().contact_stats.pair_contacts);
+    EXPECT_EQ(reference->state().neighbours.builds, other->state().neighbours.builds);
+    if (reference->state().cells) {
+      EXPECT_TRUE(stability::same_bits(reference->state().cells->drag_beta, other->state().cells->drag_beta));
+      EXPECT_TRUE(stability::same_bits(reference->state().cells->pressure, other->state().cells->pressure));
     }
   }
 }

@@ -117,45 +117,45 @@ TEST(PlaneWalls, LentilSettlesFlatOnATiltedPlane) {
   // (b^2/a - a) phi = a tan(theta), give or take the rolling resistance's
   // mu_r (its torque mu_r N). And its centre is a (less an overlap) above.
   auto sim = stability::build_scene(kRamp);
-  sim->advance(static_cast<std::uint64_t>(0.6 / sim->dt));
+  sim->advance(static_cast<std::uint64_t>(0.6 / sim->state().dt));
   const Vec3 n{-0.17364817766693033, 0, 0.984807753012208};
-  const Vec3 short_axis = rotate(sim->particles.orientation[0], Vec3{1, 0, 0});
+  const Vec3 short_axis = rotate(sim->state().particles.orientation[0], Vec3{1, 0, 0});
   const double a = 0.0008, b = 0.0024, d_v = 2 * std::cbrt(a * b * b), mu_r = 0.01 * d_v;
   const double lever = b * b / a - a, tan_theta = std::tan(10 * M_PI / 180);
   const double tilt = std::acos(std::min(1.0, std::abs(dot(short_axis, n))));
   EXPECT_GT(tilt, (a * tan_theta - mu_r) / lever - 1e-3);
   EXPECT_LT(tilt, (a * tan_theta + mu_r) / lever + 1e-3);
-  const double height = dot(sim->particles.position[0] - Vec3{0.02, 0.01, 0.01}, n);
+  const double height = dot(sim->state().particles.position[0] - Vec3{0.02, 0.01, 0.01}, n);
   EXPECT_NEAR(height, 0.0008, 0.01 * 0.0008);
-  EXPECT_LT(norm(sim->particles.velocity[0]), 1e-4);
+  EXPECT_LT(norm(sim->state().particles.velocity[0]), 1e-4);
 }
 
 TEST(CylinderWalls, SphereRestsInADrumWithHertzsOverlap) {
   auto sim = stability::build_scene(kDrum);
-  sim->advance(static_cast<std::uint64_t>(0.4 / sim->dt));
-  const Vec3 x = sim->particles.position[0];
+  sim->advance(static_cast<std::uint64_t>(0.4 / sim->state().dt));
+  const Vec3 x = sim->state().particles.position[0];
   const double r = 1e-3, R = 0.019, E_star = 1e7 / (1 - 0.3 * 0.3);
   const double m = 2500 * 4.0 / 3.0 * M_PI * r * r * r;
   const double r_star = 1 / std::sqrt((1 / r) * (1 / r - 1 / R));
   const double delta = std::pow(3 * m * 9.81 / (4 * E_star * std::sqrt(r_star)), 2.0 / 3.0);
   // At the bottom of the drum, straight below the axis, at rest.
   EXPECT_NEAR(x.y, 0.02, 1e-9);
-  EXPECT_LT(norm(sim->particles.velocity[0]), 1e-5);
+  EXPECT_LT(norm(sim->state().particles.velocity[0]), 1e-5);
   const double overlap = r - (R - from_axis(x, {0, 0.02, 0.02}, {1, 0, 0}));
   // 0.2 %: a flat wall's R* = r would make it 0.9 % larger.
   EXPECT_NEAR(overlap, delta, 0.002 * delta) << "Hertz overlap " << delta << " m";
   std::printf("overlap %.6g m, Hertz %.6g m\n", overlap, delta);
-  EXPECT_EQ(sim->contact_stats.wall_contacts, 1u);
+  EXPECT_EQ(sim->record().contact_stats.wall_contacts, 1u);
 }
 
 TEST(CylinderWalls, PouredEllipsoidsStayInTheColumn) {
   auto sim = stability::build_scene(kColumn);
-  sim->advance(static_cast<std::uint64_t>(0.25 / sim->dt));
-  ASSERT_EQ(sim->particles.size(), 100u);
-  EXPECT_GT(sim->contact_stats.wall_contacts, 20u);
+  sim->advance(static_cast<std::uint64_t>(0.25 / sim->state().dt));
+  ASSERT_EQ(sim->state().particles.size(), 100u);
+  EXPECT_GT(sim->record().contact_stats.wall_contacts, 20u);
   double worst = 0;  // how far a surface reaches beyond the column, m
-  for (std::size_t i = 0; i < sim->particles.size(); ++i) {
-    const double rho = from_axis(sim->particles.position[i], {0.015, 0.015, 0}, {0, 0, 1});
+  for (std::size_t i = 0; i < sim->state().particles.size(); ++i) {
+    const double rho = from_axis(sim->state().particles.position[i], {0.015, 0.015, 0}, {0, 0, 1});
     worst = std::max(worst, rho + 0.0008 - 0.012);  // the smallest semi-axis reaches at least this far
   }
   EXPECT_LT(worst, 0.05 * 0.0008);  // at most a small contact overlap

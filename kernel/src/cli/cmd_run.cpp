@@ -84,7 +84,7 @@ void restore_checkpoint(std::unique_ptr<Simulation>& sim, const std::string& pat
     try {
       if (!in) throw InputError("cannot be read");
       sim->restore(in);
-      for (const auto& w : passed_over) sim->warnings.push_back(w + "; restarted from " + files[k] + " instead");
+      for (const auto& w : passed_over) sim->add_warning(w + "; restarted from " + files[k] + " instead");
       return;
     } catch (const DamagedCheckpoint& e) {
       if (k + 1 == files.size() || files.size() == 1) {
@@ -179,8 +179,8 @@ int cmd_run(const Args& args) {
     // nothing (writers create their files at their first write).
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
-    if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
-    const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->planned_particles()));
+    if (restart.empty()) restart = sim->scene().restart_from;  // --restart wins over [run] restart
+    const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->scene().planned_particles()));
     options.threads = choice.used;
     options.threads_reason = choice.why;
     binding = set_threads(options.threads);
@@ -197,10 +197,13 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: " << e.what() << "\n";
     return 2;
   }
-  for (const auto& w : sim->warnings) spdlog::warn("{}", w);
+  const SimState& state = sim->state();
+  const RunRecord& record = sim->record();
+  for (const auto& w : record.warnings) spdlog::warn("{}", w);
   if (!options.threads_reason.empty())
     spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
-  if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->name, sim->steps_text(), sim->dt, sim->dt_reason);
+  if (!quiet)
+    spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->scene().name, sim->steps_text(), state.dt, sim->scene().dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
   const bool tty = !quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -208,14 +211,13 @@ int cmd_run(const Args& args) {
     if (!tty) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double eta = f > 0 ? wall * (1 - f) / f : 0;
-    const double rate = wall > 0 ? sim->particles.size() * static_cast<double>(sim->step) / wall : 0;
-    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, sim->time,
+    const double rate = wall > 0 ? state.particles.size() * static_cast<double>(state.step) / wall : 0;
+    std::fprintf(stderr, "\r%5.1f%%  t = %.4g s  wall %s  ETA %s  %.3g particle-steps/s   ", 100 * f, state.time,
                  human_seconds(wall).c_str(), human_seconds(eta).c_str(), rate);
   };
   std::string status;
   int code = 0;
-  sim->stop_requested = stop::requested;
-  sim->skip_final_output = stop::cut_short;
+  sim->set_stop_checks(stop::requested, stop::cut_short);
   try {
     status = sim->run(progress);
   } catch (const InputError& e) {
@@ -228,14 +230,14 @@ int cmd_run(const Args& args) {
   if (tty) std::fprintf(stderr, "\n");
   const bool cut_short = stop::cut_short();
   if (cut_short)
-    sim->warnings.push_back("a second stop signal came while the run was ending: what was left of its final frame "
-                            "and checkpoint was not written");
+    sim->add_warning("a second stop signal came while the run was ending: what was left of its final frame "
+                     "and checkpoint was not written");
   // a signal now is still the same request: the summary is written regardless
   replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
   stop::release();
   if (status == "interrupted") {  // the shell's convention: 128 + the signal
     const int sig = stop::first_signal();
-    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << sim->step << ", t = " << sim->time
+    std::cerr << "ovoid run: interrupted by " << stop::name(sig) << " at step " << state.step << ", t = " << state.time
               << " s\n(summary" << (cut_short ? "" : ", final frame and, with [output.checkpoint], a checkpoint to "
                                                     "--restart from")
               << " in " << dir.string() << ")\n";
@@ -246,11 +248,11 @@ int cmd_run(const Args& args) {
     return code;
   }
   if (!quiet) {
-    std::cout << sim->name << ": " << status << ", " << sim->step << " steps, t = " << sim->time << " s, "
-              << sim->particles.size() << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
-              << std::setprecision(3) << (sim->wall_seconds > 0 ? sim->particles.size() * sim->step / sim->wall_seconds : 0)
-              << " particle-steps/s\n  time by phase:";
-    for (const auto& p : sim->phases)
+    const double wall = record.wall_seconds;
+    std::cout << sim->scene().name << ": " << status << ", " << state.step << " steps, t = " << state.time << " s, "
+              << state.particles.size() << " particles, wall " << human_seconds(wall) << ", " << std::setprecision(3)
+              << (wall > 0 ? state.particles.size() * state.step / wall : 0) << " particle-steps/s\n  time by phase:";
+    for (const auto& p : record.phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";
     std::cout << "\n";
     if (const std::string note = sim->team_governor().note(); !note.empty()) std::cout << "  threads: " << note << "\n";

@@ -1,14 +1,21 @@
 // Monitors of a run: the figures of the time series and summary.json.
+#include "sim/monitors.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "ovoid/fluidization.hpp"
 #include "sim/bed_porosity.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run_record.hpp"
+#include "sim/scene_settings.hpp"
+#include "sim/sim_state.hpp"
 
 namespace ovoid {
 
-void Simulation::compute_monitors() {
+Figures run_monitors(const SimState& state, const SceneSettings& scene, const RunRecord& record,
+                     const FluidSolver* fluid) {
+  const ParticleStore& particles = state.particles;
+  const ContactStats& contact_stats = record.contact_stats;
   double ke = 0, v2 = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const ParticleType& t = particles.types[particles.type[i]];
@@ -18,8 +25,7 @@ void Simulation::compute_monitors() {
     v2 += norm2(particles.velocity[i]);
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, particles.size()));
-  if (contact) contact_phase_.count_contacts(particles, neighbours);
-  monitors = Figures();  // a monitor that no longer applies must not linger
+  Figures monitors;
   monitors.set("particles", static_cast<double>(particles.size()), "-");
   monitors.set("kinetic_energy", ke, "J");
   monitors.set("rms_speed", std::sqrt(v2 / n), "m/s");
@@ -28,24 +34,25 @@ void Simulation::compute_monitors() {
   monitors.set("coordination_number", 2.0 * contact_stats.pair_contacts / n, "-");
   monitors.set("max_overlap_ratio", contact_stats.max_overlap_ratio, "-");
   monitors.set("max_overlap", contact_stats.max_overlap, "m");
-  const double h = bed_height(particles, box.lo.z);
+  const double h = bed_height(particles, state.box.lo.z);
   monitors.set("bed_height", h, "m");
-  const double eps = bed_porosity(particles, box, h);
+  const double eps = bed_porosity(particles, state.box, h);
   if (eps >= 0) monitors.set("porosity", eps, "-");
-  for (const auto& ph : phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
-  if (fluid && cells) {
-    fluid->monitors(*cells, monitors);
+  for (const auto& ph : record.phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
+  if (fluid && state.cells) {
+    fluid->monitors(*state.cells, monitors);
     // The bed's buoyant weight per floor area: the frictional pressure drop
     // of a fluidized bed, to which the fluid's pressure_drop is compared.
-    const double w = buoyant_weight_per_area(particles, gas.density, norm(gravity), floor_area());
+    const double w = buoyant_weight_per_area(particles, scene.gas.density, norm(scene.gravity), state.floor_area());
     monitors.set("bed_weight_per_area", w, "Pa");
     if (const Figure* dp = monitors.find("pressure_drop"))
       monitors.set("pressure_drop_per_weight", w > 0 ? dp->value / w : std::nan(""), "-");
     Vec3 total;
     for (std::size_t i = 0; i < particles.size(); ++i) total += particles.fluid_force[i];
     monitors.set("fluid_force_z", total.z, "N");
-    monitors.set("porosity_clamps", static_cast<double>(coupling_stats.porosity_clamps), "-");
+    monitors.set("porosity_clamps", static_cast<double>(record.coupling_stats.porosity_clamps), "-");
   }
+  return monitors;
 }
 
 }  // namespace ovoid

@@ -8,57 +8,22 @@
 #include <chrono>
 #include <functional>
 #include <memory>
-#include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
-#include "ovoid/cells.hpp"
-#include "ovoid/contact.hpp"
-#include "ovoid/drag.hpp"
-#include "ovoid/fluid.hpp"
-#include "ovoid/particles.hpp"
 #include "ovoid/writer.hpp"
-#include "sim/box.hpp"
-#include "sim/fluidization_record.hpp"
 #include "sim/contact_phase.hpp"
 #include "sim/coupling.hpp"
-#include "sim/guards.hpp"
-#include "sim/neighbour.hpp"
+#include "sim/run_record.hpp"
+#include "sim/scene_plugins.hpp"
+#include "sim/scene_settings.hpp"
+#include "sim/sim_state.hpp"
 #include "parallel/executor.hpp"
 
 namespace ovoid {
 
 class PluginRegistry;
 struct RawRunFile;
-
-struct PhaseInfo {
-  std::string name;
-  std::string bound;     // plugin or kernel routine bound to it
-  std::string when;      // "every step", "every 10 steps", ...
-  double seconds = 0;    // wall time spent
-};
-
-struct Insertion {
-  std::string name;
-  std::uint32_t type = 0;
-  std::uint64_t count = 0;
-  Vec3 lo, hi, velocity;
-  double velocity_spread = 0;  // m/s, uniform in [-s, s] per component
-  bool random_orientation = true;
-  double time = 0;             // s
-  bool done = false;
-};
-
-struct WriterSlot {
-  std::string label, name;
-  std::uint64_t interval = 1000;
-  std::unique_ptr<Writer> writer;
-  // The writer's save_state from before it got the frame of step state_step:
-  // what a checkpoint of that step holds (writer.hpp).
-  std::string state_before_frame;
-  std::optional<std::uint64_t> state_step;
-};
 
 struct RunOptions {
   std::string output_dir;
@@ -68,6 +33,11 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set, for the summary
 };
 
+// Holds the parts of a run, each with one job: the state a step changes
+// (SimState), the scene as built (SceneSettings, filled by SceneBuilder),
+// what the run tallies (RunRecord) and the plugins (ScenePlugins). Readers
+// get them const; the run loop (sim/run_loop.cpp), the step (sim/step.cpp)
+// and checkpoints (sim/checkpoint.cpp) are the ones that change them.
 class Simulation : public StateSource {
  public:
   // Validates the whole run file (both passes) and builds the scene; throws
@@ -85,12 +55,11 @@ class Simulation : public StateSource {
   // true: the run ends after the current step, with its final frame, as a
   // completed one does) or throws RunError after calling writers' finish.
   std::string run(const std::function<void(double)>& progress);
-  // Polled once per step; empty: never stop early (set by `ovoid run` for
-  // SIGINT, SIGTERM and SIGHUP).
-  std::function<bool()> stop_requested;
-  // Polled before each writer's final frame and finish; true skips what is
+  // stop_requested is polled once per step; empty: never stop early (set
+  // by `ovoid run` for SIGINT, SIGTERM and SIGHUP). skip_final_output is
+  // polled before each writer's final frame and finish; true skips what is
   // left of them (`ovoid run` on a later second signal, sim/stop_signals.hpp).
-  std::function<bool()> skip_final_output;
+  void set_stop_checks(std::function<bool()> stop_requested, std::function<bool()> skip_final_output);
   // Checkpoints: the whole state, binary (StateSource::save), and restoring it
   // into a scene built from the same run file. After restore(), run()
   // continues from the checkpoint's step: it calls the writers' resume and
@@ -102,66 +71,25 @@ class Simulation : public StateSource {
   // not one to go on from.
   void restore(std::istream& in);
 
-  // --- state (read by the summary, tests and writers) ---
-  ParticleStore particles;
-  std::optional<CellStore> cells;
-  Box box;
-  double dt = 0;               // s
-  std::string dt_reason;       // how dt was chosen
-  double end_time = 0;         // s
-  std::uint64_t max_steps = 0; // 0: none
-  double settle_speed = 0;     // m/s, 0: off
-  std::uint64_t step = 0;
-  double time = 0;             // s
-  Vec3 gravity;
-  GasProperties gas;
-  int coupling_interval = 1;
-  std::vector<PhaseInfo> phases;
-  std::vector<std::string> left_out;   // phases / stores the scene does not need, and why
-  std::vector<std::string> warnings;
-  std::vector<std::pair<std::string, std::string>> plugin_names;  // kind -> name
-  ContactStats contact_stats;
-  CouplingStats coupling_stats;
-  NeighbourList neighbours;
-  Figures monitors;            // latest monitors
-  std::string name;
-  std::uint64_t seed = 0;             // [run] seed
-  std::uint64_t scene_particles = 0;  // placed by [particle.*] sections
-  // All the scene's particles: [particle.*] and every [insert.*] count.
-  std::uint64_t planned_particles() const;
-  std::string run_file;        // path of the run file it was built from, for messages
-  std::string restart_from;    // [run] restart, resolved; "" when none
-  // Time averages of the monitors from average_from (s; < 0: off), sampled
-  // every average_interval steps: what converges in a chaotic fluidized bed.
-  struct Mean {
-    std::string name, unit;
-    double sum = 0;
-    std::uint64_t samples = 0;
-  };
-  double average_from = -1;
-  std::uint64_t average_interval = 100;
-  std::vector<Mean> means;
-  void accumulate_means();
-  // Scenes with gas: samples for summary.json's "fluidization" figures.
-  FluidizationRecord fluidization;
-  void sample_fluidization();
-  bool all_inserted() const;  // no insertion is still to come
-  double floor_area() const { return (box.hi.x - box.lo.x) * (box.hi.y - box.lo.y); }  // m^2
-  double wall_seconds = 0;
-  double overlap_stop_ratio = 0.5;
-  std::uint64_t non_finite = 0;
-  GuardState guards;           // run-time guards (sim/guards.hpp)
+  // The parts, read-only.
+  const SimState& state() const { return state_; }
+  const SceneSettings& scene() const { return scene_; }
+  const RunRecord& record() const { return record_; }
+  const ScenePlugins& plugins() const { return plugins_; }
 
-  // plugins (objects die before the registry that made them)
-  std::unique_ptr<ContactModel> contact;
-  std::unique_ptr<FluidSolver> fluid;
-  std::unique_ptr<DragLaw> drag;
-  std::vector<WriterSlot> writers;
-  std::vector<Insertion> insertions;
-  std::mt19937_64 rng;
+  // For tests that plant a state (a NaN, a particle pushed out of the box)
+  // and see what the step, the guards or a checkpoint make of it.
+  ParticleStore& particles_mut() { return state_.particles; }
+  std::vector<double>& pair_history_mut() { return state_.neighbours.history; }
+  // A warning found outside the run (a restart that passed over a damaged
+  // checkpoint), for summary.json's warning_messages.
+  void add_warning(const std::string& message) { record_.warnings.push_back(message); }
+  // Phase times from zero again (a bench that times only later steps).
+  void reset_phase_times();
 
+  // The monitors of the state now into record().monitors (run_monitors),
+  // each particle's contacts counted first.
   void compute_monitors();
-  void insert_due();
   std::size_t memory_bytes() const;
   // One step, or `steps` steps in one parallel region (public for tests,
   // the study and the bench commands).
@@ -172,11 +100,19 @@ class Simulation : public StateSource {
   // 0: the executor chooses each region's team size; n: always n threads (tests).
   void fix_team_size(int threads) { executor_.fix_team_size(threads); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
-  void setup_phases();
-  std::string plugin_of(const std::string& kind) const;
 
  private:
   Simulation() = default;
+  SimState state_;
+  SceneSettings scene_;
+  RunRecord record_;
+  ScenePlugins plugins_;
+  std::function<bool()> stop_requested_, skip_final_output_;
+  void setup_phases();
+  void insert_due();
+  bool all_inserted() const;  // no insertion is still to come
+  void accumulate_means();
+  void sample_fluidization();
   void timed(std::size_t phase, const std::function<void()>& work);
   // A new cut; `group`: then group each range's border particles at its ends.
   void balance_ranges(bool group = true);

@@ -145,7 +145,7 @@ std::size_t check_runs(const RawRunFile& file, PluginRegistry& registry, const S
   for (std::size_t i = 0; i < plan.values.size(); ++i) {
     try {
       const auto sim = Simulation::build(at_value(file, plan, i), registry, run_options(plan, o, i, ""));
-      most = std::max(most, static_cast<std::size_t>(sim->planned_particles()));
+      most = std::max(most, static_cast<std::size_t>(sim->scene().planned_particles()));
     } catch (const InputError& e) {
       throw InputError("--vary " + plan.dotted() + " = " + plan.value_text[i] + ": " + e.what());
     }
@@ -199,7 +199,7 @@ StudyResult run_study(const RawRunFile& file, PluginRegistry& registry, const St
         if (dynamic_cast<const InputError*>(&e)) throw InputError(where + ": " + e.what());
         throw RunError("the run at " + where + " failed: " + e.what());
       }
-      if (r > 0) row.wall_seconds = std::min(row.wall_seconds, sim->wall_seconds);
+      if (r > 0) row.wall_seconds = std::min(row.wall_seconds, sim->record().wall_seconds);
       if (r == plan.repeat) summary = summary_json(*sim, row.status, options);
     }
     write_text(dir + "/summary.json", summary);
