@@ -192,10 +192,11 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
     cell_porosity(cells, stats);
     slip_.resize(n);
     gas_seen_ = &seen_by_particles(cells, cells.gas_velocity);
+    drag.prepare(DragContext{&p, gas});
   });
-  // Porosity and slip at each particle, then the drag law.
+  // Porosity and slip at each particle, then the drag law on the range.
   team.each_range([&](int r, std::size_t, std::size_t end) {
-    const RangePart& part = parts_[static_cast<std::size_t>(r)];
+    RangePart& part = parts_[static_cast<std::size_t>(r)];
     const std::vector<Vec3>& gas_u = *gas_seen_;
     for (std::size_t i = part.begin; i < std::min(end, n); ++i) {
       double eps = 0;
@@ -208,15 +209,16 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
       p.gas_velocity[i] = u;
       slip_[i] = u - p.velocity[i];
     }
-  });
-  team.once([&] {
+    const std::size_t b = part.begin;
     DragBatch batch;
-    batch.count = n;
-    batch.type = p.type.data();
-    batch.orientation = p.orientation.data();
-    batch.slip_velocity = slip_.data();
-    batch.porosity = p.porosity.data();
-    batch.drag_coefficient = p.drag_coefficient.data();
+    batch.count = std::min(end, n) - b;
+    batch.type = p.type.data() + b;
+    batch.orientation = p.orientation.data() + b;
+    batch.slip_velocity = slip_.data() + b;
+    batch.porosity = p.porosity.data() + b;
+    batch.drag_coefficient = p.drag_coefficient.data() + b;
+    part.drag = DragTally{};
+    batch.tally = &part.drag;
     drag.compute(DragContext{&p, gas}, batch);
   });
   team.each_range([&](int r, std::size_t, std::size_t end) {
@@ -233,6 +235,8 @@ void Coupling::particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& d
     }
   });
   team.once([&] {
+    drag_tally_ = DragTally{};
+    for (const RangePart& part : parts_) drag_tally_.add(part.drag);
     add_parts(cells.drag_beta, parts_, &RangePart::beta);
     add_parts(cells.drag_solid_momentum, parts_, &RangePart::momentum);
     if (smoothing_width_ > 0) {  // the drag is spread like the solid volume

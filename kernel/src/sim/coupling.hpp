@@ -37,6 +37,8 @@ class Coupling {
   void particles_to_cells(ParticleStore& p, CellStore& cells, DragLaw& drag, const GasProperties& gas,
                           CouplingStats& stats);
   // After the fluid step: gas velocity and pressure-gradient force at particles.
+  // What the drag law met in the last particles_to_cells.
+  const DragTally& drag_tally() const { return drag_tally_; }
   void cells_to_particles(ParticleStore& p, CellStore& cells, Team& team);
   void cells_to_particles(ParticleStore& p, CellStore& cells);
   // Every step: add -V grad p to the particle force and refresh fluid_force,
@@ -58,7 +60,9 @@ class Coupling {
     std::vector<double> weight;
     std::vector<double> solid, beta;
     std::vector<Vec3> momentum;
+    DragTally drag;  // this coupling step's
   };
+  DragTally drag_tally_;  // the last couple phase's, added over the ranges
   const ParticleRanges& one_range(std::size_t n);
   void cell_porosity(CellStore& cells, CouplingStats& stats);
   void build_weights(const ParticleStore& p, const CellStore& cells, RangePart& part, std::size_t end) const;

@@ -59,7 +59,6 @@ GuardState prepare_guards(const SimState& state, const SceneSettings& scene, Dra
     }
     guards.terminal.push_back(v);
   }
-  guards.drag_clamps_at_build = drag->porosity_clamps();  // the probes are not the run's
   return guards;
 }
 

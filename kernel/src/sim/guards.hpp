@@ -39,7 +39,6 @@ struct GuardState {
   std::uint64_t fluid_failures = 0;        // fluid solver errors (the run stopped)
   bool clamp_warned = false;
   bool lag_warned = false;                 // particles crossed half a cell in one fluid step
-  std::uint64_t drag_clamps_at_build = 0;  // the drag law's own clamp count after the guards' probes
   double worst_overlap_ratio = 0;          // largest overlap / smallest semi-axis seen
   bool outflow_warned = false;             // particles left through an open face (removed)
 };

@@ -33,6 +33,7 @@ struct RunRecord {
   std::vector<std::string> warnings;
   ContactStats contact_stats;
   CouplingStats coupling_stats;
+  DragTally drag;  // the drag law's batches since the run (or its restart) began
   Figures monitors;              // latest monitors
   std::vector<Mean> means;
   FluidizationRecord fluidization;  // scenes with gas: samples for summary.json

@@ -206,6 +206,7 @@ void Simulation::couple_on(Team& team) {
   try {
     coupling_.particles_to_cells(state_.particles, *state_.cells, *plugins_.drag, scene_.gas, record_.coupling_stats, team);
     team.once([&] {
+      record_.drag.add(coupling_.drag_tally());
       if (porosity_history_stale_) plugins_.fluid->reset_porosity_history(*state_.cells);
       porosity_history_stale_ = false;
     });

@@ -54,7 +54,7 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
   j["worst_overlap_ratio"] = record.guards.worst_overlap_ratio;
   if (plugins.drag) {
     j["fluid_failures"] = record.guards.fluid_failures;
-    j["drag_porosity_clamps"] = plugins.drag->porosity_clamps() - record.guards.drag_clamps_at_build;
+    j["drag_porosity_clamps"] = record.drag.porosity_clamps;
     nlohmann::ordered_json vt = nlohmann::ordered_json::object();  // m/s, porosity 1, slowest orientation
     for (const auto& t : record.guards.terminal) vt[t.type] = t.slowest;
     j["terminal_velocity"] = vt;
@@ -75,7 +75,18 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
   };
   add_figures("contact_model", plugins.contact.get());
   add_figures("fluid_solver", plugins.fluid.get());
-  add_figures("drag_law", plugins.drag.get());
+  if (plugins.drag) {  // what the law met, then its own figures
+    nlohmann::ordered_json o;
+    o["porosity_clamps"] = record.drag.porosity_clamps;
+    o["drag_evaluations"] = record.drag.evaluations;
+    o["min_porosity_seen"] = record.drag.min_porosity_seen;
+    o["max_reynolds_seen"] = record.drag.max_reynolds_seen;
+    o["reynolds_above_fitted_range"] = record.drag.above_fitted_re;
+    Figures f;
+    plugins.drag->report(f);
+    for (const auto& x : f.all()) o[x.name] = x.value;
+    j["drag_law"] = o;
+  }
   for (const auto& w : plugins.writers) {
     Figures f;
     if (w.writer) w.writer->report(f);

@@ -66,15 +66,15 @@ TEST(DiFelice, ClampsAndCountsPorosity) {
   LawPlugin<di_felice::Law> law({}, {0.3, 1.0});
   SingleParticle p(r, r, r);
   const double w = 0.7;
-  const double k_at_min = p.k(law, w, 0, 0.3, air);
-  EXPECT_EQ(law.porosity_clamps(), 0u);
-  EXPECT_DOUBLE_EQ(p.k(law, w, 0, 0.05, air), k_at_min);
-  EXPECT_EQ(law.porosity_clamps(), 1u);
-  Figures f;
-  law.report(f);
-  ASSERT_NE(f.find("porosity_clamps"), nullptr);
-  EXPECT_EQ(f.find("porosity_clamps")->value, 1.0);
-  EXPECT_DOUBLE_EQ(f.find("min_porosity_seen")->value, 0.05);
+  DragTally tally;
+  const double k_at_min = p.k(law, w, 0, 0.3, air, {}, &tally);
+  EXPECT_EQ(tally.porosity_clamps, 0u);
+  EXPECT_DOUBLE_EQ(p.k(law, w, 0, 0.05, air, {}, &tally), k_at_min);
+  EXPECT_EQ(tally.porosity_clamps, 1u);
+  EXPECT_DOUBLE_EQ(tally.min_porosity_seen, 0.05);
+  // A probe without a tally counts nowhere (the law keeps no counts of its own).
+  p.k(law, w, 0, 0.05, air);
+  EXPECT_EQ(tally.porosity_clamps, 1u);
 }
 
 TEST(DiFelice, RefusesNonFiniteInput) {

@@ -57,9 +57,11 @@ TEST(Ergun, ClampsDiluteAndDensePorosity) {
   // is used and counted. Zero slip leaves the finite viscous part.
   LawPlugin<ergun::Law> law({}, {0.2, 0.8});
   SingleParticle p(1e-3, 1e-3, 1e-3);
-  EXPECT_DOUBLE_EQ(p.k(law, 0.5, 0, 0.95, air), p.k(law, 0.5, 0, 0.8, air));
-  EXPECT_DOUBLE_EQ(p.k(law, 0.5, 0, 0.1, air), p.k(law, 0.5, 0, 0.2, air));
-  EXPECT_EQ(law.porosity_clamps(), 2u);
+  DragTally tally;
+  EXPECT_DOUBLE_EQ(p.k(law, 0.5, 0, 0.95, air, {}, &tally), p.k(law, 0.5, 0, 0.8, air, {}, &tally));
+  EXPECT_DOUBLE_EQ(p.k(law, 0.5, 0, 0.1, air, {}, &tally), p.k(law, 0.5, 0, 0.2, air, {}, &tally));
+  EXPECT_EQ(tally.porosity_clamps, 2u);
+  EXPECT_EQ(tally.evaluations, 4u);
   const double k0 = p.k(law, 0.0, 0, 0.4, air);
   EXPECT_NEAR(k0, p.type().volume * 150 * air.viscosity * 0.6 / (0.4 * 2e-3 * 2e-3), 1e-12 * k0);
 }

@@ -14,7 +14,7 @@ class OtherName : public ovoid::DragLaw {
  public:
   OtherName(const ovoid::ParamSet&, const ovoid::PluginContext&) {}
   static void declare(ovoid::ParamSpecs&) {}
-  void compute(const ovoid::DragContext&, const ovoid::DragBatch&) override {}
+  void compute(const ovoid::DragContext&, const ovoid::DragBatch&) const override {}
 };
 }  // namespace
 

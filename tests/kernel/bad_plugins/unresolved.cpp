@@ -8,7 +8,7 @@ class Unresolved : public ovoid::DragLaw {
  public:
   Unresolved(const ovoid::ParamSet&, const ovoid::PluginContext&) {}
   static void declare(ovoid::ParamSpecs&) {}
-  void compute(const ovoid::DragContext&, const ovoid::DragBatch& b) override {
+  void compute(const ovoid::DragContext&, const ovoid::DragBatch& b) const override {
     for (std::size_t i = 0; i < b.count; ++i) b.drag_coefficient[i] = ovoid_symbol_that_does_not_exist(1.0);
   }
 };

@@ -11,11 +11,13 @@ class Stokes : public ovoid::DragLaw {
   static void declare(ovoid::ParamSpecs& s) {
     s.push_back(ovoid::real("factor", "1", "-", "multiplies the Stokes drag").positive());
   }
-  void compute(const ovoid::DragContext& ctx, const ovoid::DragBatch& b) override {
+  // const: the kernel's threads call it at once, each on its own batch.
+  void compute(const ovoid::DragContext& ctx, const ovoid::DragBatch& b) const override {
     for (std::size_t i = 0; i < b.count; ++i) {
       const double d_v = ctx.particles->types[b.type[i]].d_v;
       b.drag_coefficient[i] = factor_ * 3 * M_PI * ctx.gas.viscosity * d_v;
     }
+    if (b.tally) b.tally->evaluations += b.count;
   }
 
  private:

@@ -7,8 +7,10 @@
 //     double k(const TypeData&, const ParticleState&) const;  // K, kg/s
 //   };
 // LawPlugin<Law> calls Law::k directly (a template, no virtual call per
-// particle), clamps porosity to the law's range and counts the clamps, and
-// refuses a non-finite input or result with a RunError naming the particle.
+// particle), clamps porosity to the law's range and counts the clamps in
+// the batch's tally, and refuses a non-finite input or result with a
+// RunError naming the particle. compute() writes only the batch's outputs,
+// so the kernel's threads call it at once on their own particles.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -75,26 +77,28 @@ inline Vec3 slip_direction_body(const ParticleState& p) {
   return rotate_inverse(p.orientation, p.slip / p.slip_speed);
 }
 
-struct BatchStats {
-  std::uint64_t porosity_clamps = 0;
-  std::uint64_t particles = 0;
-  std::uint64_t above_re_range = 0;
-  double min_porosity_seen = 1;
-  double max_re_seen = 0;
-};
-
 template <class Law>
 class LawPlugin : public DragLaw {
  public:
   LawPlugin(Law law, PorosityRange range) : law_(std::move(law)), range_(range) {}
 
-  void compute(const DragContext& ctx, const DragBatch& batch) override {
+  void prepare(const DragContext& ctx) override {
     check_context(ctx);
-    prepare_types(*ctx.particles);
-    BatchStats s = stats_;
+    prepared_ = type_data(*ctx.particles);
+    prepared_for_ = ctx.particles;
+  }
+
+  void compute(const DragContext& ctx, const DragBatch& batch) const override {
+    check_context(ctx);
+    const ParticleStore& store = *ctx.particles;
+    // A probe without prepare() (or with other types) makes its own.
+    std::vector<typename Law::TypeData> own;
+    if (prepared_for_ != &store || prepared_.size() != store.types.size()) own = type_data(store);
+    const std::vector<typename Law::TypeData>& types = own.empty() ? prepared_ : own;
+    DragTally s;
     for (std::size_t i = 0; i < batch.count; ++i) {
       const std::uint32_t t = batch.type[i];
-      const ParticleType& type = ctx.particles->types[t];
+      const ParticleType& type = store.types[t];
       ParticleState p;
       p.type = &type;
       p.orientation = batch.orientation[i];
@@ -107,28 +111,17 @@ class LawPlugin : public DragLaw {
       s.porosity_clamps += (p.porosity != eps_raw);
       s.min_porosity_seen = std::min(s.min_porosity_seen, eps_raw);
       p.re = reynolds(ctx.gas.density, type.d_v, p.porosity, p.slip_speed, ctx.gas.viscosity);
-      s.max_re_seen = std::max(s.max_re_seen, p.re);
-      s.above_re_range += (p.re > Law::re_max);
-      const double k = law_.k(types_[t], p);
+      s.max_reynolds_seen = std::max(s.max_reynolds_seen, p.re);
+      s.above_fitted_re += (p.re > Law::re_max);
+      const double k = law_.k(types[t], p);
       if (!(std::isfinite(k) && k >= 0)) refuse_result(i, k, p);
       batch.drag_coefficient[i] = k;
     }
-    s.particles += batch.count;
-    stats_ = s;
-  }
-
-  std::uint64_t porosity_clamps() const override { return stats_.porosity_clamps; }
-
-  void report(Figures& f) const override {
-    f.set("porosity_clamps", static_cast<double>(stats_.porosity_clamps), "-");
-    f.set("drag_evaluations", static_cast<double>(stats_.particles), "-");
-    f.set("min_porosity_seen", stats_.min_porosity_seen, "-");
-    f.set("max_reynolds_seen", stats_.max_re_seen, "-");
-    f.set("reynolds_above_fitted_range", static_cast<double>(stats_.above_re_range), "-");
+    s.evaluations = batch.count;
+    if (batch.tally) batch.tally->add(s);
   }
 
   const Law& law() const { return law_; }
-  const BatchStats& stats() const { return stats_; }
 
  private:
   void check_context(const DragContext& ctx) const {
@@ -142,11 +135,12 @@ class LawPlugin : public DragLaw {
     }
   }
 
-  // Per-type constants, rebuilt every call (types are few); the vector only
-  // allocates when the number of types grows.
-  void prepare_types(const ParticleStore& store) {
-    types_.resize(store.types.size());
-    for (std::size_t t = 0; t < store.types.size(); ++t) types_[t] = law_.prepare(store.types[t]);
+  // Per-type constants (types are few).
+  std::vector<typename Law::TypeData> type_data(const ParticleStore& store) const {
+    std::vector<typename Law::TypeData> data;
+    data.reserve(store.types.size());
+    for (const auto& t : store.types) data.push_back(law_.prepare(t));
+    return data;
   }
 
   [[noreturn]] void refuse_input(std::size_t i, double eps, Vec3 slip) const {
@@ -166,8 +160,8 @@ class LawPlugin : public DragLaw {
 
   Law law_;
   PorosityRange range_;
-  std::vector<typename Law::TypeData> types_;
-  BatchStats stats_;
+  std::vector<typename Law::TypeData> prepared_;  // by prepare(), for the types of prepared_for_
+  const ParticleStore* prepared_for_ = nullptr;
 };
 
 }  // namespace ovoid::drag

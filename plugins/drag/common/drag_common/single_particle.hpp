@@ -27,15 +27,15 @@ struct SingleParticle {
   }
 
   // K (kg/s) for slip speed along the direction at angle_rad from body axis a.
-  double k(DragLaw& law, double slip_speed, double angle_rad, double porosity,
-           const GasProperties& gas, Quat orientation = {}) const {
+  double k(const DragLaw& law, double slip_speed, double angle_rad, double porosity,
+           const GasProperties& gas, Quat orientation = {}, DragTally* tally = nullptr) const {
     const Vec3 dir_body{std::cos(angle_rad), std::sin(angle_rad), 0};
     const Vec3 slip = slip_speed * rotate(orientation, dir_body);
-    return single_particle_drag(law, DragContext{&store, gas}, 0, orientation, slip, porosity);
+    return single_particle_drag(law, DragContext{&store, gas}, 0, orientation, slip, porosity, tally);
   }
 
   // C_D defined back from the force at Reynolds number re (> 0).
-  double cd(DragLaw& law, double re, double angle_rad, double porosity,
+  double cd(const DragLaw& law, double re, double angle_rad, double porosity,
             const GasProperties& gas) const {
     const double w = slip_for(re, porosity, gas);
     const double force = k(law, w, angle_rad, porosity, gas) * w;
