@@ -32,3 +32,9 @@ install(TARGETS ovoid_kernel EXPORT ovoidTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ovoid_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ovoid DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Several ranks under mpirun (parallel/ranks): MPI with OVOID_MPI, else one rank.
+if(OVOID_MPI)
+  target_link_libraries(ovoid_kernel PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ovoid_kernel PRIVATE OVOID_HAVE_MPI=1)
+endif()

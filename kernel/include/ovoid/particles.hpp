@@ -81,6 +81,23 @@ class ParticleStore {
   // is the number removed.
   std::uint64_t added() const { return next_id_; }
 
+  // f(array) for every per-particle array (the fluid ones are empty in a
+  // scene without gas): the one list that renumbering, dropping, ghost
+  // copies and migration between ranks share.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(id); f(type); f(position); f(velocity); f(orientation); f(angular_velocity);
+    f(force); f(torque); f(contact_force); f(contacts);
+    f(fluid_force); f(drag_coefficient); f(gas_velocity); f(porosity);
+  }
+  template <class F>
+  void for_each_array(F&& f) const {
+    const_cast<ParticleStore&>(*this).for_each_array([&](const auto& v) { f(v); });
+  }
+  // The first n particles are owned, the rest ghost copies of particles
+  // that other ranks own (parallel/ranks).
+  void set_owned(std::size_t n) { owned_ = n; }
+
   const ParticleType& type_of(std::size_t i) const { return types[type[i]]; }
   // Local index of the particle with this id; size() if there is none.
   std::size_t index_of(std::uint64_t particle_id) const;

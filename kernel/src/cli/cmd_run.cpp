@@ -17,6 +17,8 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "core/binary_io.hpp"
+#include "parallel/ranks/mpi_session.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 #include "sim/stop_signals.hpp"
 #include "parallel/thread_binding.hpp"
@@ -159,6 +161,11 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: --threads " << bad << "\n";
     return 2;
   }
+  // Under mpirun the kernel starts MPI (and ends it on return): each rank
+  // runs its brick of the scene; rank 0 writes the files.
+  MpiSession mpi;
+  const bool lead = MpiSession::rank() == 0;
+  if (!lead) spdlog::set_level(spdlog::level::warn);
   // From here on a stop signal ends the run with its summary, even one that
   // comes while the scene is built (sim/stop_signals.hpp).
   stop::install();
@@ -169,6 +176,7 @@ int cmd_run(const Args& args) {
   options.threads = options.threads_asked = threads;
   options.overrides = c.sets;
   fs::path dir;
+  int refused = 0;  // exit status of a refusal on this rank
   try {
     const RawRunFile file = read_run_file(c.file, c.sets);
     dir = out.empty() ? fs::path(default_output_dir(c.file)) : fs::path(out);
@@ -180,23 +188,32 @@ int cmd_run(const Args& args) {
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
     if (restart.empty()) restart = sim->restart_from;  // --restart wins over [run] restart
+    if (!restart.empty() && sim->ranks())
+      throw InputError("--restart " + restart + ": checkpoints are not read on several ranks yet (mpirun -np " +
+                       std::to_string(MpiSession::size()) + "); continue the run without mpirun");
     const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->planned_particles()));
     options.threads = choice.used;
     options.threads_reason = choice.why;
     binding = set_threads(options.threads);
     // Continuing a run in the folder its checkpoint is in is what --restart is for: no --force needed.
     const bool continues_here = !restart.empty() && same_folder(checkpoint_folder(restart), dir);
-    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
+    if (lead && fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
       throw InputError("output folder " + dir.string() + " exists and is not empty; choose another --out, "
                        "add --force to write into it, or --restart " + dir.string() + " to continue its run");
-    fs::create_directories(dir, ec);
-    if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
+    if (lead) fs::create_directories(dir, ec);
+    if (lead && ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     if (!restart.empty())
       restore_checkpoint(sim, restart, [&] { return Simulation::build(file, registry, options); });
   } catch (const InputError& e) {
     std::cerr << "ovoid run: " << e.what() << "\n";
+    refused = 2;
+  }
+  // On several ranks a refusal on one (its output folder) ends them all.
+  if (sim && sim->ranks() && sim->ranks()->any(refused != 0)) {
+    if (!refused) std::cerr << "ovoid run: rank 0 refused the run (its message above)\n";
     return 2;
   }
+  if (refused) return refused;
   for (const auto& w : sim->warnings) spdlog::warn("{}", w);
   if (!options.threads_reason.empty())
     spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
@@ -231,7 +248,7 @@ int cmd_run(const Args& args) {
     sim->warnings.push_back("a second stop signal came while the run was ending: what was left of its final frame "
                             "and checkpoint was not written");
   // a signal now is still the same request: the summary is written regardless
-  replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
+  if (lead) replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
   stop::release();
   if (status == "interrupted") {  // the shell's convention: 128 + the signal
     const int sig = stop::first_signal();
@@ -245,10 +262,12 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: " << status << "\n(summary and the files written so far are in " << dir.string() << ")\n";
     return code;
   }
-  if (!quiet) {
+  if (!quiet && lead) {
+    const Figure* total = sim->ranks() ? sim->monitors.find("particles") : nullptr;  // over the ranks
+    const double count = total ? total->value : static_cast<double>(sim->particles.size());
     std::cout << sim->name << ": " << status << ", " << sim->step << " steps, t = " << sim->time << " s, "
-              << sim->particles.size() << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
-              << std::setprecision(3) << (sim->wall_seconds > 0 ? sim->particles.size() * sim->step / sim->wall_seconds : 0)
+              << count << " particles, wall " << human_seconds(sim->wall_seconds) << ", "
+              << std::setprecision(3) << (sim->wall_seconds > 0 ? count * sim->step / sim->wall_seconds : 0)
               << " particle-steps/s\n  time by phase:";
     for (const auto& p : sim->phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";

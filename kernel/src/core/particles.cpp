@@ -74,26 +74,19 @@ void ParticleStore::clear_forces(std::size_t begin, std::size_t end) {
   std::fill(contact_force.begin() + from, contact_force.begin() + to, Vec3{});
 }
 
-namespace {
-// f(array) for every per-particle array of the store: the one list that
-// renumbering, dropping and counting bytes share.
-template <class Store, class F>
-void for_each_array(Store& p, F&& f) {
-  f(p.id); f(p.type); f(p.position); f(p.velocity); f(p.orientation); f(p.angular_velocity);
-  f(p.force); f(p.torque); f(p.contact_force); f(p.contacts);
-  f(p.fluid_force); f(p.drag_coefficient); f(p.gas_velocity); f(p.porosity);
-}
-}  // namespace
 
 void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
-  for_each_array(*this, [&](auto& v) { renumber(v, order); });
+  for_each_array([&](auto& v) { renumber(v, order); });
 }
 
 void ParticleStore::retain(const std::vector<std::uint32_t>& kept) {
+  // kept ascends and the owned particles come first: those kept of them stay owned
+  const auto owned_kept = static_cast<std::size_t>(
+      std::lower_bound(kept.begin(), kept.end(), static_cast<std::uint32_t>(owned_)) - kept.begin());
   // renumber() leaves the arrays alone for an empty order
-  if (kept.empty()) for_each_array(*this, [](auto& v) { v.clear(); });
+  if (kept.empty()) for_each_array([](auto& v) { v.clear(); });
   else reorder(kept);
-  owned_ = kept.size();  // no ghosts yet: every particle is owned
+  owned_ = owned_kept;
 }
 
 std::size_t ParticleStore::index_of(std::uint64_t particle_id) const {
@@ -102,7 +95,7 @@ std::size_t ParticleStore::index_of(std::uint64_t particle_id) const {
 
 std::size_t ParticleStore::bytes() const {
   std::size_t n = 0;
-  for_each_array(*this, [&](const auto& v) { n += v.capacity() * sizeof(v[0]); });
+  for_each_array([&](const auto& v) { n += v.capacity() * sizeof(v[0]); });
   return n;
 }
 

@@ -34,6 +34,19 @@ double BedRegion::volume() const {
   return v;
 }
 
+MotionSums motion_sums(const ParticleStore& p, std::size_t n, double floor) {
+  MotionSums s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleType& t = p.types[p.type[i]];
+    const Vec3 wb = rotate_inverse(p.orientation[i], p.angular_velocity[i]);
+    s.kinetic_energy += 0.5 * t.mass * norm2(p.velocity[i]) +
+                        0.5 * (t.inertia.x * wb.x * wb.x + t.inertia.y * wb.y * wb.y + t.inertia.z * wb.z * wb.z);
+    s.speed2 += norm2(p.velocity[i]);
+    s.height += p.position[i].z - floor;
+  }
+  return s;
+}
+
 double bed_height(const ParticleStore& p, double floor) {
   if (p.size() == 0) return 0;
   double sum = 0;

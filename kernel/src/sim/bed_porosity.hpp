@@ -24,6 +24,13 @@ struct BedRegion {
 // hinge on the few loose particles on top.
 double bed_height(const ParticleStore& p, double floor);
 
+// Sums over the particles [0, n): kinetic energy (translation and
+// rotation, J), squared speed (m^2/s^2), height above the floor (m).
+struct MotionSums {
+  double kinetic_energy = 0, speed2 = 0, height = 0;
+};
+MotionSums motion_sums(const ParticleStore& p, std::size_t n, double floor);
+
 // The region bed_porosity samples: the box, one d_v (largest type) away from
 // every wall, from one d_v above the floor to one d_v below bed_height; the
 // whole period along periodic axes. Its faces ramp over the particles' mean

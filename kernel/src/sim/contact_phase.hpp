@@ -71,6 +71,9 @@ class ContactPhase {
   std::size_t bytes() const;
   // Follows a renumbering of the particles (NeighbourList::renumbered).
   void renumber_particles(const std::vector<std::uint32_t>& order);
+  // The walls each particle may touch, with their history (carried by id
+  // across a list build on several ranks).
+  WallCandidates& wall_candidates() { return wall_list_; }
   void save(std::ostream& out) const;
   void load(std::istream& in);
 

@@ -4,19 +4,14 @@
 
 #include "ovoid/fluidization.hpp"
 #include "sim/bed_porosity.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
 
 void Simulation::compute_monitors() {
-  double ke = 0, v2 = 0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const ParticleType& t = particles.types[particles.type[i]];
-    const Vec3 wb = rotate_inverse(particles.orientation[i], particles.angular_velocity[i]);
-    ke += 0.5 * t.mass * norm2(particles.velocity[i]) +
-          0.5 * (t.inertia.x * wb.x * wb.x + t.inertia.y * wb.y * wb.y + t.inertia.z * wb.z * wb.z);
-    v2 += norm2(particles.velocity[i]);
-  }
+  const MotionSums sums = motion_sums(particles, particles.owned(), box.lo.z);
+  const double ke = sums.kinetic_energy, v2 = sums.speed2;
   const double n = static_cast<double>(std::max<std::size_t>(1, particles.size()));
   if (contact) contact_phase_.count_contacts(particles, neighbours);
   monitors = Figures();  // a monitor that no longer applies must not linger
@@ -31,8 +26,9 @@ void Simulation::compute_monitors() {
   const double h = bed_height(particles, box.lo.z);
   monitors.set("bed_height", h, "m");
   const double eps = bed_porosity(particles, box, h);
-  if (eps >= 0) monitors.set("porosity", eps, "-");
+  if (eps >= 0 && !ranks_) monitors.set("porosity", eps, "-");  // on one rank only, for now
   for (const auto& ph : phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
+  if (ranks_) ranks_->reduce_monitors(*this, monitors);  // totals over the ranks
   if (fluid && cells) {
     fluid->monitors(*cells, monitors);
     // The bed's buoyant weight per floor area: the frictional pressure drop

@@ -63,7 +63,9 @@ std::vector<std::uint32_t> NeighbourList::spatial_order(const ParticleStore& p, 
   bool sorted = true;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p.position[i];
-    key[i] = {spread_bits(static_cast<std::uint32_t>(grid.cell(x, 0))) |
+    // Ghosts (on several ranks) after the owned particles: the top bit.
+    const std::uint64_t ghost = i >= p.owned() ? std::uint64_t{1} << 63 : 0;
+    key[i] = {ghost | spread_bits(static_cast<std::uint32_t>(grid.cell(x, 0))) |
                   spread_bits(static_cast<std::uint32_t>(grid.cell(x, 1))) << 1 |
                   spread_bits(static_cast<std::uint32_t>(grid.cell(x, 2))) << 2,
               static_cast<std::uint32_t>(i)};
@@ -184,6 +186,7 @@ void NeighbourList::find_partners(const ParticleStore& p, const Box& box, const 
   const std::uint32_t none = UINT32_MAX;
   const std::uint64_t* id = p.id.data();
   const Vec3 xi = p.position[i];
+  const std::size_t owned = p.owned();
   const double ri = p.types[p.type[i]].bounding_radius;
   const int ci[3] = {grid.cell(xi, 0), grid.cell(xi, 1), grid.cell(xi, 2)};
   std::vector<std::uint32_t>& mine = part.mine;
@@ -200,9 +203,10 @@ void NeighbourList::find_partners(const ParticleStore& p, const Box& box, const 
         }
         if (skip) continue;
         const std::size_t cc = c[0] + static_cast<std::size_t>(grid.nc[0]) * (c[1] + static_cast<std::size_t>(grid.nc[1]) * c[2]);
-        // A pair is listed once, under its particle of smaller id.
+        // A pair is listed once, under its particle of smaller id; a pair
+        // of two ghosts (several ranks) by the ranks that own them.
         for (std::uint32_t j = cell_head_[cc]; j != none; j = cell_next_[j])
-          if (id[j] > id[i]) mine.push_back(j);
+          if (id[j] > id[i] && (i < owned || j < owned)) mine.push_back(j);
       }
   // With fewer than 3 cells along a periodic axis the same j can be reached twice.
   std::sort(mine.begin(), mine.end());

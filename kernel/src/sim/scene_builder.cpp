@@ -16,6 +16,7 @@
 #include "sim/kernel_sections.hpp"
 #include "sim/materials.hpp"
 #include "sim/scene_checks.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -443,6 +444,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   const double skin = run.is_auto("skin") ? 0.2 * rmin : run.real("skin");
   sim->neighbours.configure(skin, sim->contact ? sim->contact->history_width() : 0);
   sim->contact_phase_.configure(sim->contact.get(), sim->box.walls.size());
+  sim->ranks_ = RankDomain::for_scene(*sim);  // null on one rank
   return sim;
 }
 

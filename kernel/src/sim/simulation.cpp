@@ -9,6 +9,7 @@
 #include "ovoid/errors.hpp"
 #include "sim/integrator.hpp"
 #include "parallel/halo.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/scene_checks.hpp"
 
 namespace ovoid {
@@ -149,6 +150,7 @@ void Simulation::initial_forces() {
     fluid->initialise(fctx, *cells);
   }
   insert_due();
+  if (ranks_) ranks_->decompose(*this);  // several ranks: each keeps its brick's particles
   particles.clear_forces();
   balance_ranges();
   executor_.run([&](Team& team) {
@@ -191,6 +193,7 @@ bool Simulation::list_outlasts(double steps) const {
 // (range_borders.hpp), whether the cut came with a list build or not (a
 // new thread count, a measured recut).
 void Simulation::group_borders() {
+  if (ranks_) return;  // several ranks: the ghosts stay after the owned particles
   const std::vector<std::uint32_t> grouped = border_order(PairLists{neighbours.first, neighbours.partner}, executor_.ranges(), particles.size());
   if (grouped.empty()) return;
   particles.reorder(grouped);
@@ -201,6 +204,7 @@ void Simulation::group_borders() {
 // The per-particle state outside the store and the list follows a renumbering.
 void Simulation::renumber_others(const std::vector<std::uint32_t>& order) {
   if (order.empty()) return;
+  if (ranks_) ranks_->renumbered(order);
   contact_phase_.renumber_particles(order);
   coupling_.renumber_particles(order);
 }
@@ -268,7 +272,8 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     const auto total = static_cast<std::uint64_t>(planned_steps(*this));
     while (!done()) {
       advance(steps_to_next_event());
-      const bool stopping = stop_requested && stop_requested();
+      bool stopping = stop_requested && stop_requested();
+      if (ranks_) stopping = ranks_->any(stopping);  // a signal reaches the ranks at different steps
       if (stopping) status = "interrupted";  // the final frame below is this step's
       if (!writers.empty() && !stopping) {
         bool due = false;
@@ -290,11 +295,13 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     }
   } catch (const std::exception& e) {
     wall_seconds = seconds_since(t0);
+    if (ranks_) ranks_->fail(e);  // the other ranks end at their next exchange
     finish_writers(e.what(), true);
     throw;
   }
   write_frame(true);
   finish_writers(status, false);
+  if (ranks_) ranks_->gather_figures(*this);
   wall_seconds = seconds_since(t0);
   progress(1.0);
   return status;

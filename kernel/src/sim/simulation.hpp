@@ -30,6 +30,7 @@
 namespace ovoid {
 
 class PluginRegistry;
+class RankDomain;
 struct RawRunFile;
 
 struct PhaseInfo {
@@ -171,6 +172,8 @@ class Simulation : public StateSource {
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
   void setup_phases();
   std::string plugin_of(const std::string& kind) const;
+  // The run across MPI ranks (parallel/ranks); null on one rank.
+  RankDomain* ranks() const { return ranks_.get(); }
 
  private:
   Simulation() = default;
@@ -226,7 +229,9 @@ class Simulation : public StateSource {
   // Particles were inserted since the last couple phase: their porosity
   // appeared without displacing gas (FluidSolver::reset_porosity_history).
   bool porosity_history_stale_ = false;
+  std::unique_ptr<RankDomain> ranks_;
   friend struct SceneBuilder;
+  friend class RankDomain;
 };
 
 }  // namespace ovoid

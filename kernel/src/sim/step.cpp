@@ -10,6 +10,7 @@
 
 #include "ovoid/errors.hpp"
 #include "sim/guards.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/integrator.hpp"
 #include "sim/simulation.hpp"
 
@@ -126,8 +127,15 @@ bool Simulation::step_on(Team& team) {
   const bool couples_now = has_fluid_phase_ && (step + 1) % static_cast<std::uint64_t>(coupling_interval) == 0;
   team.each_range([&](int, std::size_t begin, std::size_t end) { first_pass(begin, end, flags); });
   lap(team, ph_integrate_);
+  if (ranks_)  // several ranks: the ghosts' drift; moved on any rank
+    team.once([&] {
+      bool any_moved = flags.moved.load(std::memory_order_relaxed);
+      ranks_->after_drift(*this, any_moved);
+      flags.moved.store(any_moved, std::memory_order_relaxed);
+    });
   const bool moved = flags.moved.load(std::memory_order_relaxed);
   team.once([&] { step_books(flags, moved, couples_now); });
+  if (ranks_) team.once([&] { ranks_->after_books(*this, list_due_); });  // a build on any rank: migrants, ghosts
   if (contact) {
     if (list_due_) {
       neighbours.build(particles, box, team);

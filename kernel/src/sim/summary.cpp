@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -78,6 +79,7 @@ std::string summary_json(const Simulation& sim, const std::string& status, const
     for (const auto& x : f.all()) o[x.name] = x.value;
     j["output"][w.label] = o;
   }
+  if (sim.ranks()) sim.ranks()->summarise(sim, j);  // totals and per-rank figures
   return j.dump(2) + "\n";
 }
 

@@ -98,6 +98,14 @@ void WallCandidates::load(std::istream& in) {
   build_ = UINT64_MAX;  // rebuilt, from the loaded history, at the next update
 }
 
+void WallCandidates::carry(std::vector<double> dense_history, std::vector<std::uint8_t> dense_active) {
+  loaded_history_ = std::move(dense_history);
+  loaded_active_ = std::move(dense_active);
+  loaded_ = true;
+  old_index_.clear();
+  build_ = UINT64_MAX;
+}
+
 std::size_t WallCandidates::bytes() const {
   return (first.capacity() + wall.capacity()) * sizeof(std::uint32_t) + history.capacity() * sizeof(double) +
          active.capacity();

@@ -35,6 +35,13 @@ class WallCandidates {
   // the file does not depend on where the list was cut.
   void save(std::ostream& out, std::size_t walls, int width) const;
   void load(std::istream& in);
+  // The history for a store changed as a whole (a list build on several
+  // ranks: migrants, ghosts anew), dense by particle and wall as load()
+  // reads it, in the store's present indices: the next update takes it.
+  void carry(std::vector<double> dense_history, std::vector<std::uint8_t> dense_active);
+  // True when the rows follow the store's present indices (no renumbering
+  // waits for the next update).
+  bool current(std::size_t n) const { return !loaded_ && old_index_.empty() && first.size() == n + 1; }
   std::size_t bytes() const;
 
  private:
