@@ -81,13 +81,14 @@ class ParticleStore {
   // is the number removed.
   std::uint64_t added() const { return next_id_; }
 
-  // f(array) for every per-particle array (the fluid ones are empty in a
-  // scene without gas): the one list that renumbering, dropping, ghost
-  // copies and migration between ranks share.
+  // f(array) for every per-particle array the store holds (the fluid ones
+  // only in a scene with gas): the one list that renumbering, dropping,
+  // ghost copies and migration between ranks share.
   template <class F>
   void for_each_array(F&& f) {
     f(id); f(type); f(position); f(velocity); f(orientation); f(angular_velocity);
     f(force); f(torque); f(contact_force); f(contacts);
+    if (!fluid_enabled_) return;
     f(fluid_force); f(drag_coefficient); f(gas_velocity); f(porosity);
   }
   template <class F>

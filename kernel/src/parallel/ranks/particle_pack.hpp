@@ -25,21 +25,16 @@ T get(const char*& at) {
   return v;
 }
 
-// Every per-particle array of particle i that the store uses (the fluid
-// arrays only in a scene with gas).
+// Every per-particle array of particle i that the store holds.
 inline void put_particle(std::vector<char>& b, const ParticleStore& p, std::size_t i) {
-  const std::size_t n = p.size();
-  p.for_each_array([&](const auto& v) {
-    if (v.size() == n) put(b, v[i]);
-  });
+  p.for_each_array([&](const auto& v) { put(b, v[i]); });
 }
 
 // Appends the particle that put_particle wrote (the caller sets owned()).
 inline void append_particle(const char*& at, ParticleStore& p) {
-  const std::size_t n = p.size();
   p.for_each_array([&](auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    if (v.size() == n) v.push_back(get<T>(at));
+    v.push_back(get<T>(at));
   });
 }
 

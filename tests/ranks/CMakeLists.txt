@@ -1,0 +1,14 @@
+# Runs on several MPI ranks (mpirun from CMake's FindMPI, oversubscribed).
+if(OVOID_MPI)
+  add_executable(ovoid_ranks_probe ranks_probe.cpp)
+  target_link_libraries(ovoid_ranks_probe PRIVATE ovoid_kernel MPI::MPI_CXX nlohmann_json::nlohmann_json)
+  target_include_directories(ovoid_ranks_probe PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+  set_target_properties(ovoid_ranks_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  ovoid_add_test(test_ranks SOURCES test_ranks.cpp LABELS integration PLUGINS hertz-mindlin series TIMEOUT 600)
+  add_dependencies(test_ranks ovoid_ranks_probe)
+  target_link_libraries(test_ranks PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_ranks PRIVATE
+    OVOID_MPIEXEC="${MPIEXEC_EXECUTABLE}" OVOID_MPIEXEC_NUMPROC_FLAG="${MPIEXEC_NUMPROC_FLAG}"
+    OVOID_RANKS_PROBE="$<TARGET_FILE:ovoid_ranks_probe>"
+    OVOID_RANKS_SCENES="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
