@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     RunOptions options;
     sim = Simulation::build(read_run_file(file, {}), registry, options);
     sim->initial_forces();
+    if (sim->ranks()) sim->ranks()->any(false);
     const std::vector<std::uint64_t> expected = census(sim->particles);
     result["census"] = expected;
     std::uint64_t mismatches = 0;
@@ -123,6 +124,9 @@ int main(int argc, char** argv) {
         break;
       }
       sim->advance(1);
+      // The probe's own sums follow a gather that would carry another
+      // rank's failure, as the kernel's exchanges do (rank_comm.hpp).
+      if (sim->ranks()) sim->ranks()->any(false);
       if (census(sim->particles) != expected) ++mismatches;
       if (drive_id >= 0) {
         const std::size_t i = p.index_of(static_cast<std::uint64_t>(drive_id));
@@ -134,6 +138,7 @@ int main(int argc, char** argv) {
       }
     }
     if (status == 0) {
+      if (sim->ranks()) sim->ranks()->any(false);
       result["census_mismatches"] = mismatches;
       result["force_x"] = force_x;
       result["owner"] = owner;

@@ -110,12 +110,16 @@ TEST(Ranks, EllipsoidBedAgreesWithOneRank) {
   }
 }
 
-// The driver slides on the floor, to and fro across the cut: its
-// tangential spring (the wall contact's history) and its pairs must go
-// with it, so the contact force along x is the one-rank force at every step.
+// The driver rolls on the floor, to and fro across the cut (x = x0 + A sin
+// 2 pi t / T, A = 1 mm, T = 0.2 s: after a few ms of spin-up it rolls
+// without sliding, so its tangential spring holds the force): the spring
+// (the wall contact's history) must go with it to the other rank, so the
+// contact force along x is the one-rank force at every step. Without the
+// migrants' history it is off by 1e-4 of its largest value, without any
+// wall history by most of it.
 TEST(Ranks, ParticleDrivenAcrossTheCutKeepsItsTangentialForce) {
-  const int steps = 3000;  // one and a half periods of 0.02 s
-  const std::string drive = "--drive 0 0.003 0.02";
+  const int steps = 22000;  // 1.1 periods: two crossings
+  const std::string drive = "--drive 0 0.001 0.2";
   const Outcome one = probe(0, "driven.ini", steps, drive);
   ASSERT_EQ(one.status, 0) << one.log;
   const Outcome two = probe(2, "driven.ini", steps, drive);
@@ -132,8 +136,9 @@ TEST(Ranks, ParticleDrivenAcrossTheCutKeepsItsTangentialForce) {
     largest = std::max(largest, std::abs(f1[s].get<double>()));
     worst = std::max(worst, std::abs(f1[s].get<double>() - f2[s].get<double>()));
   }
-  // Coulomb's limit of the sliding sphere: mu m g = 0.3 * 1.05e-5 kg * 9.81 m/s^2
-  EXPECT_GT(largest, 0.5 * 0.3 * 2500 * M_PI / 6 * 8e-9 * 9.81);
+  // what spins the sphere up: I dw/dt / R = 0.4 m A (2 pi / T)^2, m = 1.05e-5 kg
+  const double mass = 2500 * M_PI / 6 * 8e-9, omega = 2 * M_PI / 0.2;
+  EXPECT_GT(largest, 0.4 * mass * 0.001 * omega * omega);
   EXPECT_LT(worst, 1e-6 * largest);
   EXPECT_EQ(two.out["census_mismatches"], 0);
 }
