@@ -165,7 +165,7 @@ int cmd_run(const Args& args) {
   // runs its brick of the scene; rank 0 writes the files.
   MpiSession mpi;
   const bool lead = MpiSession::rank() == 0;
-  if (!lead) spdlog::set_level(spdlog::level::warn);
+  if (!lead) spdlog::set_level(spdlog::level::err);  // every rank parses the same file: its warnings once
   // From here on a stop signal ends the run with its summary, even one that
   // comes while the scene is built (sim/stop_signals.hpp).
   stop::install();

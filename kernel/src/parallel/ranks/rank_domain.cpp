@@ -106,15 +106,26 @@ void RankDomain::after_drift(Simulation& sim, bool& moved) {
   row[1] = moved ? 1 : 0;
   const auto rows = comm_.gather(row);
   moved = std::any_of(rows.begin(), rows.end(), [](const RankComm::Row& r) { return r[1] != 0; });
+  moved_anywhere_ = moved;
   refresh_ghosts(sim);
 }
 
+// Without gas or later insertions a list is due exactly when a particle
+// moved half the skin on some rank (the books then remove escaped
+// particles too), so a step without a build needs no second gather. One
+// with a build gathers once more before its exchanges: a rank whose books
+// failed must not leave the others waiting for its messages.
 void RankDomain::after_books(Simulation& sim, bool& list_due) {
+  if (!moved_anywhere_) {
+    if (list_due)
+      throw RunError("the neighbour list is due on rank " + std::to_string(rank()) +
+                     " though no particle moved half the skin on any rank: the ranks would part ways");
+    return;
+  }
   RankComm::Row row{};
   row[1] = list_due ? 1 : 0;
   row[2] = static_cast<double>(sim.particles.owned());
   const auto rows = comm_.gather(row);
-  if (std::none_of(rows.begin(), rows.end(), [](const RankComm::Row& r) { return r[1] != 0; })) return;
   list_due = true;
   bool recut_now = false;
   check_balance(sim, rows, recut_now);

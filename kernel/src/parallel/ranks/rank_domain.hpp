@@ -3,7 +3,7 @@
 // within the neighbour cutoff of its brick. The step calls in at the points
 // where its stages already meet, as `once` stages on the team's leader:
 //   after the drift:  the ghosts' new state; whether any rank moved skin/2
-//   after the books:  whether any rank's list is due; then, at a list build,
+//   after the books:  at a list build (due on every rank alike),
 //                     the migrants that left their brick (every per-particle
 //                     array and their pair and wall history) and the ghosts
 //                     listed anew (migration.cpp, ghost_exchange.cpp)
@@ -67,6 +67,7 @@ class RankDomain {
   // ghosts, and of the ghosts it sent here, in message order.
   std::vector<std::vector<std::uint32_t>> send_, recv_;
   std::vector<std::vector<char>> out_, in_;  // message buffers, kept
+  bool moved_anywhere_ = false;  // this step's after_drift: some rank moved half the skin
   std::uint64_t migrated_ = 0, recuts_ = 0, exchanges_ = 0, refreshes_ = 0;
   double imbalance_ = 1, worst_imbalance_ = 1;
   // gathered at the end
