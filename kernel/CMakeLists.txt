@@ -37,4 +37,7 @@ install(DIRECTORY include/ovoid DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(OVOID_MPI)
   target_link_libraries(ovoid_kernel PRIVATE MPI::MPI_CXX)
   target_compile_definitions(ovoid_kernel PRIVATE OVOID_HAVE_MPI=1)
+  # libmpi is on the loader's path; a build RPATH to MPI's folder would come
+  # padded with an empty entry, the current folder (as for the plugins).
+  set_target_properties(ovoid_kernel PROPERTIES SKIP_BUILD_RPATH ON)
 endif()

@@ -219,7 +219,7 @@ int cmd_run(const Args& args) {
     spdlog::info("--threads {}: running on {} ({})", threads, options.threads, options.threads_reason);
   if (!quiet) spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->name, sim->steps_text(), sim->dt, sim->dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
-  const bool tty = !quiet && isatty(STDERR_FILENO);
+  const bool tty = !quiet && lead && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&](double f) {
     if (!tty) return;
