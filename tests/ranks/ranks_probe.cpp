@@ -150,6 +150,13 @@ int main(int argc, char** argv) {
       sum(owned);
       result["owned_per_rank"] = owned;
       result["particles"] = gather_particles(sim->particles);
+      if (sim->ranks()) {  // the decomposition's own figures (summary.json's "ranks")
+        sim->ranks()->gather_figures(*sim);
+        nlohmann::ordered_json summary;
+        sim->ranks()->summarise(*sim, summary);
+        result["recuts"] = summary["ranks"]["recuts"];
+        result["migrated"] = summary["ranks"]["migrated"];
+      }
     }
   } catch (const RankFailure& e) {
     result["rank_failure"] = e.what();

@@ -152,6 +152,12 @@ TEST(Ranks, RanksLeftWithoutParticlesRunOn) {
   int empty = 0;
   for (const auto& n : four.out["owned_per_rank"]) empty += n.get<double>() == 0;
   EXPECT_GE(empty, 1) << four.out["owned_per_rank"].dump();
+  // the falling particles leave the cuts behind: recut, and migrants sent
+  // on over several bricks in one build
+  EXPECT_GE(four.out["recuts"].get<int>(), 1);
+  double migrated = 0;
+  for (const auto& n : four.out["migrated"]) migrated += n.get<double>();
+  EXPECT_GE(migrated, 6);
 }
 
 TEST(Ranks, MoreRanksThanBricksEndsEveryRankWithStatus2) {

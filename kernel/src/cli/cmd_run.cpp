@@ -164,6 +164,10 @@ int cmd_run(const Args& args) {
   // Under mpirun the kernel starts MPI (and ends it on return): each rank
   // runs its brick of the scene; rank 0 writes the files.
   MpiSession mpi;
+  if (const std::string why = MpiSession::problem(); !why.empty()) {
+    std::cerr << "ovoid run: " << why << "\n";
+    return 2;
+  }
   const bool lead = MpiSession::rank() == 0;
   if (!lead) spdlog::set_level(spdlog::level::err);  // every rank parses the same file: its warnings once
   // From here on a stop signal ends the run with its summary, even one that

@@ -18,6 +18,18 @@ bool MpiSession::launched_by_mpirun() {
   return false;
 }
 
+std::string MpiSession::problem() {
+#ifdef OVOID_HAVE_MPI
+  return "";
+#else
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* n = std::getenv(v); n && std::atoi(n) > 1)
+      return "this ovoid was built without MPI (OVOID_MPI=OFF) but mpirun started " + std::string(n) +
+             " processes; run it without mpirun, or build with OVOID_MPI=ON";
+  return "";
+#endif
+}
+
 MpiSession::MpiSession() {
 #ifdef OVOID_HAVE_MPI
   int up = 0;

@@ -3,6 +3,7 @@
 // so it needs no MPI at all and stays what it was. PETSc (the fvm plugin's
 // petsc_runtime) then finds MPI running and leaves its end to this session.
 #pragma once
+#include <string>
 
 namespace ovoid {
 
@@ -19,6 +20,10 @@ class MpiSession {
   static int size() { return size_; }
   // The environment of a process that mpirun launched (Open MPI, PMIx, MPICH).
   static bool launched_by_mpirun();
+  // Why this process cannot run as one of several ranks ("" when it can):
+  // a build without MPI launched by mpirun would run the whole scene once
+  // per process, each writing the same files.
+  static std::string problem();
 
  private:
   bool started_ = false;
