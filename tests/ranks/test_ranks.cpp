@@ -179,6 +179,20 @@ TEST(Ranks, FailureOnOneRankEndsEveryRank) {
   EXPECT_EQ(r.out["failure_step"], 20);  // ended in the step after the failure
 }
 
+// The overlap guard of ovoid run stops the rank whose contacts overlap too
+// far; the other rank ends at its next exchange, and rank 0 writes the
+// summary of a failed run.
+TEST(Ranks, GuardOnOneRankEndsOvoidRunOnEveryRank) {
+  const std::string out = ovoid::testing::temp_dir("guard") + "/out";
+  const Outcome r = run(2, ovoid::testing::ovoid_binary(),
+                        "run " + scene("bed.ini") + " --set run.overlap_stop_ratio=0.02 --out " + out + " --quiet");
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("an overlap reached"), std::string::npos) << r.log;
+  const nlohmann::json summary = nlohmann::json::parse(ovoid::testing::read_file(out + "/summary.json"));
+  EXPECT_EQ(summary["status"].get<std::string>().rfind("error: ", 0), 0u) << summary["status"];
+  EXPECT_EQ(summary["ranks"]["count"], 2);
+}
+
 TEST(Ranks, GasScenesAreRefusedOnSeveralRanks) {
   const std::string out = ovoid::testing::temp_dir("gas") + "/out";
   const Outcome r = run(2, ovoid::testing::ovoid_binary(),
