@@ -145,6 +145,9 @@ int main(int argc, char** argv) {
       sim->compute_monitors();
       result["contacts"] = sim->monitors.find("contacts")->value;
       result["wall_contacts"] = sim->monitors.find("wall_contacts")->value;
+      if (const Figure* eps = sim->monitors.find("porosity")) result["porosity"] = eps->value;
+      result["bed_height"] = sim->monitors.find("bed_height")->value;
+      result["kinetic_energy"] = sim->monitors.find("kinetic_energy")->value;
       std::vector<double> owned(static_cast<std::size_t>(MpiSession::size()), 0.0);
       owned[static_cast<std::size_t>(MpiSession::rank())] = static_cast<double>(sim->particles.owned());
       sum(owned);

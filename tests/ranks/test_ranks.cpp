@@ -83,6 +83,13 @@ void expect_agreement(const Outcome& one, const Outcome& many, double tolerance_
   EXPECT_EQ(many.out["contacts"], one.out["contacts"]);
   EXPECT_EQ(many.out["wall_contacts"], one.out["wall_contacts"]);
   EXPECT_LT(largest_shift(one.out["particles"], many.out["particles"]), tolerance_m);
+  // the monitors are totals over the ranks (round-off of the sums' order)
+  for (const char* m : {"kinetic_energy", "bed_height", "porosity"}) {
+    ASSERT_EQ(many.out.contains(m), one.out.contains(m)) << m;
+    if (!one.out.contains(m)) continue;
+    const double a = one.out[m].get<double>(), b = many.out[m].get<double>();
+    EXPECT_NEAR(b, a, 1e-9 * std::abs(a)) << m;
+  }
 }
 
 TEST(Ranks, PouredBedAgreesWithOneRankOnTwoToFourRanks) {

@@ -71,18 +71,27 @@ BedRegion bed_porosity_region(const ParticleStore& p, const Box& box, double hei
   for (int k = 0; k < 3; ++k)
     if (r.hi[k] <= r.lo[k]) r.hi[k] = r.lo[k];  // empty
   // Faces ramp over the particles' mean extent along each axis.
-  Vec3 sum;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int k = 0; k < 3; ++k) sum[k] += half_extent(p.types[p.type[i]], p.orientation[i], k);
+  const Vec3 sum = half_extent_sums(p, p.size());
   for (int k = 0; k < 3; ++k) r.ramp[k] = p.size() ? sum[k] / static_cast<double>(p.size()) : 0.0;
   return r;
+}
+
+Vec3 half_extent_sums(const ParticleStore& p, std::size_t n) {
+  Vec3 sum;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) sum[k] += half_extent(p.types[p.type[i]], p.orientation[i], k);
+  return sum;
 }
 
 double porosity_in_region(const ParticleStore& p, const BedRegion& r) {
   const double volume = r.volume();
   if (!(volume > 0)) return -1;
+  return 1 - solid_in_region(p, r, p.size()) / volume;
+}
+
+double solid_in_region(const ParticleStore& p, const BedRegion& r, std::size_t n) {
   double solid = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const ParticleType& t = p.types[p.type[i]];
     const Vec3 x = p.position[i];
     double fraction = 1;
@@ -98,7 +107,7 @@ double porosity_in_region(const ParticleStore& p, const BedRegion& r) {
     }
     solid += t.volume * fraction;
   }
-  return 1 - solid / volume;
+  return solid;
 }
 
 double bed_porosity(const ParticleStore& p, const Box& box, double height) {

@@ -47,6 +47,12 @@ BedRegion bed_porosity_region(const ParticleStore& p, const Box& box, double bed
 // region) the product of the per-axis parts. Returns -1 for an empty region.
 double porosity_in_region(const ParticleStore& p, const BedRegion& region);
 
+// The parts of the two above over particles [0, n) (summed over ranks):
+// the sums of the half extents along x, y, z (m) and the solid volume
+// within the region, each particle weighted as porosity_in_region does (m^3).
+Vec3 half_extent_sums(const ParticleStore& p, std::size_t n);
+double solid_in_region(const ParticleStore& p, const BedRegion& region, std::size_t n);
+
 // The bed porosity of summary.json and the series: porosity_in_region over
 // bed_porosity_region. -1 when the bed is too shallow for the region.
 double bed_porosity(const ParticleStore& p, const Box& box, double bed_height);

@@ -26,7 +26,7 @@ void Simulation::compute_monitors() {
   const double h = bed_height(particles, box.lo.z);
   monitors.set("bed_height", h, "m");
   const double eps = bed_porosity(particles, box, h);
-  if (eps >= 0 && !ranks_) monitors.set("porosity", eps, "-");  // on one rank only, for now
+  if (eps >= 0 && !ranks_) monitors.set("porosity", eps, "-");  // on several ranks: reduce_monitors
   for (const auto& ph : phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
   if (ranks_) ranks_->reduce_monitors(*this, monitors);  // totals over the ranks
   if (fluid && cells) {

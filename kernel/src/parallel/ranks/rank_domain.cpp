@@ -198,6 +198,8 @@ void RankDomain::reduce_monitors(const Simulation& sim, Figures& monitors) {
   row[6] = contacts;
   row[7] = sim.contact_stats.max_overlap_ratio;
   row[8] = sim.contact_stats.max_overlap;
+  const Vec3 extents = half_extent_sums(p, n);
+  for (int k = 0; k < 3; ++k) row[static_cast<std::size_t>(9 + k)] = extents[k];
   RankComm::Row sum{}, most{};
   for (const auto& r : comm_.gather(row))
     for (std::size_t k = 0; k < sum.size(); ++k) {
@@ -214,7 +216,17 @@ void RankDomain::reduce_monitors(const Simulation& sim, Figures& monitors) {
   monitors.set("coordination_number", 2.0 * sum[5] / per, "-");
   monitors.set("max_overlap_ratio", most[7], "-");
   monitors.set("max_overlap", most[8], "m");
-  monitors.set("bed_height", count > 0 ? 2 * sum[4] / count : 0.0, "m");  // as bed_height()
+  const double height = count > 0 ? 2 * sum[4] / count : 0.0;  // as bed_height()
+  monitors.set("bed_height", height, "m");
+  // the bed's porosity as bed_porosity(): the region from the totals, then
+  // the solid in it summed over the ranks
+  BedRegion region = bed_porosity_region(p, sim.box, height);
+  for (int k = 0; k < 3; ++k) region.ramp[k] = count > 0 ? sum[static_cast<std::size_t>(9 + k)] / count : 0.0;
+  RankComm::Row solid{};
+  solid[1] = solid_in_region(p, region, n);
+  double total_solid = 0;
+  for (const auto& r : comm_.gather(solid)) total_solid += r[1];
+  if (region.volume() > 0) monitors.set("porosity", 1 - total_solid / region.volume(), "-");
 }
 
 bool RankDomain::any(bool mine) {
