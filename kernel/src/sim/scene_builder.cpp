@@ -11,12 +11,12 @@
 #include <spdlog/spdlog.h>
 
 #include "core/text.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/kernel_sections.hpp"
 #include "sim/materials.hpp"
 #include "sim/scene_checks.hpp"
-#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
