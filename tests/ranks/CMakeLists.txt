@@ -4,7 +4,7 @@ if(OVOID_MPI)
   target_link_libraries(ovoid_ranks_probe PRIVATE ovoid_kernel MPI::MPI_CXX nlohmann_json::nlohmann_json)
   target_include_directories(ovoid_ranks_probe PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
   set_target_properties(ovoid_ranks_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-  ovoid_add_test(test_ranks SOURCES test_ranks.cpp LABELS integration PLUGINS hertz-mindlin series TIMEOUT 600)
+  ovoid_add_test(test_ranks SOURCES test_ranks.cpp LABELS integration PLUGINS none hertz-mindlin series fvm holzer-sommerfeld report TIMEOUT 600)
   add_dependencies(test_ranks ovoid_ranks_probe)
   target_link_libraries(test_ranks PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(test_ranks PRIVATE
