@@ -106,6 +106,16 @@ TEST(Ranks, PouredBedAgreesWithOneRankOnTwoToFourRanks) {
   }
 }
 
+TEST(Ranks, PeriodicBedAgreesWithOneRank) {
+  const int steps = 300;
+  const Outcome one = probe(0, "periodic-bed.ini", steps);
+  ASSERT_EQ(one.status, 0) << one.log;
+  for (int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    expect_agreement(one, probe(ranks, "periodic-bed.ini", steps), 1e-9);
+  }
+}
+
 TEST(Ranks, EllipsoidBedAgreesWithOneRank) {
   const int steps = 800;
   const Outcome one = probe(0, "ellipsoids.ini", steps);
