@@ -32,3 +32,12 @@ install(TARGETS ovoid_kernel EXPORT ovoidTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ovoid_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ovoid DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Several ranks under mpirun (parallel/ranks): MPI with OVOID_MPI, else one rank.
+if(OVOID_MPI)
+  target_link_libraries(ovoid_kernel PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ovoid_kernel PRIVATE OVOID_HAVE_MPI=1)
+  # libmpi is on the loader's path; a build RPATH to MPI's folder would come
+  # padded with an empty entry, the current folder (as for the plugins).
+  set_target_properties(ovoid_kernel PROPERTIES SKIP_BUILD_RPATH ON)
+endif()

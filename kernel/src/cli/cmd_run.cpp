@@ -17,6 +17,8 @@
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "core/binary_io.hpp"
+#include "parallel/ranks/mpi_session.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 #include "sim/stop_signals.hpp"
 #include "parallel/thread_binding.hpp"
@@ -159,6 +161,15 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: --threads " << bad << "\n";
     return 2;
   }
+  // Under mpirun the kernel starts MPI (and ends it on return): each rank
+  // runs its brick of the scene; rank 0 writes the files.
+  MpiSession mpi;
+  if (const std::string why = MpiSession::problem(); !why.empty()) {
+    std::cerr << "ovoid run: " << why << "\n";
+    return 2;
+  }
+  const bool lead = MpiSession::rank() == 0;
+  if (!lead) spdlog::set_level(spdlog::level::err);  // every rank parses the same file: its warnings once
   // From here on a stop signal ends the run with its summary, even one that
   // comes while the scene is built (sim/stop_signals.hpp).
   stop::install();
@@ -169,6 +180,7 @@ int cmd_run(const Args& args) {
   options.threads = options.threads_asked = threads;
   options.overrides = c.sets;
   fs::path dir;
+  int refused = 0;  // exit status of a refusal on this rank
   try {
     const RawRunFile file = read_run_file(c.file, c.sets);
     dir = out.empty() ? fs::path(default_output_dir(c.file)) : fs::path(out);
@@ -180,23 +192,32 @@ int cmd_run(const Args& args) {
     options.output_dir = dir.string();
     sim = Simulation::build(file, registry, options);
     if (restart.empty()) restart = sim->scene().restart_from;  // --restart wins over [run] restart
+    if (!restart.empty() && sim->ranks())
+      throw InputError("--restart " + restart + ": checkpoints are not read on several ranks yet (mpirun -np " +
+                       std::to_string(MpiSession::size()) + "); continue the run without mpirun");
     const ThreadChoice choice = threads_for_scene(threads, static_cast<std::size_t>(sim->scene().planned_particles()));
     options.threads = choice.used;
     options.threads_reason = choice.why;
     binding = set_threads(options.threads);
     // Continuing a run in the folder its checkpoint is in is what --restart is for: no --force needed.
     const bool continues_here = !restart.empty() && same_folder(checkpoint_folder(restart), dir);
-    if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
+    if (lead && fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force && !continues_here)
       throw InputError("output folder " + dir.string() + " exists and is not empty; choose another --out, "
                        "add --force to write into it, or --restart " + dir.string() + " to continue its run");
-    fs::create_directories(dir, ec);
-    if (ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
+    if (lead) fs::create_directories(dir, ec);
+    if (lead && ec) throw InputError("cannot create output folder " + dir.string() + ": " + ec.message());
     if (!restart.empty())
       restore_checkpoint(sim, restart, [&] { return Simulation::build(file, registry, options); });
   } catch (const InputError& e) {
     std::cerr << "ovoid run: " << e.what() << "\n";
+    refused = 2;
+  }
+  // On several ranks a refusal on one (its output folder) ends them all.
+  if (sim && sim->ranks() && sim->ranks()->any(refused != 0)) {
+    if (!refused) std::cerr << "ovoid run: rank 0 refused the run (its message above)\n";
     return 2;
   }
+  if (refused) return refused;
   const SimState& state = sim->state();
   const RunRecord& record = sim->record();
   for (const auto& w : record.warnings) spdlog::warn("{}", w);
@@ -205,7 +226,7 @@ int cmd_run(const Args& args) {
   if (!quiet)
     spdlog::info("{}: {} of dt = {:.6g} s ({})", sim->scene().name, sim->steps_text(), state.dt, sim->scene().dt_reason);
   if (!quiet && binding.threads > 1) spdlog::info("{}", binding.summary);
-  const bool tty = !quiet && isatty(STDERR_FILENO);
+  const bool tty = !quiet && lead && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&](double f) {
     if (!tty) return;
@@ -233,7 +254,7 @@ int cmd_run(const Args& args) {
     sim->add_warning("a second stop signal came while the run was ending: what was left of its final frame "
                      "and checkpoint was not written");
   // a signal now is still the same request: the summary is written regardless
-  replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
+  if (lead) replace_file_atomically((dir / "summary.json").string(), summary_json(*sim, status, options));
   stop::release();
   if (status == "interrupted") {  // the shell's convention: 128 + the signal
     const int sig = stop::first_signal();
@@ -247,11 +268,13 @@ int cmd_run(const Args& args) {
     std::cerr << "ovoid run: " << status << "\n(summary and the files written so far are in " << dir.string() << ")\n";
     return code;
   }
-  if (!quiet) {
+  if (!quiet && lead) {
     const double wall = record.wall_seconds;
+    const Figure* total = sim->ranks() ? record.monitors.find("particles") : nullptr;  // over the ranks
+    const double count = total ? total->value : static_cast<double>(state.particles.size());
     std::cout << sim->scene().name << ": " << status << ", " << state.step << " steps, t = " << state.time << " s, "
-              << state.particles.size() << " particles, wall " << human_seconds(wall) << ", " << std::setprecision(3)
-              << (wall > 0 ? state.particles.size() * state.step / wall : 0) << " particle-steps/s\n  time by phase:";
+              << count << " particles, wall " << human_seconds(wall) << ", " << std::setprecision(3)
+              << (wall > 0 ? count * state.step / wall : 0) << " particle-steps/s\n  time by phase:";
     for (const auto& p : record.phases)
       std::cout << " " << p.name << " " << std::setprecision(3) << p.seconds << " s;";
     std::cout << "\n";

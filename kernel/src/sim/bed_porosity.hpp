@@ -24,6 +24,13 @@ struct BedRegion {
 // hinge on the few loose particles on top.
 double bed_height(const ParticleStore& p, double floor);
 
+// Sums over the particles [0, n): kinetic energy (translation and
+// rotation, J), squared speed (m^2/s^2), height above the floor (m).
+struct MotionSums {
+  double kinetic_energy = 0, speed2 = 0, height = 0;
+};
+MotionSums motion_sums(const ParticleStore& p, std::size_t n, double floor);
+
 // The region bed_porosity samples: the box, one d_v (largest type) away from
 // every wall, from one d_v above the floor to one d_v below bed_height; the
 // whole period along periodic axes. Its faces ramp over the particles' mean
@@ -39,6 +46,12 @@ BedRegion bed_porosity_region(const ParticleStore& p, const Box& box, double bed
 // particle under the ramps of two or more axes (an edge or corner of the
 // region) the product of the per-axis parts. Returns -1 for an empty region.
 double porosity_in_region(const ParticleStore& p, const BedRegion& region);
+
+// The parts of the two above over particles [0, n) (summed over ranks):
+// the sums of the half extents along x, y, z (m) and the solid volume
+// within the region, each particle weighted as porosity_in_region does (m^3).
+Vec3 half_extent_sums(const ParticleStore& p, std::size_t n);
+double solid_in_region(const ParticleStore& p, const BedRegion& region, std::size_t n);
 
 // The bed porosity of summary.json and the series: porosity_in_region over
 // bed_porosity_region. -1 when the bed is too shallow for the region.

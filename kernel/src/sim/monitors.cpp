@@ -16,14 +16,10 @@ Figures run_monitors(const SimState& state, const SceneSettings& scene, const Ru
                      const FluidSolver* fluid) {
   const ParticleStore& particles = state.particles;
   const ContactStats& contact_stats = record.contact_stats;
-  double ke = 0, v2 = 0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const ParticleType& t = particles.types[particles.type[i]];
-    const Vec3 wb = rotate_inverse(particles.orientation[i], particles.angular_velocity[i]);
-    ke += 0.5 * t.mass * norm2(particles.velocity[i]) +
-          0.5 * (t.inertia.x * wb.x * wb.x + t.inertia.y * wb.y * wb.y + t.inertia.z * wb.z * wb.z);
-    v2 += norm2(particles.velocity[i]);
-  }
+  // The owned particles' (all of them on one rank; on several, RankDomain
+  // then sums over the ranks).
+  const MotionSums sums = motion_sums(particles, particles.owned(), state.box.lo.z);
+  const double ke = sums.kinetic_energy, v2 = sums.speed2;
   const double n = static_cast<double>(std::max<std::size_t>(1, particles.size()));
   Figures monitors;
   monitors.set("particles", static_cast<double>(particles.size()), "-");

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "sim/scene_checks.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -92,7 +93,8 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     const auto total = static_cast<std::uint64_t>(planned_steps(state_, scene_));
     while (!done()) {
       advance(steps_to_next_event());
-      const bool stopping = stop_requested_ && stop_requested_();
+      bool stopping = stop_requested_ && stop_requested_();
+      if (ranks_) stopping = ranks_->any(stopping);  // a signal reaches the ranks at different steps
       if (stopping) status = "interrupted";  // the final frame below is this step's
       if (!plugins_.writers.empty() && !stopping) {
         bool due = false;
@@ -116,11 +118,13 @@ std::string Simulation::run(const std::function<void(double)>& progress) {
     }
   } catch (const std::exception& e) {
     record_.wall_seconds = seconds_since(t0);
+    if (ranks_) ranks_->fail(e);  // the other ranks end at their next exchange
     finish_writers(e.what(), true);
     throw;
   }
   write_frame(true);
   finish_writers(status, false);
+  if (ranks_) ranks_->gather_figures(*this);
   record_.wall_seconds = seconds_since(t0);
   progress(1.0);
   return status;

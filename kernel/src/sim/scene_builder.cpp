@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/text.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "plugins/registry.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/kernel_sections.hpp"
@@ -457,6 +458,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   const double skin = run.is_auto("skin") ? 0.2 * rmin : run.real("skin");
   sim->state_.neighbours.configure(skin, sim->plugins_.contact ? sim->plugins_.contact->history_width() : 0);
   sim->contact_phase_.configure(sim->plugins_.contact.get(), sim->state_.box.walls.size());
+  sim->ranks_ = RankDomain::for_scene(*sim);  // null on one rank
   return sim;
 }
 

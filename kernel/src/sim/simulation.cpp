@@ -10,6 +10,7 @@
 #include "sim/integrator.hpp"
 #include "sim/monitors.hpp"
 #include "parallel/halo.hpp"
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/scene_checks.hpp"
 
 namespace ovoid {
@@ -139,6 +140,7 @@ void Simulation::initial_forces() {
     plugins_.fluid->initialise(fctx, *state_.cells);
   }
   insert_due();
+  if (ranks_) ranks_->decompose(*this);  // several ranks: each keeps its brick's particles
   state_.particles.clear_forces();
   balance_ranges();
   executor_.run([&](Team& team) {
@@ -182,6 +184,7 @@ bool Simulation::list_outlasts(double steps) const {
 // (range_borders.hpp), whether the cut came with a list build or not (a
 // new thread count, a measured recut).
 void Simulation::group_borders() {
+  if (ranks_) return;  // several ranks: the ghosts stay after the owned particles
   const NeighbourList& list = state_.neighbours;
   const std::vector<std::uint32_t> grouped =
       border_order(PairLists{list.first, list.partner}, executor_.ranges(), state_.particles.size());
@@ -194,6 +197,7 @@ void Simulation::group_borders() {
 // The per-particle state outside the store and the list follows a renumbering.
 void Simulation::renumber_others(const std::vector<std::uint32_t>& order) {
   if (order.empty()) return;
+  if (ranks_) ranks_->renumbered(order);
   contact_phase_.renumber_particles(order);
   coupling_.renumber_particles(order);
 }
@@ -211,6 +215,7 @@ void Simulation::compute_monitors() {
   if (plugins_.contact) contact_phase_.count_contacts(state_.particles, state_.neighbours);
   // a monitor that no longer applies must not linger: made anew each time
   record_.monitors = run_monitors(state_, scene_, record_, plugins_.fluid.get());
+  if (ranks_) ranks_->reduce_monitors(*this, record_.monitors);  // totals over the ranks
 }
 
 void Simulation::reset_phase_times() {

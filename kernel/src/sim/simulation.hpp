@@ -23,6 +23,7 @@
 namespace ovoid {
 
 class PluginRegistry;
+class RankDomain;
 struct RawRunFile;
 
 struct RunOptions {
@@ -100,6 +101,8 @@ class Simulation : public StateSource {
   // 0: the executor chooses each region's team size; n: always n threads (tests).
   void fix_team_size(int threads) { executor_.fix_team_size(threads); }
   void initial_forces();  // phases, insertion at t = 0, forces of the first state
+  // The run across MPI ranks (parallel/ranks); null on one rank.
+  RankDomain* ranks() const { return ranks_.get(); }
 
  private:
   Simulation() = default;
@@ -165,7 +168,9 @@ class Simulation : public StateSource {
   // Particles were inserted since the last couple phase: their porosity
   // appeared without displacing gas (FluidSolver::reset_porosity_history).
   bool porosity_history_stale_ = false;
+  std::unique_ptr<RankDomain> ranks_;
   friend struct SceneBuilder;
+  friend class RankDomain;
 };
 
 }  // namespace ovoid

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "parallel/ranks/rank_domain.hpp"
 #include "sim/simulation.hpp"
 
 namespace ovoid {
@@ -95,12 +96,14 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
     for (const auto& x : f.all()) o[x.name] = x.value;
     j["output"][w.label] = o;
   }
+  if (cost.ranks) cost.ranks->summarise(state.particles, j);  // totals and per-rank figures
   return j.dump(2) + "\n";
 }
 
 std::string summary_json(const Simulation& sim, const std::string& status, const RunOptions& options) {
   const TeamGovernor& governor = sim.team_governor();
-  const RunCost cost{sim.particle_ranges().work_shares(), sim.memory_bytes(), governor.steps_alone(), governor.note()};
+  const RunCost cost{sim.particle_ranges().work_shares(), sim.memory_bytes(), governor.steps_alone(), governor.note(),
+                      sim.ranks()};
   return summary_json(sim.state(), sim.scene(), sim.record(), sim.plugins(), cost, status, options);
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 namespace ovoid {
+class RankDomain;
 class Simulation;
 struct RunOptions;
 struct SimState;
@@ -19,6 +20,7 @@ struct RunCost {
   std::size_t memory_bytes = 0;            // the kernel's stores
   std::uint64_t steps_on_one_thread = 0;   // one thread ran all ranges (TeamGovernor)
   std::string threads_note;                // why the run went on one thread, "" if it did not
+  const RankDomain* ranks = nullptr;       // several MPI ranks: their totals and figures
 };
 
 // Returns the JSON text. status: "completed", "settled", "interrupted", or the error message.
