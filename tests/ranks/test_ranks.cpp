@@ -218,4 +218,30 @@ TEST(Ranks, GasScenesAreRefusedOnSeveralRanks) {
   EXPECT_NE(r.log.find("[fluid]: a scene with gas runs on one rank only"), std::string::npos) << r.log;
 }
 
+#ifdef OVOID_KSP_PROBE
+// The fvm's pressure-correction equation (a bed-like 12 x 10 x 16 grid, an
+// outlet at the top) by KSP CG + BoomerAMG over the DMDA's ranks. Reference:
+// Eigen's sparse Cholesky of the same matrix on one process; the KSP
+// solution must match it within 1e-6 of its largest value, with a relative
+// residual below 1e-8, on 1 and on 4 ranks, and 4 ranks must each own cells.
+TEST(Ranks, PressureSolveOnOneAndFourRanksMatchesTheDirectSolve) {
+  for (int ranks : {1, 4}) {
+    const std::string json = ovoid::testing::temp_dir("ksp") + "/out.json";
+    const Outcome r = run(ranks, OVOID_KSP_PROBE, json, json);
+    ASSERT_EQ(r.status, 0) << r.log;
+    ASSERT_EQ(r.out.value("ranks", 0), ranks) << r.log;
+    EXPECT_LT(r.out["difference"].get<double>(), 1e-6) << r.out.dump();
+    EXPECT_LT(r.out["residual"].get<double>(), 1e-8) << r.out.dump();
+    double cells = 0;
+    for (const auto& n : r.out["cells_per_rank"]) {
+      EXPECT_GT(n.get<double>(), 0) << r.out.dump();
+      cells += n.get<double>();
+    }
+    EXPECT_NEAR(cells, 12 * 10 * 16, 12 * 10 * 16 * 0.01) << r.out.dump();  // a cell's p' may be exactly 0
+    EXPECT_LT(r.out["iterations"].get<int>(), 30) << r.out.dump();
+    RecordProperty("iterations_on_" + std::to_string(ranks), r.out["iterations"].get<int>());
+  }
+}
+#endif
+
 }  // namespace

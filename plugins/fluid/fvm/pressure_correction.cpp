@@ -15,6 +15,9 @@
 
 #include "../common/fluid_common.hpp"
 #include "ovoid/errors.hpp"
+#ifdef OVOID_HAVE_PETSC
+#include "petsc_runtime.hpp"
+#endif
 
 namespace ovoid::fluid {
 
@@ -51,6 +54,15 @@ PressureCorrection& PressureCorrection::operator=(PressureCorrection&&) noexcept
 #ifdef OVOID_HAVE_PETSC
 void PressureCorrection::build(const MacGrid& g, PressureSolver choice, const KspChoice& ksp) {
   if (choice == PressureSolver::ksp) {
+    // KspPressure solves on every rank of the DMDA, each its own cells; the
+    // fvm's scene still runs whole on each rank, so it must be one.
+    ensure_petsc();
+    PetscMPIInt ranks = 1;
+    MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+    if (ranks > 1)
+      throw RunError("fvm: the scene runs on " + std::to_string(ranks) +
+                     " MPI ranks, but ovoid does not split a gas scene over ranks yet; run it without mpirun "
+                     "(one rank)");
     ksp_ = std::make_unique<KspPressure>(g, ksp);
     direct_ = false;
     return;

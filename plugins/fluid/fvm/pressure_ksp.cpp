@@ -103,14 +103,6 @@ void KspPressure::Impl::create_solver() {
 
 KspPressure::KspPressure(const MacGrid& grid, const KspChoice& choice) : impl_(std::make_unique<Impl>()) {
   ensure_petsc();
-  // Each rank still runs the whole scene: a grid split over ranks would hand
-  // each only its own cells' correction.
-  PetscMPIInt ranks = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
-  if (ranks > 1)
-    throw RunError("fvm: the scene runs on " + std::to_string(ranks) +
-                   " MPI ranks, but ovoid does not split a scene over ranks yet; run it without mpirun "
-                   "(one rank)");
   impl_->grid = grid;
   impl_->choice = choice;
   impl_->create_grid();
