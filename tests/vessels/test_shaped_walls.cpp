@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "stability_support.hpp"
 
@@ -86,6 +87,7 @@ model = hertz-mindlin
 const char* kRamp = R"([run]
 dt = auto
 end_time = 0.6
+wall_loads = ramp
 [domain]
 lo = 0, 0, 0
 hi = 0.04, 0.02, 0.03
@@ -128,6 +130,27 @@ TEST(PlaneWalls, LentilSettlesFlatOnATiltedPlane) {
   const double height = dot(sim->state().particles.position[0] - Vec3{0.02, 0.01, 0.01}, n);
   EXPECT_NEAR(height, 0.0008, 0.01 * 0.0008);
   EXPECT_LT(norm(sim->state().particles.velocity[0]), 1e-4);
+  // The ramp bears the whole weight: the load the particle puts on it is
+  // m g straight down, and its torque about the ramp's point is the
+  // weight's moment about it (within the last bounce's remains, 1e-4).
+  sim->compute_monitors();
+  const Figures& f = sim->record().monitors;
+  const double m = sim->state().particles.types[0].mass, g = 9.81;
+  const Vec3 weight{0, 0, -m * g};
+  const Vec3 moment = cross(sim->state().particles.position[0] - Vec3{0.02, 0.01, 0.01}, weight);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_NE(f.find(std::string("load.ramp.force_") + axes[k]), nullptr);
+    EXPECT_NEAR(f.find(std::string("load.ramp.force_") + axes[k])->value, weight[k], 1e-4 * m * g) << axes[k];
+    EXPECT_NEAR(f.find(std::string("load.ramp.torque_") + axes[k])->value, moment[k], 1e-4 * m * g * 0.0024) << axes[k];
+  }
+  // A checkpoint carries the last step's load: restored, the monitors agree.
+  std::stringstream saved;
+  sim->save(saved);
+  auto again = stability::build_scene(kRamp);
+  again->restore(saved);
+  again->compute_monitors();
+  EXPECT_EQ(again->record().monitors.find("load.ramp.force_z")->value, f.find("load.ramp.force_z")->value);
 }
 
 TEST(CylinderWalls, SphereRestsInADrumWithHertzsOverlap) {
@@ -170,6 +193,7 @@ TEST(CylinderWalls, BadSectionsAreRefused) {
       {base + "[plane.z-]\npoint = 0,0,0\nnormal = 0,0,1\n", "wall 'z-' is given twice"},
       {base + "[cylinder.pipe]\naxis_point = 0,0,0\naxis = 0,0,1\nradius = 0.01\nside = around\n", "side"},
       {base + "[wall.pipe]\nrigid = true\n", "'pipe' is not a wall of this box"},
+      {std::string(kColumn).replace(0, 5, "[run]\nwall_loads = column, floor"), "'floor' is not a wall of this scene"},
   };
   for (const Case& c : cases) {
     const stability::RunResult r = stability::run_text(c.text);

@@ -20,7 +20,7 @@ const char kMagic[8] = {'O', 'V', 'O', 'I', 'D', 'C', 'K', 'P'};
 // 2: time averages of the monitors; 3: insertion pending for the gas; 4: writer states;
 // 5: the body behind its size and checksum, opened by the scene it belongs to;
 // 6: the fluidization samples (scenes with gas)
-const std::uint32_t kFormat = 6;
+const std::uint32_t kFormat = 7;
 const std::uint32_t kOldestFormat = 2;
 
 void put_types(std::ostream& out, const ParticleStore& p) {
@@ -171,6 +171,7 @@ void Simulation::save(std::ostream& sealed) const {
   }
   save_writers(out);  // format 3 is format 4 without it
   if (state_.cells) record_.fluidization.save(out);
+  io::put(out, record_.wall_loads);  // format 7
   checkpoint::put_sealed(sealed, out.str());
 }
 
@@ -234,6 +235,12 @@ void Simulation::restore(std::istream& file) {
   }
   if (format >= 4) load_writers(in);
   if (format >= 6 && state_.cells) record_.fluidization.load(in);
+  if (format >= 7) {
+    io::get(in, record_.wall_loads);
+    if (record_.wall_loads.size() > state_.box.walls.size())
+      throw DamagedCheckpoint("checkpoint holds loads for more walls than the scene has: it is damaged");
+    contact_phase_.set_wall_loads(record_.wall_loads);
+  }
   if (format >= 5 && io::bytes_left(in) != 0)
     throw DamagedCheckpoint("checkpoint has data after its last part: it is damaged or of another build");
   checkpoint::check_particles(state_);

@@ -92,6 +92,11 @@ void ContactPhase::prepare_steps(const ParticleStore& p, const NeighbourList& nl
   const auto slots = static_cast<std::size_t>(count);
   if (batch_.size() < slots) batch_.resize(slots);
   if (range_stats_.size() < slots) range_stats_.resize(slots);
+  if (wall_reference_.size() != box.walls.size()) {
+    wall_reference_.clear();
+    for (const Wall& w : box.walls) wall_reference_.push_back(w.cylinder ? w.cylinder->axis_point : w.point);
+  }
+  for (RangeStats& r : range_stats_) r.loads.resize(box.walls.size());
   // Each range's j sides outside it go to its spill (with several ranges),
   // added by the caller after all ranges are swept.
   halos_.update(PairLists{nl.first, nl.partner}, nl.builds, ranges, n);
@@ -114,6 +119,7 @@ void ContactPhase::sweep_range(ParticleStore& p, NeighbourList& nl, const Box& b
   this->pairs(p, nl, begin, end, pairs, local, dt, ellipsoids_);
   flush(p, pairs, dt);
   Sink walls{batch_[k], nullptr, wall_list_.history.data(), true, false, begin, end};
+  walls.loads = range_stats_[k].loads.data();
   wall_range(p, box, begin, end, walls, local, dt);
   flush(p, walls, dt);
   RangeStats& out = range_stats_[k];
@@ -126,13 +132,21 @@ void ContactPhase::sweep_range(ParticleStore& p, NeighbourList& nl, const Box& b
 void ContactPhase::end_step(ContactStats& stats) {
   stats.pair_contacts = stats.wall_contacts = 0;
   stats.max_overlap_ratio = stats.max_overlap = 0;
+  wall_loads_.assign(nwalls_, WallLoad{});
   for (RangeStats& r : range_stats_) {
+    for (std::size_t w = 0; w < r.loads.size() && w < nwalls_; ++w) {
+      wall_loads_[w].force += r.loads[w].force;
+      wall_loads_[w].torque += r.loads[w].torque;
+    }
+    std::vector<WallLoad> loads = std::move(r.loads);
+    loads.assign(loads.size(), WallLoad{});
     stats.detection_failures += r.step.detection_failures;
     stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, r.step.max_overlap_ratio);
     stats.max_overlap = std::max(stats.max_overlap, r.step.max_overlap);
     stats.pair_contacts += r.step.pair_contacts;
     stats.wall_contacts += r.wall_contacts;
     r = RangeStats{};
+    r.loads = std::move(loads);
   }
 }
 
@@ -223,7 +237,12 @@ void ContactPhase::flush(ParticleStore& p, Sink& sink, double dt) {
     const Vec3 f = force[c];
     p.contact_force[i] += f;
     p.torque[i] += torque_i[c];
-    if (!pairs) continue;
+    if (!pairs) {  // the reactions on the wall, its torque about its reference point
+      WallLoad& load = sink.loads[b.j[c]];
+      load.force -= f;
+      load.torque -= cross(p.position[i] - wall_reference_[b.j[c]], f) + torque_i[c];
+      continue;
+    }
     const std::uint32_t j = b.j[c];
     if (!spill || (j >= sink.begin && j < sink.end)) {
       p.contact_force[j] -= f;

@@ -27,6 +27,13 @@ struct Touch {
   double overlap, r_star;
 };
 
+// What the particles exert on a wall in a step: the force (N) and the
+// torque (N m) about the wall's reference point (a plane's point, a
+// cylinder's axis point), the reactions of the wall's contacts.
+struct WallLoad {
+  Vec3 force, torque;
+};
+
 struct ContactStats {
   std::uint64_t pair_contacts = 0;    // particle-particle contacts this step
   std::uint64_t wall_contacts = 0;    // particle-wall contacts this step
@@ -57,6 +64,10 @@ class ContactPhase {
   void sweep_range(ParticleStore& p, NeighbourList& nl, const Box& box, int range, std::size_t begin,
                    std::size_t end, double dt);
   void end_step(ContactStats& stats);
+  // The particles' load on each wall in the last step (end_step), and a
+  // checkpoint's.
+  const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+  void set_wall_loads(std::vector<WallLoad> loads) { wall_loads_ = std::move(loads); }
   // This step's largest overlap / smallest semi-axis in a range (after its
   // sweep_range).
   double overlap_ratio(int range) const { return range_stats_[static_cast<std::size_t>(range)].step.max_overlap_ratio; }
@@ -128,6 +139,7 @@ class ContactPhase {
     bool shifted;        // pairs of a periodic scene: the batch carries j's image shifts
     std::size_t begin, end;  // the range: its j sides go to the particles directly
     std::uint64_t contacts = 0;  // flushed so far
+    WallLoad* loads = nullptr;   // walls: the range's load on each wall
   };
   static constexpr std::size_t kChunk = 256;  // contacts per model call
   // The pair sweeps (contact_pairs.cpp): ellipsoid scenes (any mix) and
@@ -153,7 +165,10 @@ class ContactPhase {
   struct alignas(64) RangeStats {
     ContactStats step;
     std::uint64_t wall_contacts = 0;
+    std::vector<WallLoad> loads;  // per wall, this step's
   };
+  std::vector<Vec3> wall_reference_;  // per wall: the point its torque is about
+  std::vector<WallLoad> wall_loads_;  // the last step's, summed over the ranges in range order
   std::vector<RangeStats> range_stats_;
   bool ellipsoids_ = false;  // some type is not a sphere (prepare_steps)
   ContactModel* model_ = nullptr;

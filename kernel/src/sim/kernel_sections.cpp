@@ -43,6 +43,9 @@ ParamSpecs run() {
       integer("average_interval", "100", "steps between the samples of those averages").range(1, kMaxSteps),
       path("restart", "", "continue from this checkpoint file or folder (as ovoid run --restart; "
            "relative to the run file)"),
+      text("wall_loads", "", "walls whose load goes into the monitors and series.csv (force N and "
+           "torque N m about the wall's point or axis point, by the particles): comma-separated wall "
+           "names (box faces, [plane.NAME], [cylinder.NAME]) or all"),
   };
 }
 

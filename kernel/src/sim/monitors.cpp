@@ -35,6 +35,13 @@ Figures run_monitors(const SimState& state, const SceneSettings& scene, const Ru
   const double eps = bed_porosity(particles, state.box, h);
   if (eps >= 0) monitors.set("porosity", eps, "-");
   for (const auto& ph : record.phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
+  for (const std::size_t w : scene.load_walls) {  // [run] wall_loads
+    const WallLoad load = w < record.wall_loads.size() ? record.wall_loads[w] : WallLoad{};
+    const std::string at = "load." + state.box.walls[w].name + ".";
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) monitors.set(at + "force_" + axes[k], load.force[k], "N");
+    for (int k = 0; k < 3; ++k) monitors.set(at + "torque_" + axes[k], load.torque[k], "N m");
+  }
   if (fluid && state.cells) {
     fluid->monitors(*state.cells, monitors);
     // The bed's buoyant weight per floor area: the frictional pressure drop

@@ -33,6 +33,7 @@ struct RunRecord {
   std::vector<std::string> warnings;
   ContactStats contact_stats;
   CouplingStats coupling_stats;
+  std::vector<WallLoad> wall_loads;  // the particles' load on each wall, the last step
   DragTally drag;  // the drag law's batches since the run (or its restart) began
   Figures monitors;              // latest monitors
   std::vector<Mean> means;

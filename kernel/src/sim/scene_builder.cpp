@@ -420,6 +420,7 @@ std::unique_ptr<Simulation> Simulation::build(const RawRunFile& file, PluginRegi
   sim->scene_.run_file = echo(file.path, 400);
   sim->scene_.name = run.text("name").empty() ? boost::filesystem::path(file.path).stem().string() : run.text("name");
   b.domain();
+  sim->scene_.load_walls = load_walls(file, run.text("wall_loads"), sim->state_.box);
   const ParamSet gas = b.section("gas", sections::gas(), "the gas");
   sim->scene_.gas.density = gas.real("density");
   sim->scene_.gas.viscosity = gas.real("viscosity");

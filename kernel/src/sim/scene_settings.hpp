@@ -43,6 +43,7 @@ struct SceneSettings {
   std::vector<std::pair<std::string, std::string>> plugin_names;  // kind -> name
   std::vector<std::string> left_out;  // phases / stores the scene does not need, and why
   std::vector<Insertion> insertions;
+  std::vector<std::size_t> load_walls;  // [run] wall_loads: indices into the box's walls
   std::uint64_t scene_particles = 0;  // placed by [particle.*] sections
 
   // All the scene's particles: [particle.*] and every [insert.*] count.

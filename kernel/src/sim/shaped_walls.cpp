@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/text.hpp"
 #include "ovoid/errors.hpp"
 #include "runfile/runfile.hpp"
 #include "sim/kernel_sections.hpp"
@@ -52,6 +53,28 @@ void shaped_walls(const RawRunFile& file, Box& box, std::map<std::string, ParamS
     }
     box.walls.push_back(wall);
   }
+}
+
+std::vector<std::size_t> load_walls(const RawRunFile& file, const std::string& names, const Box& box) {
+  std::vector<std::size_t> chosen;
+  std::vector<std::string> all;
+  for (const Wall& w : box.walls) all.push_back(w.name);
+  for (const std::string& given : split(names, ',')) {
+    const std::string name = trim(given);
+    if (name.empty()) continue;
+    if (name == "all") {
+      chosen.clear();
+      for (std::size_t w = 0; w < box.walls.size(); ++w) chosen.push_back(w);
+      break;
+    }
+    const auto at = std::find(all.begin(), all.end(), name);
+    if (at == all.end())
+      throw InputError(file.where("run", "wall_loads") + ": '" + echo(name) + "' is not a wall of this scene; walls: " +
+                       (all.empty() ? "none" : join(all, ", ")) + ", or all");
+    const auto w = static_cast<std::size_t>(at - all.begin());
+    if (std::find(chosen.begin(), chosen.end(), w) == chosen.end()) chosen.push_back(w);
+  }
+  return chosen;
 }
 
 }  // namespace ovoid

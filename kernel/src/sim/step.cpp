@@ -203,7 +203,10 @@ void Simulation::prepare_contacts() {
 void Simulation::settle_books() {
   if (!books_pending_) return;
   books_pending_ = false;
-  if (plugins_.contact) contact_phase_.end_step(record_.contact_stats);
+  if (plugins_.contact) {
+    contact_phase_.end_step(record_.contact_stats);
+    record_.wall_loads = contact_phase_.wall_loads();
+  }
   overlapped_.store(false, std::memory_order_relaxed);
   check_overlap(state_, scene_, record_);
 }
