@@ -41,6 +41,9 @@ void refuse_unsupported(const Simulation& sim, bool has_gas, int ranks) {
       throw InputError(sim.scene().run_file + " [output." + w.label + "] writer " + w.name +
                        ": on several ranks only the series writer (and summary.json) is written so far" + on +
                        "; leave out this section or run without mpirun");
+  if (!sim.scene().load_walls.empty())
+    throw InputError(sim.scene().run_file + " [run] wall_loads: the loads on walls are not summed over ranks yet" + on +
+                     "; leave out wall_loads or run without mpirun");
   if (!sim.scene().restart_from.empty())
     throw InputError(sim.scene().run_file + " [run] restart: checkpoints are not read on several ranks yet" + on);
 }
