@@ -13,7 +13,7 @@
 namespace ovoid {
 
 Figures run_monitors(const SimState& state, const SceneSettings& scene, const RunRecord& record,
-                     const FluidSolver* fluid) {
+                     const FluidSolver* fluid, bool whole_bed) {
   const ParticleStore& particles = state.particles;
   const ContactStats& contact_stats = record.contact_stats;
   // The owned particles' (all of them on one rank; on several, RankDomain
@@ -33,7 +33,7 @@ Figures run_monitors(const SimState& state, const SceneSettings& scene, const Ru
   const double h = bed_height(particles, state.box.lo.z);
   monitors.set("bed_height", h, "m");
   const double eps = bed_porosity(particles, state.box, h);
-  if (eps >= 0) monitors.set("porosity", eps, "-");
+  if (eps >= 0 && whole_bed) monitors.set("porosity", eps, "-");  // on several ranks: RankDomain's
   for (const auto& ph : record.phases) monitors.set("wall_" + ph.name, ph.seconds, "s");  // cost so far
   for (const std::size_t w : scene.load_walls) {  // [run] wall_loads
     const WallLoad load = w < record.wall_loads.size() ? record.wall_loads[w] : WallLoad{};

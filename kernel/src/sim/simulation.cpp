@@ -214,7 +214,7 @@ std::size_t Simulation::memory_bytes() const {
 void Simulation::compute_monitors() {
   if (plugins_.contact) contact_phase_.count_contacts(state_.particles, state_.neighbours);
   // a monitor that no longer applies must not linger: made anew each time
-  record_.monitors = run_monitors(state_, scene_, record_, plugins_.fluid.get());
+  record_.monitors = run_monitors(state_, scene_, record_, plugins_.fluid.get(), !ranks_);
   if (ranks_) ranks_->reduce_monitors(*this, record_.monitors);  // totals over the ranks
 }
 

@@ -229,7 +229,10 @@ void RankDomain::reduce_monitors(const Simulation& sim, Figures& monitors) {
   solid[1] = solid_in_region(p, region, n);
   double total_solid = 0;
   for (const auto& r : comm_.gather(solid)) total_solid += r[1];
-  if (region.volume() > 0) monitors.set("porosity", 1 - total_solid / region.volume(), "-");
+  // as bed_porosity() and run_monitors on one rank: none for an empty
+  // region, nor for one so thin (round-off) that the solid overfills it
+  const double eps = region.volume() > 0 ? 1 - total_solid / region.volume() : -1;
+  if (eps >= 0) monitors.set("porosity", eps, "-");
 }
 
 bool RankDomain::any(bool mine) {
