@@ -65,9 +65,9 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
   if (state.cells) j["cells"] = {state.cells->nx, state.cells->ny, state.cells->nz};
   if (state.cells && record.fluidization.samples() > 0)
     j["fluidization"] = record.fluidization.summary(record.monitors, state.floor_area());
-  auto add_figures = [&](const char* key, const Plugin* p) {
+  // A plugin's figures, after those the kernel keeps for it (f).
+  auto add_figures = [&](const char* key, const Plugin* p, Figures f = {}) {
     if (!p) return;
-    Figures f;
     p->report(f);
     if (f.all().empty()) return;
     nlohmann::ordered_json o;
@@ -76,18 +76,13 @@ std::string summary_json(const SimState& state, const SceneSettings& scene, cons
   };
   add_figures("contact_model", plugins.contact.get());
   add_figures("fluid_solver", plugins.fluid.get());
-  if (plugins.drag) {  // what the law met, then its own figures
-    nlohmann::ordered_json o;
-    o["porosity_clamps"] = record.drag.porosity_clamps;
-    o["drag_evaluations"] = record.drag.evaluations;
-    o["min_porosity_seen"] = record.drag.min_porosity_seen;
-    o["max_reynolds_seen"] = record.drag.max_reynolds_seen;
-    o["reynolds_above_fitted_range"] = record.drag.above_fitted_re;
-    Figures f;
-    plugins.drag->report(f);
-    for (const auto& x : f.all()) o[x.name] = x.value;
-    j["drag_law"] = o;
-  }
+  Figures met;  // what the drag law met (DragTally), then its own figures
+  met.set("porosity_clamps", static_cast<double>(record.drag.porosity_clamps), "-");
+  met.set("drag_evaluations", static_cast<double>(record.drag.evaluations), "-");
+  met.set("min_porosity_seen", record.drag.min_porosity_seen, "-");
+  met.set("max_reynolds_seen", record.drag.max_reynolds_seen, "-");
+  met.set("reynolds_above_fitted_range", static_cast<double>(record.drag.above_fitted_re), "-");
+  add_figures("drag_law", plugins.drag.get(), met);
   for (const auto& w : plugins.writers) {
     Figures f;
     if (w.writer) w.writer->report(f);
